@@ -1,0 +1,17 @@
+// Each subcommand registers its options on the CLI and returns the function that runs it. Runners return the
+// exit code or throw UsageError (exit 2) / InputError (exit 3); main turns those into one line on stderr.
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace dualeye::cli {
+
+using Runner = std::function<int()>;
+
+Runner add_track_command(CLI::App& app);
+Runner add_render_command(CLI::App& app);
+Runner add_compare_command(CLI::App& app);
+
+}  // namespace dualeye::cli

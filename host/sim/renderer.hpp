@@ -1,0 +1,34 @@
+// Analytic ray casting of the marker's spheres in both cameras: per pixel (supersampled) the distorted pixel is
+// undistorted into a ray (OpenCV's undistortPoints, independent of the engine's projection), intersected with
+// every sphere, shaded with lamp + ambient light, attenuated by the water along the path, veiled by
+// backscatter, and given sensor noise.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "dualeye/pose.hpp"
+#include "host/sim/scene.hpp"
+
+namespace dualeye::sim {
+
+struct StereoFrame {
+  cv::Mat left, right;  // 8-bit BGR
+};
+
+class StereoRenderer {
+ public:
+  explicit StereoRenderer(const Scene& scene);  // precomputes each camera's per-pixel rays
+  // noise_seed makes the sensor noise repeatable; `hidden` lists sphere indices not drawn (occlusion).
+  StereoFrame render(const Transform& T_cam_marker, std::uint64_t noise_seed,
+                     const std::vector<int>& hidden = {}) const;
+  const Scene& scene() const { return scene_; }
+
+ private:
+  Scene scene_;
+  std::vector<cv::Mat> rays_;  // per camera: CV_64FC3 unit ray directions per sub-sample, in that camera frame
+};
+
+}  // namespace dualeye::sim

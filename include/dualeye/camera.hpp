@@ -1,0 +1,27 @@
+// Calibrated pinhole cameras with OpenCV's lens distortion model, and the stereo rig.
+#pragma once
+
+#include <vector>
+
+#include "dualeye/pose.hpp"
+
+namespace dualeye {
+
+struct CameraIntrinsics {
+  int width_px = 0, height_px = 0;
+  double fx_px = 0, fy_px = 0, cx_px = 0, cy_px = 0;  // the OpenCV camera matrix; no skew
+  // OpenCV order: k1 k2 p1 p2 [k3 [k4 k5 k6 [s1 s2 s3 s4 [tau_x tau_y]]]]; 0, 4, 5, 8, 12 or 14 values.
+  std::vector<double> distortion;
+};
+
+// Two cameras fixed on the vehicle. The left camera is the reference frame `cam`.
+struct StereoRig {
+  CameraIntrinsics left, right;
+  Transform T_right_left;  // OpenCV stereoCalibrate's R, T: X_right = R * X_left + T, T in mm
+  Transform T_H_cam;       // camera (left) frame into the vehicle frame H (x forward, y starboard, z down)
+};
+
+// The contract's default mounting: cam z = H x, cam x = H y, cam y = H z, at the vehicle origin.
+Transform default_T_H_cam();
+
+}  // namespace dualeye

@@ -1,0 +1,57 @@
+// The per-frame tracker: segment both images, evolve the surviving RM-GA population, report the best pose.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "dualeye/camera.hpp"
+#include "dualeye/config.hpp"
+#include "dualeye/image.hpp"
+#include "dualeye/marker.hpp"
+#include "dualeye/pose.hpp"
+
+namespace dualeye {
+
+struct TrackResult {
+  Transform T_cam_marker;  // best gene's pose of the marker in the left camera frame, mm
+  Transform T_H_marker;    // the same pose in the vehicle frame H, mm
+  double fitness = 0;      // best gene's fitness: 1.0 a perfect match, 0 nothing seen
+  bool detected = false;   // fitness >= fitness.detect_threshold
+  int generations = 0;     // generations evolved this frame
+  long evaluations = 0;    // fitness evaluations this frame
+  double segment_ms = 0, evolve_ms = 0, frame_ms = 0;  // wall time per stage and in all
+};
+
+// Where one sphere of a pose lands in one image: the circle the fitness uses.
+struct ProjectedSphere {
+  int camera = 0;  // 0 left, 1 right
+  int sphere = 0;  // index into Marker::spheres
+  bool visible = false;
+  double cx_px = 0, cy_px = 0, r_px = 0;
+};
+
+class Tracker {
+ public:
+  // Throws std::invalid_argument (naming the parameter) when the rig, marker or config is unusable.
+  Tracker(const StereoRig& rig, const Marker& marker, const TrackerConfig& config);
+  ~Tracker();
+  Tracker(Tracker&&) noexcept;
+  Tracker& operator=(Tracker&&) noexcept;
+
+  // One stereo frame. Both views must have the rig's image sizes (std::invalid_argument otherwise).
+  TrackResult track(const ImageViewBGR& left, const ImageViewBGR& right);
+  // Forget the population: the next frame starts cold, uniformly over the search box.
+  void reset();
+
+  std::vector<ProjectedSphere> project(const Transform& T_cam_marker) const;
+  const StereoRig& rig() const;
+  const Marker& marker() const;
+  const TrackerConfig& config() const;
+  const char* backend_name() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace dualeye
