@@ -8,8 +8,10 @@ foreach(source IN LISTS DUALEYE_TEST_SOURCES)
   add_executable(${name} ${source} support/test_support.cpp)
   target_link_libraries(${name} PRIVATE dualeye_host GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  # Tests that run the CLI find it here; tests that need data build it in a temporary folder.
+  # Tests that run the CLI (test_cli_*) find the binary here.
   target_compile_definitions(${name} PRIVATE DUALEYE_BINARY="$<TARGET_FILE:dualeye>")
-  add_dependencies(${name} dualeye)
+  if(name MATCHES "^test_cli_")
+    add_dependencies(${name} dualeye)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
