@@ -1,0 +1,148 @@
+#include "engine/ga/rmga.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+namespace dualeye {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+int elite_count_for(const GaParams& params) {
+  if (params.population < 4)
+    throw std::invalid_argument("ga.population: must be >= 4, got " + std::to_string(params.population));
+  if (!(params.selection_rate > 0 && params.selection_rate < 1))
+    throw std::invalid_argument("ga.selection_rate: must be in (0, 1), got " + std::to_string(params.selection_rate));
+  if (!(params.mutation_rate >= 0 && params.mutation_rate <= 1))
+    throw std::invalid_argument("ga.mutation_rate: must be in [0, 1], got " + std::to_string(params.mutation_rate));
+  // At least two parents and at least one child, whatever the rounding.
+  const int elites = static_cast<int>(std::lround(params.selection_rate * params.population));
+  return std::clamp(elites, 2, params.population - 1);
+}
+
+}  // namespace
+
+RmGa::RmGa(const GeneCodec& codec, const GaParams& params)
+    : codec_(codec), params_(params), elites_(elite_count_for(params)), rng_(params.seed) {}
+
+void RmGa::reset() {
+  genes_.clear();
+  fitness_.clear();
+}
+
+Gene RmGa::random_gene() {
+  std::uniform_int_distribution<int> field(0, codec_.max_field());
+  Gene gene;
+  for (auto& f : gene.field) f = static_cast<std::uint16_t>(field(rng_));
+  return gene;
+}
+
+// Two-point crossover over the whole 6*bits string, then per-bit mutation. Parents are drawn from the elites
+// with linearly decreasing probability by rank (density 2(1-u) on [0,1)), the papers' ranking selection.
+Gene RmGa::offspring() {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto pick_parent = [&] {
+    const double u = 1.0 - std::sqrt(1.0 - unit(rng_));
+    return std::min(elites_ - 1, static_cast<int>(u * elites_));
+  };
+  const Gene& a = genes_[pick_parent()];
+  const Gene& b = genes_[pick_parent()];
+
+  const int total = codec_.total_bits(), bits = codec_.bits();
+  std::uniform_int_distribution<int> cut(0, total);
+  int lo = cut(rng_), hi = cut(rng_);
+  if (lo > hi) std::swap(lo, hi);
+
+  Gene child;
+  for (int f = 0; f < 6; ++f) {
+    // Bits of field f whose global index lies in [lo, hi) come from b; bit j of the field (MSB first) has
+    // global index f*bits + j.
+    const int first = std::clamp(lo - f * bits, 0, bits), last = std::clamp(hi - f * bits, 0, bits);
+    std::uint32_t from_b = 0;
+    for (int j = first; j < last; ++j) from_b |= 1u << (bits - 1 - j);
+    child.field[f] = static_cast<std::uint16_t>((a.field[f] & ~from_b) | (b.field[f] & from_b));
+  }
+  if (params_.mutation_rate > 0) {
+    // Geometric skips between mutated bits: one draw per mutation instead of one per bit.
+    std::geometric_distribution<int> gap(params_.mutation_rate);
+    for (int i = gap(rng_); i < total; i += 1 + gap(rng_)) codec_.flip(child, i);
+  }
+  return child;
+}
+
+void RmGa::score(FitnessBackend& backend, std::size_t first) {
+  const std::size_t n = genes_.size() - first;
+  poses_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) poses_[i] = codec_.decode(genes_[first + i]);
+  backend.evaluate(poses_, std::span<double>(fitness_).subspan(first, n));
+}
+
+void RmGa::rank() {
+  std::vector<std::size_t> order(genes_.size());
+  std::iota(order.begin(), order.end(), 0);
+  // Stable, so equal fitness keeps the older gene first and runs are repeatable.
+  std::stable_sort(order.begin(), order.end(), [&](auto i, auto j) { return fitness_[i] > fitness_[j]; });
+  std::vector<Gene> genes(genes_.size());
+  std::vector<double> fitness(genes_.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    genes[i] = genes_[order[i]];
+    fitness[i] = fitness_[order[i]];
+  }
+  genes_.swap(genes);
+  fitness_.swap(fitness);
+}
+
+void RmGa::one_generation(FitnessBackend& backend) {
+  for (std::size_t i = elites_; i < genes_.size(); ++i) genes_[i] = offspring();
+  score(backend, elites_);
+  rank();
+}
+
+EvolveStats RmGa::evolve_frame(FitnessBackend& backend, double detect_threshold) {
+  const auto start = Clock::now();
+  EvolveStats stats;
+  const std::size_t n = params_.population;
+  if (genes_.size() != n) {
+    genes_.resize(n);
+    fitness_.assign(n, 0.0);
+    for (auto& g : genes_) g = random_gene();
+    stats.reseeded = true;
+  } else if (best_fitness() < detect_threshold) {
+    // Lost: redraw the worst part of the non-elites; the elites stay in case the marker is only dim.
+    const std::size_t redraw = static_cast<std::size_t>(std::lround(params_.reseed_fraction * (n - elites_)));
+    for (std::size_t i = n - redraw; i < n; ++i) genes_[i] = random_gene();
+    stats.reseeded = redraw > 0;
+  }
+  // The images changed since the survivors were scored.
+  score(backend, 0);
+  rank();
+  stats.evaluations = static_cast<long>(n);
+
+  const long children = static_cast<long>(n) - elites_;
+  if (params_.generations_per_frame > 0) {
+    for (int g = 0; g < params_.generations_per_frame; ++g) one_generation(backend);
+    stats.generations = params_.generations_per_frame;
+  } else {
+    // auto: as many generations as fit the budget, judged by the slowest generation so far.
+    double slowest_ms = 0;
+    while (true) {
+      const double before = ms_since(start);
+      if (stats.generations > 0 && before + slowest_ms > params_.frame_budget_ms) break;
+      one_generation(backend);
+      slowest_ms = std::max(slowest_ms, ms_since(start) - before);
+      ++stats.generations;
+    }
+  }
+  stats.evaluations += children * stats.generations;
+  return stats;
+}
+
+}  // namespace dualeye

@@ -1,0 +1,57 @@
+// Real-time multi-step GA (RM-GA): a population of pose genes that survives from frame to frame, so a few
+// generations per video frame follow a moving marker. Per frame: re-score the survivors on the new images,
+// then per generation keep the top `selection_rate` unchanged (elites) and replace the rest by two-point
+// crossover of rank-selected elites with bit mutation.
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <span>
+#include <vector>
+
+#include "dualeye/config.hpp"
+#include "dualeye/gene.hpp"
+#include "engine/fitness/backend.hpp"
+
+namespace dualeye {
+
+struct EvolveStats {
+  int generations = 0;
+  long evaluations = 0;
+  bool reseeded = false;  // part of the population was redrawn over the whole box (marker lost)
+};
+
+class RmGa {
+ public:
+  // Throws std::invalid_argument for an unusable population or rate.
+  RmGa(const GeneCodec& codec, const GaParams& params);
+
+  // One frame on the backend's current images. `detect_threshold`: under it after the previous frame, part of
+  // the population is redrawn so a lost marker is found again.
+  EvolveStats evolve_frame(FitnessBackend& backend, double detect_threshold);
+  void reset();  // cold start: the next frame draws the whole population uniformly
+
+  // Sorted best first after evolve_frame.
+  std::span<const Gene> population() const { return genes_; }
+  std::span<const double> fitness() const { return fitness_; }
+  const Gene& best() const { return genes_.front(); }
+  double best_fitness() const { return fitness_.empty() ? 0.0 : fitness_.front(); }
+  int elite_count() const { return elites_; }
+
+ private:
+  Gene random_gene();
+  Gene offspring();
+  void score(FitnessBackend& backend, std::size_t first);
+  void rank();
+  void one_generation(FitnessBackend& backend);
+
+  GeneCodec codec_;
+  GaParams params_;
+  int elites_;
+  std::mt19937_64 rng_;
+  std::vector<Gene> genes_;
+  std::vector<double> fitness_;
+  std::vector<Transform> poses_;  // scratch: decoded genes handed to the backend
+};
+
+}  // namespace dualeye

@@ -1,0 +1,120 @@
+// The per-frame path, one stage after the other (AprilTag style), each stage timed:
+// Step 1 segment both images -> Step 2 evolve the population on them -> Step 3 report the best pose.
+#include "dualeye/tracker.hpp"
+
+#include <chrono>
+#include <stdexcept>
+#include <string>
+
+#include "engine/fitness/backend.hpp"
+#include "engine/ga/rmga.hpp"
+#include "engine/geometry/sphere_projection.hpp"
+#include "engine/segmentation/segmented_image.hpp"
+
+namespace dualeye {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_between(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+void check_view(const ImageViewBGR& view, const CameraIntrinsics& camera, const char* side) {
+  if (view.width_px != camera.width_px || view.height_px != camera.height_px)
+    throw std::invalid_argument(std::string(side) + " image is " + std::to_string(view.width_px) + "x" +
+                                std::to_string(view.height_px) + ", the calibration says " +
+                                std::to_string(camera.width_px) + "x" + std::to_string(camera.height_px));
+}
+
+void check_marker(const Marker& marker) {
+  if (marker.spheres.size() < 2) throw std::invalid_argument("marker: needs two or more spheres");
+  for (std::size_t i = 0; i < marker.spheres.size(); ++i) {
+    const Sphere& s = marker.spheres[i];
+    if (s.class_index < 0 || s.class_index >= static_cast<int>(marker.classes.size()))
+      throw std::invalid_argument("marker: spheres[" + std::to_string(i) + "].color '" + s.color +
+                                  "' has no hue class");
+    if (!(s.diameter_mm > 0))
+      throw std::invalid_argument("marker: spheres[" + std::to_string(i) + "].diameter_mm must be > 0");
+  }
+}
+
+}  // namespace
+
+struct Tracker::Impl {
+  Impl(const StereoRig& rig_in, const Marker& marker_in, const TrackerConfig& config_in)
+      : rig(rig_in),
+        marker((check_marker(marker_in), marker_in)),
+        config((validate(config_in), config_in)),
+        codec(config.search, config.ga.bits),
+        stereo{CameraModel(rig.left), CameraModel(rig.right), rig.T_right_left},
+        backend(make_backend(config.backend, rig, marker, config.fitness)),
+        ga(codec, config.ga) {}
+
+  StereoRig rig;
+  Marker marker;
+  TrackerConfig config;
+  GeneCodec codec;
+  StereoModel stereo;
+  std::unique_ptr<FitnessBackend> backend;
+  RmGa ga;
+  SegmentedImage segmented[2];
+};
+
+Tracker::Tracker(const StereoRig& rig, const Marker& marker, const TrackerConfig& config)
+    : impl_(std::make_unique<Impl>(rig, marker, config)) {}
+Tracker::~Tracker() = default;
+Tracker::Tracker(Tracker&&) noexcept = default;
+Tracker& Tracker::operator=(Tracker&&) noexcept = default;
+
+TrackResult Tracker::track(const ImageViewBGR& left, const ImageViewBGR& right) {
+  Impl& s = *impl_;
+  check_view(left, s.rig.left, "left");
+  check_view(right, s.rig.right, "right");
+  TrackResult result;
+  const auto t0 = Clock::now();
+
+  // Step 1: segment both images into per-class row prefix sums.
+  s.segmented[0] = segment(left, s.marker.classes);
+  s.segmented[1] = segment(right, s.marker.classes);
+  const auto t1 = Clock::now();
+
+  // Step 2: evolve the surviving population on this frame.
+  s.backend->set_frame(s.segmented[0], s.segmented[1]);
+  const EvolveStats stats = s.ga.evolve_frame(*s.backend, s.config.fitness.detect_threshold);
+  const auto t2 = Clock::now();
+
+  // Step 3: the best gene is the pose.
+  result.T_cam_marker = s.codec.decode(s.ga.best());
+  result.T_cam_marker.rotation = canonical(result.T_cam_marker.rotation);
+  result.T_H_marker = s.rig.T_H_cam * result.T_cam_marker;
+  result.T_H_marker.rotation = canonical(result.T_H_marker.rotation);
+  result.fitness = s.ga.best_fitness();
+  result.detected = result.fitness >= s.config.fitness.detect_threshold;
+  result.generations = stats.generations;
+  result.evaluations = stats.evaluations;
+  result.segment_ms = ms_between(t0, t1);
+  result.evolve_ms = ms_between(t1, t2);
+  result.frame_ms = ms_between(t0, Clock::now());
+  return result;
+}
+
+void Tracker::reset() { impl_->ga.reset(); }
+
+std::vector<ProjectedSphere> Tracker::project(const Transform& T_cam_marker) const {
+  const MarkerSilhouettes silhouettes = project_marker(impl_->stereo, impl_->marker, T_cam_marker);
+  std::vector<ProjectedSphere> out;
+  for (int cam = 0; cam < 2; ++cam)
+    for (std::size_t k = 0; k < silhouettes[cam].size(); ++k) {
+      const SphereSilhouette& s = silhouettes[cam][k];
+      out.push_back({cam, static_cast<int>(k), s.visible, s.circle.cx_px, s.circle.cy_px, s.circle.r_px});
+    }
+  return out;
+}
+
+const StereoRig& Tracker::rig() const { return impl_->rig; }
+const Marker& Tracker::marker() const { return impl_->marker; }
+const TrackerConfig& Tracker::config() const { return impl_->config; }
+const char* Tracker::backend_name() const { return impl_->backend->name(); }
+
+}  // namespace dualeye

@@ -1,0 +1,59 @@
+// dualeye: stereo model-based pose tracking of a 3D marker. Subcommands register themselves in commands.hpp;
+// here every failure becomes one line on stderr and the contract's exit code (2 usage/config, 3 input).
+#include <cstdio>
+#include <exception>
+#include <map>
+#include <utility>
+
+#include <CLI/CLI.hpp>
+#include <opencv2/core/utility.hpp>
+
+#include "host/cli/commands.hpp"
+#include "host/io/errors.hpp"
+
+namespace {
+
+int report(const char* what, int code) {
+  std::fprintf(stderr, "dualeye: %s\n", what);
+  return code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // OpenCV's own error printer would add multi-line noise before our one-line message.
+  cv::redirectError([](int, const char*, const char*, const char*, int, void*) { return 0; });
+
+  CLI::App app{"dualeye: real-time stereo pose tracking of a three-sphere marker (RM-GA, model-based)"};
+  app.require_subcommand(1);
+  std::map<CLI::App*, dualeye::cli::Runner> runners;
+  // Each adder creates exactly one subcommand: the newest one is its.
+  auto add = [&](dualeye::cli::Runner (*adder)(CLI::App&)) {
+    dualeye::cli::Runner run = adder(app);
+    runners[app.get_subcommands([](CLI::App*) { return true; }).back()] = std::move(run);
+  };
+  add(dualeye::cli::add_track_command);
+  add(dualeye::cli::add_render_command);
+  add(dualeye::cli::add_compare_command);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return report(e.what(), 2);
+  }
+  try {
+    for (auto& [sub, run] : runners)
+      if (sub->parsed()) return run();
+    return report("no subcommand given (see --help)", 2);
+  } catch (const dualeye::UsageError& e) {
+    return report(e.what(), 2);
+  } catch (const dualeye::InputError& e) {
+    return report(e.what(), 3);
+  } catch (const std::exception& e) {
+    return report(e.what(), 1);
+  }
+}
