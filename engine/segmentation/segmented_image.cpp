@@ -1,0 +1,55 @@
+#include "engine/segmentation/segmented_image.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "engine/segmentation/hsv.hpp"
+
+namespace dualeye {
+
+SegmentedImage::SegmentedImage(int width, int height, int num_classes)
+    : width_(width), height_(height), num_classes_(num_classes) {
+  if (width < 0 || height < 0 || num_classes < 0) {
+    throw std::invalid_argument("SegmentedImage: negative width, height or class count");
+  }
+  // Labels are stored as class + 1 in a byte.
+  if (num_classes > 254) throw std::invalid_argument("SegmentedImage: more than 254 hue classes");
+  prefix_.assign(static_cast<std::size_t>(num_classes) * height * (width + 1), 0);
+  labels_.assign(static_cast<std::size_t>(width) * height, 0);
+}
+
+std::int32_t SegmentedImage::row_count(int k, int row, int col_lo, int col_hi) const {
+  if (row < 0 || row >= height_) return 0;
+  col_lo = std::max(col_lo, 0);
+  col_hi = std::min(col_hi, width_ - 1);
+  if (col_lo > col_hi) return 0;
+  const std::int32_t* prefix = prefix_row(k, row);
+  return prefix[col_hi + 1] - prefix[col_lo];
+}
+
+SegmentedImage segment(const ImageViewBGR& image, const std::vector<HueClass>& classes) {
+  if (image.width_px < 0 || image.height_px < 0 || (image.data == nullptr && image.width_px * image.height_px > 0)) {
+    throw std::invalid_argument("segment: invalid image view");
+  }
+  SegmentedImage out(image.width_px, image.height_px, static_cast<int>(classes.size()));
+  const int width = out.width(), num_classes = out.num_classes();
+  std::vector<std::int32_t*> prefix(num_classes);
+  for (int row = 0; row < out.height(); ++row) {
+    for (int k = 0; k < num_classes; ++k) prefix[k] = out.prefix_row(k, row);
+    const std::uint8_t* px = image.pixel(0, row);
+    std::uint8_t* labels = out.labels().data() + static_cast<std::size_t>(row) * width;
+    for (int col = 0; col < width; ++col, px += 3) {
+      const Hsv hsv = bgr_to_hsv(px[0], px[1], px[2]);
+      std::uint8_t label = 0;
+      for (int k = 0; k < num_classes; ++k) {
+        const bool hit = in_class(hsv, classes[k]);
+        prefix[k][col + 1] = prefix[k][col] + hit;
+        if (hit && label == 0) label = static_cast<std::uint8_t>(k + 1);
+      }
+      labels[col] = label;
+    }
+  }
+  return out;
+}
+
+}  // namespace dualeye
