@@ -28,6 +28,14 @@ int elite_count_for(const GaParams& params) {
   return std::clamp(elites, 2, params.population - 1);
 }
 
+std::uint16_t to_gray(std::uint16_t v) { return static_cast<std::uint16_t>(v ^ (v >> 1)); }
+
+std::uint16_t from_gray(std::uint16_t g) {
+  std::uint16_t v = g;
+  for (std::uint16_t shift = g >> 1; shift; shift >>= 1) v ^= shift;
+  return v;
+}
+
 }  // namespace
 
 RmGa::RmGa(const GeneCodec& codec, const GaParams& params)
@@ -45,8 +53,12 @@ Gene RmGa::random_gene() {
   return gene;
 }
 
-// Two-point crossover over the whole 6*bits string, then per-bit mutation. Parents are drawn from the elites
-// with linearly decreasing probability by rank (density 2(1-u) on [0,1)), the papers' ranking selection.
+// Two-point crossover over the whole 6*bits string, then per-bit mutation. The operators act on the Gray code
+// of each field: neighbouring values then differ in one bit, so a single flip can take the last step to a
+// peak (plain binary needs all bits at once to go from 0111 to 1000, and the search stalls there). The gene
+// itself keeps the contract's plain unsigned fields.
+// Parents are drawn from the elites with linearly decreasing probability by rank (density 2(1-u) on [0,1)),
+// the papers' ranking selection.
 Gene RmGa::offspring() {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   auto pick_parent = [&] {
@@ -61,20 +73,21 @@ Gene RmGa::offspring() {
   int lo = cut(rng_), hi = cut(rng_);
   if (lo > hi) std::swap(lo, hi);
 
-  Gene child;
+  Gene child;  // in Gray code until the end
   for (int f = 0; f < 6; ++f) {
     // Bits of field f whose global index lies in [lo, hi) come from b; bit j of the field (MSB first) has
     // global index f*bits + j.
     const int first = std::clamp(lo - f * bits, 0, bits), last = std::clamp(hi - f * bits, 0, bits);
     std::uint32_t from_b = 0;
     for (int j = first; j < last; ++j) from_b |= 1u << (bits - 1 - j);
-    child.field[f] = static_cast<std::uint16_t>((a.field[f] & ~from_b) | (b.field[f] & from_b));
+    child.field[f] = static_cast<std::uint16_t>((to_gray(a.field[f]) & ~from_b) | (to_gray(b.field[f]) & from_b));
   }
   if (params_.mutation_rate > 0) {
     // Geometric skips between mutated bits: one draw per mutation instead of one per bit.
     std::geometric_distribution<int> gap(params_.mutation_rate);
     for (int i = gap(rng_); i < total; i += 1 + gap(rng_)) codec_.flip(child, i);
   }
+  for (auto& f : child.field) f = from_gray(f);
   return child;
 }
 

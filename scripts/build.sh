@@ -1,0 +1,6 @@
+#!/usr/bin/env bash
+# Configure and build into build/ (the binary lands at build/dualeye).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build -j"$(nproc)"
