@@ -29,6 +29,9 @@ class StereoRenderer {
  private:
   Scene scene_;
   std::vector<cv::Mat> rays_;  // per camera: CV_64FC3 unit ray directions per sub-sample, in that camera frame
+  // per camera: CV_64FC4 per tile of pixels: unit axis and half-angle (rad) of the cone holding the tile's rays,
+  // so that a frame casts rays only in the tiles a sphere can touch, whatever the lens.
+  std::vector<cv::Mat> tile_cones_;
 };
 
 }  // namespace dualeye::sim

@@ -11,7 +11,9 @@ namespace dualeye::sim {
 // Per-channel quantities are in OpenCV's B, G, R order.
 struct Water {
   Eigen::Vector3d attenuation_per_m{0.25, 0.12, 0.60};  // Beer-Lambert coefficient c, 1/m (red dies first)
-  Eigen::Vector3d veil_bgr{0.35, 0.28, 0.08};  // backscatter radiance at infinite range, 0..1 (the water colour)
+  // Backscatter radiance at infinite range, 0..1 (the water colour). A desaturated blue-green (hue 173 deg, sat
+  // 0.125): a saturated blue-green water would fall in the blue class and segment as marker everywhere.
+  Eigen::Vector3d veil_bgr{0.355, 0.36, 0.315};
   double noise_sigma = 2.0;                     // sensor noise, 8-bit grey levels (Gaussian)
 };
 

@@ -1,0 +1,303 @@
+#include "host/sim/renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+
+#include <opencv2/calib3d.hpp>
+
+namespace dualeye::sim {
+namespace {
+
+constexpr int kTilePx = 8;
+// Blinn-Phong highlight of wet paint: small and weak, so the disk keeps its hue around it.
+constexpr double kSpecular = 0.12, kShininess = 60;
+// Brightness of the empty water from the top row to the bottom row: light comes from the surface.
+constexpr double kBackgroundTop = 1.1, kBackgroundBottom = 0.75;
+
+struct Ball {  // a sphere in one camera's frame
+  Eigen::Vector3d center_mm;
+  double radius_mm;
+  Eigen::Vector3d albedo_bgr;
+};
+
+// What one camera sees this frame: the spheres and the lamp in its frame.
+struct View {
+  std::vector<Ball> balls;
+  Eigen::Vector3d lamp_mm;
+};
+
+cv::Mat camera_matrix(const CameraIntrinsics& cam) {
+  return (cv::Mat_<double>(3, 3) << cam.fx_px, 0, cam.cx_px, 0, cam.fy_px, cam.cy_px, 0, 0, 1);
+}
+
+// Sub-sample (row, col) of the (H*S) x (W*S) grid sits at pixel ((col + 0.5) / S - 0.5, (row + 0.5) / S - 0.5):
+// S x S samples spread evenly over each pixel, pixel centres at integers as in OpenCV.
+void undistort_rows(const CameraIntrinsics& cam, int S, const cv::Range& rows, cv::Mat& rays) {
+  const int cols = rays.cols;
+  cv::Mat pixels(rows.size() * cols, 1, CV_64FC2), normalised;
+  for (int r = rows.start; r < rows.end; ++r)
+    for (int c = 0; c < cols; ++c)
+      pixels.at<cv::Vec2d>((r - rows.start) * cols + c) = {(c + 0.5) / S - 0.5, (r + 0.5) / S - 0.5};
+  // The default five iterations leave a quarter pixel of error at the corners of a strong lens.
+  cv::undistortPoints(pixels, normalised, camera_matrix(cam), cv::Mat(cam.distortion), cv::noArray(),
+                      cv::noArray(), cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-5));
+  for (int r = rows.start; r < rows.end; ++r)
+    for (int c = 0; c < cols; ++c) {
+      const cv::Vec2d xy = normalised.at<cv::Vec2d>((r - rows.start) * cols + c);
+      const Eigen::Vector3d ray = Eigen::Vector3d(xy[0], xy[1], 1).normalized();
+      rays.at<cv::Vec3d>(r, c) = {ray.x(), ray.y(), ray.z()};
+    }
+}
+
+cv::Mat sub_sample_rays(const CameraIntrinsics& cam, int S) {
+  cv::Mat rays(cam.height_px * S, cam.width_px * S, CV_64FC3);
+  // undistortPoints is serial and takes most of a second per camera: share it out by rows.
+  cv::parallel_for_(cv::Range(0, rays.rows), [&](const cv::Range& rows) { undistort_rows(cam, S, rows, rays); });
+  return rays;
+}
+
+Eigen::Vector3d ray_at(const cv::Mat& rays, int row, int col) {
+  const cv::Vec3d& v = rays.at<cv::Vec3d>(row, col);
+  return {v[0], v[1], v[2]};
+}
+
+double angle_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+// The sub-sample rows/cols of one tile, clipped at the image border.
+struct TileSpan {
+  int row0, row1, col0, col1;
+};
+TileSpan tile_span(const cv::Mat& rays, int S, int tile_row, int tile_col) {
+  const int side = kTilePx * S;
+  return {tile_row * side, std::min(rays.rows, (tile_row + 1) * side), tile_col * side,
+          std::min(rays.cols, (tile_col + 1) * side)};
+}
+
+// The cone holds exactly the rays that are cast, so testing spheres against it loses no sample at any lens.
+cv::Mat tile_cones(const cv::Mat& rays, int S) {
+  const int side = kTilePx * S;
+  cv::Mat cones((rays.rows + side - 1) / side, (rays.cols + side - 1) / side, CV_64FC4);
+  for (int tr = 0; tr < cones.rows; ++tr)
+    for (int tc = 0; tc < cones.cols; ++tc) {
+      const TileSpan span = tile_span(rays, S, tr, tc);
+      Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+      for (int r = span.row0; r < span.row1; ++r)
+        for (int c = span.col0; c < span.col1; ++c) axis += ray_at(rays, r, c);
+      axis.normalize();
+      double half_angle = 0;
+      for (int r = span.row0; r < span.row1; ++r)
+        for (int c = span.col0; c < span.col1; ++c)
+          half_angle = std::max(half_angle, angle_between(axis, ray_at(rays, r, c)));
+      cones.at<cv::Vec4d>(tr, tc) = {axis.x(), axis.y(), axis.z(), half_angle};
+    }
+  return cones;
+}
+
+// A camera inside a sphere sees only its inside, which is not part of the scene: such a sphere is not drawn.
+bool cone_meets_ball(const cv::Vec4d& cone, const Ball& ball) {
+  const double distance = ball.center_mm.norm();
+  if (distance <= ball.radius_mm) return false;
+  const Eigen::Vector3d axis(cone[0], cone[1], cone[2]);
+  return angle_between(axis, ball.center_mm) <= cone[3] + std::asin(ball.radius_mm / distance);
+}
+
+struct Hit {
+  const Ball* ball = nullptr;
+  double t_mm = 0;  // distance from the camera along the unit ray
+};
+
+Hit nearest_hit(const Eigen::Vector3d& ray, const std::vector<const Ball*>& balls) {
+  Hit best;
+  for (const Ball* ball : balls) {
+    const double b = ray.dot(ball->center_mm);
+    const double disc = b * b - (ball->center_mm.squaredNorm() - ball->radius_mm * ball->radius_mm);
+    if (b <= 0 || disc < 0) continue;
+    const double t = b - std::sqrt(disc);
+    if (!best.ball || t < best.t_mm) best = {ball, t};
+  }
+  return best;
+}
+
+Eigen::Vector3d background_bgr(const Water& water, double row_fraction) {
+  return water.veil_bgr * (kBackgroundTop + (kBackgroundBottom - kBackgroundTop) * row_fraction);
+}
+
+Eigen::Vector3d beer_lambert(const Water& water, double path_m) {
+  return (-water.attenuation_per_m * path_m).array().exp().matrix();
+}
+
+Eigen::Vector3d shade(const Scene& scene, const View& view, const Eigen::Vector3d& ray, const Hit& hit) {
+  const Eigen::Vector3d point = ray * hit.t_mm;
+  const Eigen::Vector3d normal = (point - hit.ball->center_mm) / hit.ball->radius_mm;
+  const Eigen::Vector3d to_lamp = view.lamp_mm - point;
+  const double lamp_m = to_lamp.norm() / 1000.0, view_m = hit.t_mm / 1000.0;
+  const Eigen::Vector3d light_dir = to_lamp.normalized();
+  const double cos_in = std::max(0.0, normal.dot(light_dir));
+  // Inverse-square falloff normalised at 1 m; the floor keeps a sphere touching the lamp finite.
+  const double falloff = scene.lighting.lamp_intensity / std::max(lamp_m * lamp_m, 1e-4);
+  const Eigen::Vector3d half_vector = (light_dir - ray).normalized();
+  const double highlight =
+      cos_in > 0 ? kSpecular * falloff * std::pow(std::max(0.0, normal.dot(half_vector)), kShininess) : 0.0;
+  const double irradiance = falloff * cos_in;
+  const Eigen::Vector3d& albedo = hit.ball->albedo_bgr;
+  const Eigen::Vector3d lamp_path = beer_lambert(scene.water, lamp_m + view_m);
+  // Ambient light is already in the water around the sphere: only the way back to the camera dims it.
+  const Eigen::Vector3d view_path = beer_lambert(scene.water, view_m);
+  const Eigen::Vector3d lamp_light = (albedo * irradiance).array() + highlight;
+  return lamp_light.cwiseProduct(lamp_path) + scene.lighting.ambient * albedo.cwiseProduct(view_path) +
+         scene.water.veil_bgr.cwiseProduct(Eigen::Vector3d::Ones() - view_path);
+}
+
+// Mean radiance over the pixel's S x S sub-samples: a sphere edge gets its fractional coverage. Inside a disk
+// the shading varies little across one pixel, so the middle sample stands for all of them there.
+Eigen::Vector3d pixel_radiance(const Scene& scene, const View& view, const cv::Mat& rays, int row, int col,
+                               const std::vector<const Ball*>& balls, const Eigen::Vector3d& background) {
+  const int S = scene.supersampling;
+  thread_local std::vector<Hit> hits;
+  hits.clear();
+  bool one_ball = true;
+  for (int j = 0; j < S; ++j)
+    for (int i = 0; i < S; ++i) {
+      hits.push_back(nearest_hit(ray_at(rays, row * S + j, col * S + i), balls));
+      one_ball = one_ball && hits.back().ball && hits.back().ball == hits.front().ball;
+    }
+  if (one_ball) {
+    const int middle = S / 2;
+    return shade(scene, view, ray_at(rays, row * S + middle, col * S + middle), hits[middle * S + middle]);
+  }
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int k = 0; k < S * S; ++k)
+    sum += hits[k].ball ? shade(scene, view, ray_at(rays, row * S + k / S, col * S + k % S), hits[k]) : background;
+  return sum / (S * S);
+}
+
+// Linear radiance image (CV_32FC3): the water everywhere, then the spheres in the tiles they can touch.
+cv::Mat radiance_image(const Scene& scene, const View& view, const cv::Mat& rays, const cv::Mat& cones) {
+  const int S = scene.supersampling, rows = rays.rows / S, cols = rays.cols / S;
+  cv::Mat image(rows, cols, CV_32FC3);
+  std::vector<Eigen::Vector3d> background(rows);
+  for (int r = 0; r < rows; ++r) {
+    background[r] = background_bgr(scene.water, rows > 1 ? r / (rows - 1.0) : 0.0);
+    image.row(r).setTo(cv::Scalar(background[r].x(), background[r].y(), background[r].z()));
+  }
+  std::vector<const Ball*> candidates;
+  for (int tr = 0; tr < cones.rows; ++tr)
+    for (int tc = 0; tc < cones.cols; ++tc) {
+      candidates.clear();
+      for (const Ball& ball : view.balls)
+        if (cone_meets_ball(cones.at<cv::Vec4d>(tr, tc), ball)) candidates.push_back(&ball);
+      if (candidates.empty()) continue;
+      const TileSpan span = tile_span(rays, S, tr, tc);
+      for (int r = span.row0 / S; r < span.row1 / S; ++r)
+        for (int c = span.col0 / S; c < span.col1 / S; ++c) {
+          const Eigen::Vector3d L = pixel_radiance(scene, view, rays, r, c, candidates, background[r]);
+          image.at<cv::Vec3f>(r, c) = cv::Vec3f(L.x(), L.y(), L.z());
+        }
+    }
+  return image;
+}
+
+// Equiprobable quantiles of the standard normal: one 64-bit draw gives four noise samples. A sensor quantises to
+// whole grey levels anyway, and std::normal_distribution would cost more than all of the ray casting.
+constexpr int kNoiseLevelsLog2 = 16;
+const std::vector<float>& standard_normal_quantiles() {
+  static const std::vector<float> table = [] {
+    const int n = 1 << kNoiseLevelsLog2;
+    std::vector<float> q(n);
+    double x = 0;  // Newton from the median outwards: each quantile starts from its neighbour
+    for (int k = n / 2; k < n; ++k) {
+      const double p = (k + 0.5) / n;
+      for (int it = 0; it < 50; ++it) {
+        const double step = (0.5 * std::erfc(-x / std::numbers::sqrt2) - p) /
+                            (std::exp(-0.5 * x * x) / std::sqrt(2 * std::numbers::pi));
+        x -= step;
+        if (std::abs(step) < 1e-12) break;
+      }
+      q[k] = static_cast<float>(x);
+      q[n - 1 - k] = static_cast<float>(-x);
+    }
+    return q;
+  }();
+  return table;
+}
+
+// Gaussian sensor noise drawn from the quantile table, four samples per 64-bit draw.
+class SensorNoise {
+ public:
+  SensorNoise(double sigma, std::uint64_t seed) : sigma_(static_cast<float>(sigma)), rng_(seed) {}
+  float next() {
+    if (sigma_ == 0) return 0;
+    if (left_in_draw_ == 0) bits_ = rng_(), left_in_draw_ = 64 / kNoiseLevelsLog2;
+    const float sample = sigma_ * quantiles_[bits_ & ((1u << kNoiseLevelsLog2) - 1)];
+    bits_ >>= kNoiseLevelsLog2, --left_in_draw_;
+    return sample;
+  }
+
+ private:
+  const std::vector<float>& quantiles_ = standard_normal_quantiles();
+  float sigma_;
+  std::mt19937_64 rng_;
+  std::uint64_t bits_ = 0;
+  int left_in_draw_ = 0;
+};
+
+cv::Mat sensor_image(const cv::Mat& radiance, SensorNoise& noise) {
+  cv::Mat out(radiance.size(), CV_8UC3);
+  for (int r = 0; r < radiance.rows; ++r) {
+    const float* in = radiance.ptr<float>(r);
+    std::uint8_t* px = out.ptr<std::uint8_t>(r);
+    for (int k = 0; k < radiance.cols * 3; ++k) px[k] = cv::saturate_cast<std::uint8_t>(255.0f * in[k] + noise.next());
+  }
+  return out;
+}
+
+View make_view(const Scene& scene, const Transform& T_view_marker, const Eigen::Vector3d& lamp_mm,
+               const std::vector<int>& hidden) {
+  View view{{}, lamp_mm};
+  const auto& spheres = scene.marker.spheres;
+  for (int i = 0; i < static_cast<int>(spheres.size()); ++i) {
+    if (std::find(hidden.begin(), hidden.end(), i) != hidden.end()) continue;
+    view.balls.push_back({T_view_marker.apply(spheres[i].center_marker_mm), spheres[i].diameter_mm / 2,
+                          scene.albedo_bgr[spheres[i].class_index]});
+  }
+  return view;
+}
+
+void check_scene(const Scene& scene) {
+  if (scene.supersampling < 1) throw std::invalid_argument("renderer: supersampling must be >= 1");
+  for (const CameraIntrinsics* cam : {&scene.rig.left, &scene.rig.right})
+    if (cam->width_px <= 0 || cam->height_px <= 0) throw std::invalid_argument("renderer: camera without size");
+  for (const Sphere& sphere : scene.marker.spheres)
+    if (sphere.class_index < 0 || sphere.class_index >= static_cast<int>(scene.albedo_bgr.size()))
+      throw std::invalid_argument("renderer: no albedo for sphere colour '" + sphere.color + "'");
+}
+
+}  // namespace
+
+StereoRenderer::StereoRenderer(const Scene& scene) : scene_(scene) {
+  check_scene(scene_);
+  for (const CameraIntrinsics* cam : {&scene_.rig.left, &scene_.rig.right}) {
+    rays_.push_back(sub_sample_rays(*cam, scene_.supersampling));
+    tile_cones_.push_back(tile_cones(rays_.back(), scene_.supersampling));
+  }
+}
+
+StereoFrame StereoRenderer::render(const Transform& T_cam_marker, std::uint64_t noise_seed,
+                                   const std::vector<int>& hidden) const {
+  const Transform& T_right_left = scene_.rig.T_right_left;
+  const View views[2] = {
+      make_view(scene_, T_cam_marker, scene_.lighting.lamp_cam_mm, hidden),
+      make_view(scene_, T_right_left * T_cam_marker, T_right_left.apply(scene_.lighting.lamp_cam_mm), hidden)};
+  SensorNoise noise(scene_.water.noise_sigma, noise_seed);
+  cv::Mat images[2];
+  for (int camera = 0; camera < 2; ++camera)
+    images[camera] = sensor_image(radiance_image(scene_, views[camera], rays_[camera], tile_cones_[camera]), noise);
+  return {images[0], images[1]};
+}
+
+}  // namespace dualeye::sim
