@@ -1,0 +1,104 @@
+#include "host/io/config_file.hpp"
+
+#include <concepts>
+#include <stdexcept>
+#include <utility>
+
+#include "dualeye/camera.hpp"
+#include "host/io/errors.hpp"
+#include "host/io/yaml_field.hpp"
+
+namespace dualeye {
+namespace {
+
+// Each setter leaves the default in place when the key is absent: every key of the config is optional.
+void set(const YamlField& field, double& value) {
+  if (field.present()) value = field.number();
+}
+
+void set(const YamlField& field, std::array<double, 2>& range) {
+  if (field.present()) range = field.numbers<2>();
+}
+
+void set(const YamlField& field, std::string& value) {
+  if (field.present()) value = field.text();
+}
+
+template <std::integral T>
+void set(const YamlField& field, T& value) {
+  if (!field.present()) return;
+  const long long read = field.integer();
+  if (!std::in_range<T>(read)) field.fail("integer " + std::to_string(read) + " out of range");
+  value = static_cast<T>(read);
+}
+
+void read_search(const YamlField& field, SearchBox& box) {
+  field.allow_only({"x_mm", "y_mm", "z_mm", "e_max"});
+  set(field["x_mm"], box.x_mm);
+  set(field["y_mm"], box.y_mm);
+  set(field["z_mm"], box.z_mm);
+  set(field["e_max"], box.e_max);
+}
+
+void read_ga(const YamlField& field, GaParams& ga) {
+  field.allow_only({"population", "generations_per_frame", "selection_rate", "mutation_rate", "bits", "seed",
+                    "frame_budget_ms", "reseed_fraction"});
+  set(field["population"], ga.population);
+  if (field["generations_per_frame"].is_text("auto"))
+    ga.generations_per_frame = 0;
+  else
+    set(field["generations_per_frame"], ga.generations_per_frame);
+  set(field["selection_rate"], ga.selection_rate);
+  set(field["mutation_rate"], ga.mutation_rate);
+  set(field["bits"], ga.bits);
+  set(field["seed"], ga.seed);
+  set(field["frame_budget_ms"], ga.frame_budget_ms);
+  set(field["reseed_fraction"], ga.reseed_fraction);
+}
+
+void read_fitness(const YamlField& field, FitnessParams& fitness) {
+  field.allow_only({"detect_threshold", "ring_scale"});
+  set(field["detect_threshold"], fitness.detect_threshold);
+  set(field["ring_scale"], fitness.ring_scale);
+}
+
+// rpy_deg is the camera's attitude relative to the contract's default forward-looking mount (Z-Y-X in H), so
+// that the contract's example `rpy_deg: [0, 0, 0]` is the default rather than a camera looking straight down.
+std::optional<Transform> read_rig(const YamlField& rig) {
+  rig.allow_only({"T_H_cam"});
+  const YamlField field = rig["T_H_cam"];
+  if (!field.present()) return std::nullopt;
+  field.allow_only({"translation_mm", "rpy_deg"});
+  Transform T_H_cam = default_T_H_cam();
+  if (field["translation_mm"].present()) {
+    const auto t = field["translation_mm"].numbers<3>();
+    T_H_cam.translation_mm = {t[0], t[1], t[2]};
+  }
+  if (field["rpy_deg"].present()) {
+    const auto rpy = field["rpy_deg"].numbers<3>();
+    const Eigen::Quaterniond mount = from_rpy_deg({.roll_deg = rpy[0], .pitch_deg = rpy[1], .yaw_deg = rpy[2]});
+    T_H_cam.rotation = canonical(mount * T_H_cam.rotation);
+  }
+  return T_H_cam;
+}
+
+}  // namespace
+
+ConfigFile load_config(const std::string& path) {
+  const YamlField root = YamlField::load_file(path);
+  root.allow_only({"search", "ga", "fitness", "backend", "rig"});
+  ConfigFile config;
+  read_search(root["search"], config.tracker.search);
+  read_ga(root["ga"], config.tracker.ga);
+  read_fitness(root["fitness"], config.tracker.fitness);
+  set(root["backend"], config.tracker.backend);
+  config.T_H_cam = read_rig(root["rig"]);
+  try {
+    validate(config.tracker);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(path + ": " + e.what());
+  }
+  return config;
+}
+
+}  // namespace dualeye

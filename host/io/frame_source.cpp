@@ -1,0 +1,221 @@
+#include "host/io/frame_source.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <regex>
+#include <utility>
+
+#include <opencv2/core/utils/logger.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "host/io/errors.hpp"
+
+namespace dualeye {
+namespace {
+
+std::string size_text(const cv::Mat& image) { return std::to_string(image.cols) + "x" + std::to_string(image.rows); }
+
+// One camera's stream. Reading is split into grab and retrieve so that two unsynchronised cameras are grabbed
+// as close together in time as possible, as OpenCV recommends, before either frame is decoded.
+class MonoSource {
+ public:
+  explicit MonoSource(std::string name) : name_(std::move(name)) {}
+  virtual ~MonoSource() = default;
+
+  virtual bool grab(long frame) = 0;         // false at the end of the stream
+  virtual cv::Mat retrieve(long frame) = 0;  // the grabbed frame, 8-bit BGR; InputError when undecodable
+  virtual double fps() const = 0;
+  virtual long frame_count() const = 0;
+  virtual std::optional<long> first_index() const { return std::nullopt; }  // image sequences only
+  virtual std::string file_of(long /*frame*/) const { return {}; }  // image sequences only
+
+  const std::string& name() const { return name_; }
+  // InputError "<source>: frame 12 <what> (<file>)": the counter from 0, as in the pose output, and the file.
+  [[noreturn]] void fail(long frame, const std::string& what) const {
+    const std::string file = file_of(frame);
+    throw InputError(name_ + ": frame " + std::to_string(frame) + " " + what + (file.empty() ? "" : " (" + file + ")"));
+  }
+
+ private:
+  std::string name_;
+};
+
+// A printf pattern of image files read with imread, rather than OpenCV's CAP_IMAGES, which ends silently at
+// a missing or corrupt file; here a missing file ends the stream only when the other side ends too.
+class ImageSequence final : public MonoSource {
+ public:
+  // `first`: the index to start at (the other side's, so the two stay paired); else 0 or 1, as OpenCV finds it.
+  ImageSequence(const std::string& pattern, std::optional<long> first) : MonoSource(pattern) {
+    static const std::regex one_integer("([^%]|%%)*%0?[0-9]*d([^%]|%%)*");
+    if (!std::regex_match(pattern, one_integer))
+      throw InputError(pattern + ": cannot open: an image sequence needs one integer field such as %04d");
+    if (first) {
+      first_ = *first;
+    } else if (exists(0) || exists(1)) {
+      first_ = exists(0) ? 0 : 1;
+    } else {
+      throw InputError(pattern + ": cannot open: neither " + file(0) + " nor " + file(1) + " exists");
+    }
+    while (exists(first_ + count_)) ++count_;
+  }
+
+  bool grab(long frame) override { return exists(first_ + frame); }
+  cv::Mat retrieve(long frame) override {
+    cv::Mat image = cv::imread(file(first_ + frame), cv::IMREAD_COLOR);  // always 8-bit BGR
+    if (image.empty()) fail(frame, "cannot be decoded");
+    return image;
+  }
+  double fps() const override { return 0; }
+  long frame_count() const override { return count_; }
+  std::optional<long> first_index() const override { return first_; }
+  std::string file_of(long frame) const override { return file(first_ + frame); }
+
+ private:
+  std::string file(long index) const {
+    const int n = std::snprintf(nullptr, 0, name().c_str(), static_cast<int>(index));
+    std::string path(static_cast<std::size_t>(n), '\0');
+    std::snprintf(path.data(), path.size() + 1, name().c_str(), static_cast<int>(index));
+    return path;
+  }
+  bool exists(long index) const { return std::filesystem::is_regular_file(file(index)); }
+
+  long first_ = 0, count_ = 0;
+};
+
+// OpenCV logs a warning from every backend that fails to open a source; the user gets one line from us instead.
+class QuietOpenCvLog {
+ public:
+  QuietOpenCvLog() : previous_(cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR)) {}
+  ~QuietOpenCvLog() { cv::utils::logging::setLogLevel(previous_); }
+  QuietOpenCvLog(const QuietOpenCvLog&) = delete;
+  QuietOpenCvLog& operator=(const QuietOpenCvLog&) = delete;
+
+ private:
+  cv::utils::logging::LogLevel previous_;
+};
+
+// A video file, a camera index or a GStreamer pipeline, through cv::VideoCapture.
+class Capture final : public MonoSource {
+ public:
+  explicit Capture(const std::string& source) : MonoSource(source) {
+    const QuietOpenCvLog quiet;
+    const bool index = !source.empty() && std::all_of(source.begin(), source.end(), [](unsigned char c) {
+      return std::isdigit(c);
+    });
+    if (source.find("appsink") != std::string::npos) {
+      capture_.open(source, cv::CAP_GSTREAMER);
+    } else if (index) {
+      capture_.open(std::stoi(source));
+    } else if (std::filesystem::is_regular_file(source)) {  // else the backends would each warn on stderr
+      capture_.open(source);
+    }
+    if (!capture_.isOpened()) throw InputError(source + ": cannot open");
+  }
+
+  bool grab(long) override { return capture_.grab(); }
+  cv::Mat retrieve(long frame) override {
+    cv::Mat image;
+    if (!capture_.retrieve(image) || image.empty()) fail(frame, "cannot be decoded");
+    return to_bgr8(image, frame);
+  }
+  double fps() const override {
+    const double fps = capture_.get(cv::CAP_PROP_FPS);
+    return std::isfinite(fps) && fps > 0 ? fps : 0;
+  }
+  long frame_count() const override {
+    const double count = capture_.get(cv::CAP_PROP_FRAME_COUNT);
+    return count > 0 ? static_cast<long>(count) : -1;
+  }
+
+ private:
+  // Cameras may deliver grey or BGRA; the tracker takes 8-bit BGR.
+  cv::Mat to_bgr8(const cv::Mat& image, long frame) const {
+    if (image.type() == CV_8UC3) return image;
+    cv::Mat bgr;
+    if (image.type() == CV_8UC1)
+      cv::cvtColor(image, bgr, cv::COLOR_GRAY2BGR);
+    else if (image.type() == CV_8UC4)
+      cv::cvtColor(image, bgr, cv::COLOR_BGRA2BGR);
+    else
+      fail(frame, "has an unsupported pixel format (not 8-bit grey, BGR or BGRA)");
+    return bgr;
+  }
+
+  mutable cv::VideoCapture capture_;  // get() is not const in OpenCV
+};
+
+std::unique_ptr<MonoSource> open_mono(const std::string& source, std::optional<long> first = std::nullopt) {
+  const bool pattern = source.find('%') != std::string::npos && source.find("appsink") == std::string::npos;
+  if (pattern) return std::make_unique<ImageSequence>(source, first);
+  return std::make_unique<Capture>(source);
+}
+
+class StereoPair final : public StereoSource {
+ public:
+  StereoPair(std::unique_ptr<MonoSource> left, std::unique_ptr<MonoSource> right)
+      : left_(std::move(left)), right_(std::move(right)) {}
+
+  bool read(cv::Mat& left, cv::Mat& right) override {
+    const bool has_left = left_->grab(frame_), has_right = right_->grab(frame_);
+    if (!has_left && !has_right) return false;
+    if (!has_left) left_->fail(frame_, "missing");
+    if (!has_right) right_->fail(frame_, "missing");
+    left = left_->retrieve(frame_);
+    right = right_->retrieve(frame_);
+    if (left.size() != right.size())
+      throw InputError("frame " + std::to_string(frame_) + ": left " + size_text(left) + " and right " +
+                       size_text(right) + " differ");
+    ++frame_;
+    return true;
+  }
+  double fps() const override { return left_->fps(); }
+  long frame_count() const override { return left_->frame_count(); }
+
+ private:
+  std::unique_ptr<MonoSource> left_, right_;
+  long frame_ = 0;
+};
+
+class SideBySide final : public StereoSource {
+ public:
+  explicit SideBySide(std::unique_ptr<MonoSource> source) : source_(std::move(source)) {}
+
+  // The halves are views into one freshly decoded frame, so no copy is made and none is overwritten later.
+  bool read(cv::Mat& left, cv::Mat& right) override {
+    if (!source_->grab(frame_)) return false;
+    const cv::Mat both = source_->retrieve(frame_);
+    if (both.cols % 2 != 0)
+      source_->fail(frame_, "is " + std::to_string(both.cols) + " pixels wide, odd, so it cannot be split into halves");
+    const int half = both.cols / 2;
+    left = both.colRange(0, half);
+    right = both.colRange(half, both.cols);
+    ++frame_;
+    return true;
+  }
+  double fps() const override { return source_->fps(); }
+  long frame_count() const override { return source_->frame_count(); }
+
+ private:
+  std::unique_ptr<MonoSource> source_;
+  long frame_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<StereoSource> open_stereo_pair(const std::string& left, const std::string& right) {
+  auto left_source = open_mono(left);
+  auto right_source = open_mono(right, left_source->first_index());
+  return std::make_unique<StereoPair>(std::move(left_source), std::move(right_source));
+}
+
+std::unique_ptr<StereoSource> open_side_by_side(const std::string& source) {
+  return std::make_unique<SideBySide>(open_mono(source));
+}
+
+}  // namespace dualeye

@@ -1,0 +1,82 @@
+#include "host/io/pose_writer.hpp"
+
+#include <cstdio>
+#include <utility>
+#include <vector>
+
+#include "host/io/errors.hpp"
+
+namespace dualeye {
+namespace {
+
+struct Field {
+  const char* name;
+  std::string value;
+};
+
+std::string fixed(double value, int decimals) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  return text;
+}
+
+// The one list of columns, in the contract's order; the CSV header and the JSON keys both come from it.
+std::vector<Field> fields(const PoseRow& row) {
+  const TrackResult& r = row.result;
+  const Eigen::Vector3d& t = r.T_cam_marker.translation_mm;
+  const Eigen::Quaterniond q = canonical(r.T_cam_marker.rotation);
+  const Eigen::Vector3d& h = r.T_H_marker.translation_mm;
+  const EulerDeg rpy = to_rpy_deg(r.T_H_marker.rotation);
+  return {{"frame", std::to_string(row.frame)},
+          {"time_s", fixed(row.time_s, 6)},
+          {"fitness", fixed(r.fitness, 5)},
+          {"detected", r.detected ? "1" : "0"},
+          {"x_mm", fixed(t.x(), 4)},
+          {"y_mm", fixed(t.y(), 4)},
+          {"z_mm", fixed(t.z(), 4)},
+          {"qw", fixed(q.w(), 6)},
+          {"qx", fixed(q.x(), 6)},
+          {"qy", fixed(q.y(), 6)},
+          {"qz", fixed(q.z(), 6)},
+          {"hx_mm", fixed(h.x(), 4)},
+          {"hy_mm", fixed(h.y(), 4)},
+          {"hz_mm", fixed(h.z(), 4)},
+          {"yaw_deg", fixed(rpy.yaw_deg, 4)},
+          {"pitch_deg", fixed(rpy.pitch_deg, 4)},
+          {"roll_deg", fixed(rpy.roll_deg, 4)},
+          {"generations", std::to_string(r.generations)},
+          {"evaluations", std::to_string(r.evaluations)},
+          {"frame_ms", fixed(r.frame_ms, 3)}};
+}
+
+bool ends_with(const std::string& text, const std::string& end) {
+  return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
+}
+
+}  // namespace
+
+PoseWriter::PoseWriter(const std::string& path) : jsonl_(ends_with(path, ".jsonl")), path_(path) {
+  if (!jsonl_ && !ends_with(path, ".csv")) throw UsageError(path + ": pose output must end in .csv or .jsonl");
+  out_.open(path);
+  if (!out_) throw InputError(path + ": cannot create");
+  if (jsonl_) return;
+  std::string header;
+  const char* separator = "";
+  for (const Field& field : fields(PoseRow{})) header.append(std::exchange(separator, ",")).append(field.name);
+  out_ << header << std::endl;
+}
+
+void PoseWriter::write(const PoseRow& row) {
+  std::string line = jsonl_ ? "{" : "";
+  const char* separator = "";
+  for (const Field& field : fields(row)) {
+    line += std::exchange(separator, ",");
+    if (jsonl_) line.append("\"").append(field.name).append("\":");
+    line += field.value;
+  }
+  if (jsonl_) line += '}';
+  out_ << line << std::endl;  // flushed, so a run cut short leaves whole rows
+  if (!out_) throw InputError(path_ + ": cannot write");
+}
+
+}  // namespace dualeye
