@@ -1,0 +1,50 @@
+// `dualeye render`: a synthetic stereo sequence with its truth, in the layout `track` reads.
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <string>
+
+#include "host/cli/commands.hpp"
+#include "host/io/errors.hpp"
+#include "host/sim/scenarios.hpp"
+
+namespace dualeye::cli {
+namespace {
+
+struct RenderOptions {
+  std::string scenario = "pool", out;
+  int frames = -1;
+  std::uint64_t seed = 1;
+  bool list = false;
+};
+
+int run_render(const RenderOptions& o) {
+  if (o.list) {
+    for (const sim::RenderScenario& s : sim::render_scenarios())
+      std::printf("%-12s %s\n", s.name.c_str(), s.description.c_str());
+    return 0;
+  }
+  const sim::RenderScenario& scenario = sim::find_render_scenario(o.scenario);
+  // Not CLI11's required(): --list needs no output folder.
+  if (o.out.empty()) throw UsageError("render: --out DIR is required");
+  sim::render_sequence(scenario, o.out, o.frames, o.seed);
+  return 0;
+}
+
+}  // namespace
+
+Runner add_render_command(CLI::App& app) {
+  auto o = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "render", "render a synthetic stereo sequence (left/%04d.png, right/%04d.png, calib.yml, marker.yml, truth.csv)");
+  cmd->add_option("--scenario", o->scenario, "scenario name (see --list)")->capture_default_str();
+  cmd->add_option("--out", o->out, "output folder, created if missing");
+  cmd->add_option("--frames", o->frames, "number of frames (default: the scenario's)")
+      ->check(CLI::Range(0, std::numeric_limits<int>::max()));
+  cmd->add_option("--seed", o->seed, "sensor noise seed")->capture_default_str();
+  cmd->add_flag("--list", o->list, "list the scenarios with one line each");
+  return [o] { return run_render(*o); };
+}
+
+}  // namespace dualeye::cli

@@ -1,0 +1,169 @@
+#include "host/sim/scenarios.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <numbers>
+
+#include <Eigen/Geometry>
+#include <opencv2/imgcodecs.hpp>
+
+#include "host/io/calibration_file.hpp"
+#include "host/io/errors.hpp"
+#include "host/io/marker_file.hpp"
+#include "host/io/progress.hpp"
+#include "host/sim/renderer.hpp"
+
+namespace dualeye::sim {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+// A slow drift about a rest pose: each translation axis and each angle a sinusoid of its own period, so the
+// motion never repeats within a sequence. Angles turn the marker about the camera's y (yaw), x (pitch), z (roll).
+struct Sway {
+  Eigen::Vector3d rest_mm, amplitude_mm, period_s;
+  Eigen::Vector3d angle_amplitude_deg{8, 8, 8}, angle_period_s{7, 9, 6.5};  // yaw, pitch, roll
+
+  Transform operator()(double t) const {
+    auto wave = [t](double amplitude, double period) { return amplitude * std::sin(2 * std::numbers::pi * t / period); };
+    Transform T;
+    for (int k = 0; k < 3; ++k) T.translation_mm[k] = rest_mm[k] + wave(amplitude_mm[k], period_s[k]);
+    const double yaw = wave(angle_amplitude_deg[0], angle_period_s[0]) * kDegToRad;
+    const double pitch = wave(angle_amplitude_deg[1], angle_period_s[1]) * kDegToRad;
+    const double roll = wave(angle_amplitude_deg[2], angle_period_s[2]) * kDegToRad;
+    T.rotation = canonical(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY()) *
+                           Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitX()) *
+                           Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ()));
+    return T;
+  }
+};
+
+RenderScenario pool() {
+  return {"pool", "clear pool water, default rig and marker drifting slowly around 650 mm", default_scene(), 150,
+          30, Sway{{0, 20, 650}, {40, 20, 30}, {8, 6, 10}}};
+}
+
+RenderScenario turbid() {
+  RenderScenario s{"turbid", "murky harbour water: strong attenuation, bright veil, more sensor noise",
+                   default_scene(), 150, 30, Sway{{0, 20, 600}, {40, 20, 30}, {8, 6, 10}}};
+  s.scene.water.attenuation_per_m = {0.55, 0.35, 1.1};
+  // Silt scatters all colours alike: a brighter, greyer veil. Its saturation (0.08) is what keeps the stronger
+  // noise from pushing empty water into a marker class.
+  s.scene.water.veil_bgr = {0.43, 0.43, 0.395};
+  s.scene.water.noise_sigma = 3;
+  return s;
+}
+
+CameraIntrinsics wide_camera(double f_px, double cx_px, double cy_px, double k1) {
+  return {800, 600, f_px, f_px, cx_px, cy_px, {k1, 0.09, 0.0004, -0.0002, -0.01}};
+}
+
+RenderScenario wide_lens() {
+  RenderScenario s{"wide-lens", "800x600 wide-angle rig (strong barrel distortion, 120 mm baseline), marker sweeping "
+                                "out to the image edges",
+                   default_scene(), 150, 30,
+                   Sway{{0, 0, 650}, {300, 80, 50}, {5, 7, 9}, {10, 8, 8}, {6, 8, 5}}};
+  s.scene.rig.left = wide_camera(620, 399.5, 299.5, -0.28);
+  s.scene.rig.right = wide_camera(621, 401, 298.5, -0.27);
+  s.scene.rig.T_right_left.rotation = Eigen::AngleAxisd(-0.3 * kDegToRad, Eigen::Vector3d::UnitY());
+  s.scene.rig.T_right_left.translation_mm = {-120, -0.4, 0.8};
+  return s;
+}
+
+RenderScenario big_marker() {
+  RenderScenario s{"big-marker", "a four-sphere marker of 50 mm spheres (two green) at 750 mm", default_scene(), 150,
+                   30, Sway{{0, 10, 750}, {50, 25, 30}, {9, 7, 6}}};
+  Marker& m = s.scene.marker;
+  m.name = "rgb-four-sphere";
+  // Class indices follow default_marker's classes: red, green, blue.
+  m.spheres = {{"red", 0, 50, {-80, 0, 0}},
+               {"green", 1, 50, {0, -70, -30}},
+               {"blue", 2, 50, {80, 0, 0}},
+               {"green", 1, 50, {0, 60, -10}}};
+  return s;
+}
+
+RenderScenario dim() {
+  RenderScenario s{"dim", "weak lamp and little daylight, marker far away at 850 mm", default_scene(), 150, 30,
+                   Sway{{0, 20, 850}, {40, 20, 30}, {8, 6, 10}}};
+  s.scene.lighting.lamp_intensity = 0.55;
+  s.scene.lighting.ambient = 0.15;
+  return s;
+}
+
+std::string known_names() {
+  std::string names;
+  for (const RenderScenario& s : render_scenarios()) names += (names.empty() ? "" : ", ") + s.name;
+  return names;
+}
+
+// Different seeds give unrelated noise in every frame; the golden-ratio multiplier keeps (seed, frame) pairs
+// from colliding as seed + frame would.
+std::uint64_t frame_seed(std::uint64_t seed, int frame) { return seed * 0x9E3779B97F4A7C15ull + frame; }
+
+void make_dir(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(dir.string() + ": cannot create: " + ec.message());
+}
+
+void write_png(const std::string& path, const cv::Mat& image) {
+  bool written = false;
+  try {
+    written = cv::imwrite(path, image);
+  } catch (const cv::Exception&) {
+  }
+  if (!written) throw InputError(path + ": cannot write");
+}
+
+void write_truth_row(std::FILE* csv, int frame, double time_s, const Transform& T) {
+  const Eigen::Quaterniond q = canonical(T.rotation);
+  const Eigen::Vector3d& t = T.translation_mm;
+  std::fprintf(csv, "%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", frame, time_s, t.x(), t.y(), t.z(), q.w(), q.x(),
+               q.y(), q.z());
+}
+
+}  // namespace
+
+const std::vector<RenderScenario>& render_scenarios() {
+  static const std::vector<RenderScenario> scenarios = {pool(), turbid(), wide_lens(), big_marker(), dim()};
+  return scenarios;
+}
+
+const RenderScenario& find_render_scenario(const std::string& name) {
+  for (const RenderScenario& s : render_scenarios())
+    if (s.name == name) return s;
+  throw UsageError("unknown scenario '" + name + "' (known: " + known_names() + ")");
+}
+
+void render_sequence(const RenderScenario& scenario, const std::string& out_dir, int frames, std::uint64_t seed) {
+  const std::filesystem::path out(out_dir);
+  make_dir(out / "left");
+  make_dir(out / "right");
+  save_calibration(scenario.scene.rig, (out / "calib.yml").string());
+  save_marker(scenario.scene.marker, (out / "marker.yml").string());
+  const std::string truth_path = (out / "truth.csv").string();
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> truth(std::fopen(truth_path.c_str(), "w"), &std::fclose);
+  if (!truth) throw InputError(truth_path + ": cannot write");
+  std::fprintf(truth.get(), "frame,time_s,x_mm,y_mm,z_mm,qw,qx,qy,qz\n");
+
+  const int count = frames < 0 ? scenario.frames : frames;
+  const StereoRenderer renderer(scenario.scene);
+  Progress progress("render " + scenario.name, count);
+  for (int f = 0; f < count; ++f) {
+    const double time_s = f / scenario.fps;
+    const Transform T = scenario.T_cam_marker(time_s);
+    const StereoFrame frame = renderer.render(T, frame_seed(seed, f));
+    char name[16];
+    std::snprintf(name, sizeof name, "%04d.png", f);
+    write_png((out / "left" / name).string(), frame.left);
+    write_png((out / "right" / name).string(), frame.right);
+    write_truth_row(truth.get(), f, time_s, T);
+    progress.update(f + 1);
+  }
+  if (std::fflush(truth.get()) != 0) throw InputError(truth_path + ": cannot write");
+  progress.finish(count);
+}
+
+}  // namespace dualeye::sim
