@@ -2,9 +2,9 @@
 // the file and the key or frame; good files read back to what was written.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <utility>
@@ -60,8 +60,9 @@ Keys calibration_keys() {
           {"D1", matrix(1, 5, "0.1, -0.2, 0.001, 0.002, 0.03")},
           {"M2", matrix(3, 3, "805, 0, 318, 0, 806, 242, 0, 0, 1")},
           {"D2", matrix(5, 1, "0, 0, 0, 0, 0")},
-          {"R", matrix(3, 3, "0.984807753012208, 0, -0.17364817766693, 0, 1, 0, 0.17364817766693, 0, "
-                             "0.984807753012208")},
+          {"R", matrix(3, 3,
+                       "0.984807753012208, 0, -0.17364817766693, 0, 1, 0, 0.17364817766693, 0, "
+                       "0.984807753012208")},
           {"T", matrix(3, 1, "-120, 0, 0")}};
 }
 
@@ -209,7 +210,8 @@ TEST_F(CalibrationFile, XmlAndJsonAreReadAsWell) {
 
 TEST_F(CalibrationFile, SaveThenLoadIsExact) {
   StereoRig rig;
-  rig.left = {640, 480, 801.123456789012, 799.98765432101, 319.5, 241.25, {0.1, -0.25, 1e-3, -2e-3, 0.05, 0.01, 0.02, 0.03}};
+  rig.left = {
+      640, 480, 801.123456789012, 799.98765432101, 319.5, 241.25, {0.1, -0.25, 1e-3, -2e-3, 0.05, 0.01, 0.02, 0.03}};
   rig.right = {640, 480, 790.5, 791.5, 322.75, 238.5, {-0.05, 0.07, 0, 0}};
   rig.T_right_left.rotation = canonical(Eigen::Quaterniond(0.99, 0.05, -0.1, 0.02));
   rig.T_right_left.translation_mm = {-119.87654321, 0.5, -1.25};
@@ -307,9 +309,10 @@ TEST_F(MarkerFile, ReadsTheContractExample) {
 }
 
 TEST_F(MarkerFile, SpheresAloneUseTheBuiltInClasses) {
-  const Marker marker = load_marker(write("spheres:\n"
-                                          "  - {color: blue, diameter_mm: 30, center_mm: [0, 0, 0]}\n"
-                                          "  - {color: red, diameter_mm: 30, center_mm: [50, 0, 0]}\n"));
+  const Marker marker =
+      load_marker(write("spheres:\n"
+                        "  - {color: blue, diameter_mm: 30, center_mm: [0, 0, 0]}\n"
+                        "  - {color: red, diameter_mm: 30, center_mm: [50, 0, 0]}\n"));
   const std::vector<HueClass> builtins = builtin_hue_classes();
   ASSERT_EQ(marker.classes.size(), builtins.size());
   EXPECT_EQ(marker.classes[marker.spheres[0].class_index].hue_lo_deg,
@@ -318,12 +321,13 @@ TEST_F(MarkerFile, SpheresAloneUseTheBuiltInClasses) {
 }
 
 TEST_F(MarkerFile, ColorsOverrideABuiltInAndAddNewClasses) {
-  const Marker marker = load_marker(write("spheres:\n"
-                                          "  - {color: orange, diameter_mm: 30, center_mm: [0, 0, 0]}\n"
-                                          "  - {color: green, diameter_mm: 30, center_mm: [50, 0, 0]}\n"
-                                          "colors:\n"
-                                          "  green: {hue_deg: [90, 150], sat_min: 0.5, val_min: 0.2}\n"
-                                          "  orange: {hue_deg: [20, 45], sat_min: 0.4, val_min: 0.3}\n"));
+  const Marker marker =
+      load_marker(write("spheres:\n"
+                        "  - {color: orange, diameter_mm: 30, center_mm: [0, 0, 0]}\n"
+                        "  - {color: green, diameter_mm: 30, center_mm: [50, 0, 0]}\n"
+                        "colors:\n"
+                        "  green: {hue_deg: [90, 150], sat_min: 0.5, val_min: 0.2}\n"
+                        "  orange: {hue_deg: [20, 45], sat_min: 0.4, val_min: 0.3}\n"));
   ASSERT_EQ(marker.classes.size(), builtin_hue_classes().size() + 1);
   const HueClass& orange = marker.classes.at(marker.spheres[0].class_index);
   EXPECT_EQ(orange.name, "orange");
@@ -348,8 +352,9 @@ TEST_F(MarkerFile, NonPositiveDiameterIsRejected) {
 }
 
 TEST_F(MarkerFile, UnknownColourIsNamed) {
-  const std::string message = error("spheres:\n  - {color: purple, diameter_mm: 40, center_mm: [0, 0, 0]}\n"
-                                    "  - {color: blue, diameter_mm: 40, center_mm: [60, 0, 0]}\n");
+  const std::string message = error(
+      "spheres:\n  - {color: purple, diameter_mm: 40, center_mm: [0, 0, 0]}\n"
+      "  - {color: blue, diameter_mm: 40, center_mm: [60, 0, 0]}\n");
   EXPECT_CONTAINS(message, "spheres[0].color: unknown colour 'purple'");
 }
 
@@ -377,9 +382,7 @@ TEST_F(MarkerFile, BadValuesAreNamed) {
             "colors.blue.sat_min: must be in [0, 1], got 1.5");
 }
 
-TEST_F(MarkerFile, SyntaxErrorNamesTheFile) {
-  EXPECT_CONTAINS(error("spheres: [unclosed\n"), "cannot open/parse");
-}
+TEST_F(MarkerFile, SyntaxErrorNamesTheFile) { EXPECT_CONTAINS(error("spheres: [unclosed\n"), "cannot open/parse"); }
 
 TEST_F(MarkerFile, SaveThenLoadIsExact) {
   Marker marker;
@@ -480,8 +483,7 @@ TEST_F(ConfigFileTest, YawTurnsTheCameraToStarboard) {
 
 TEST_F(ConfigFileTest, AutoGenerationsIsZero) {
   EXPECT_EQ(load_config(write("ga: {generations_per_frame: auto}\n")).tracker.ga.generations_per_frame, 0);
-  EXPECT_EQ(error("ga: {generations_per_frame: fast}\n"),
-            "ga.generations_per_frame: expected an integer, got 'fast'");
+  EXPECT_EQ(error("ga: {generations_per_frame: fast}\n"), "ga.generations_per_frame: expected an integer, got 'fast'");
 }
 
 TEST_F(ConfigFileTest, UnknownKeyIsNamed) {
@@ -517,7 +519,10 @@ TEST(Validate, AcceptsTheDefaultsAndRejectsEachRangeByName) {
       {"ga.frame_budget_ms", [](TrackerConfig& c) { c.ga.frame_budget_ms = 0; }},
       {"ga.reseed_fraction", [](TrackerConfig& c) { c.ga.reseed_fraction = 1.5; }},
       {"fitness.detect_threshold", [](TrackerConfig& c) { c.fitness.detect_threshold = 1.1; }},
-      {"search.x_mm", [](TrackerConfig& c) { c.search.x_mm = {5, 5}; }},
+      {"search.x_mm",
+       [](TrackerConfig& c) {
+         c.search.x_mm = {5, 5};
+       }},
       {"ga.selection_rate", [](TrackerConfig& c) { c.ga.selection_rate = std::nan(""); }},
   };
   for (const auto& [key, spoil] : cases) {
@@ -618,8 +623,9 @@ TEST_F(FrameSource, CorruptImageIsNamed) {
 
 TEST_F(FrameSource, SourceThatDoesNotOpenIsNamed) {
   write_frames("right", 1);
-  EXPECT_EQ(error_of<InputError>([&] { open_stereo_pair(pattern("left"), pattern("right")); })
-                .rfind(pattern("left") + ": cannot open", 0),
+  EXPECT_EQ(error_of<InputError>([&] {
+              open_stereo_pair(pattern("left"), pattern("right"));
+            }).rfind(pattern("left") + ": cannot open", 0),
             0u);
   const std::string video = dir_ / "missing.avi";
   EXPECT_EQ(error_of<InputError>([&] { open_side_by_side(video); }), video + ": cannot open");
@@ -698,7 +704,8 @@ PoseRow sample_row() {
   row.frame = 7;
   row.time_s = 7.0 / 30;
   TrackResult& r = row.result;
-  r.T_cam_marker.rotation.coeffs() = -Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 6, Eigen::Vector3d::UnitZ())).coeffs();
+  r.T_cam_marker.rotation.coeffs() =
+      -Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 6, Eigen::Vector3d::UnitZ())).coeffs();
   r.T_cam_marker.translation_mm = {12.5, -3.25, 500};
   r.T_H_marker = default_T_H_cam() * r.T_cam_marker;
   r.fitness = 0.93125;
@@ -714,10 +721,25 @@ std::map<std::string, double> expected_values(const PoseRow& row) {
   const TrackResult& r = row.result;
   const Eigen::Quaterniond q = canonical(r.T_cam_marker.rotation);
   const EulerDeg rpy = to_rpy_deg(r.T_H_marker.rotation);
-  return {{"frame", 7}, {"time_s", row.time_s}, {"fitness", r.fitness}, {"detected", 1},
-          {"x_mm", 12.5}, {"y_mm", -3.25}, {"z_mm", 500}, {"qw", q.w()}, {"qx", q.x()}, {"qy", q.y()},
-          {"qz", q.z()}, {"hx_mm", 500}, {"hy_mm", 12.5}, {"hz_mm", -3.25}, {"yaw_deg", rpy.yaw_deg},
-          {"pitch_deg", rpy.pitch_deg}, {"roll_deg", rpy.roll_deg}, {"generations", 9}, {"evaluations", 540},
+  return {{"frame", 7},
+          {"time_s", row.time_s},
+          {"fitness", r.fitness},
+          {"detected", 1},
+          {"x_mm", 12.5},
+          {"y_mm", -3.25},
+          {"z_mm", 500},
+          {"qw", q.w()},
+          {"qx", q.x()},
+          {"qy", q.y()},
+          {"qz", q.z()},
+          {"hx_mm", 500},
+          {"hy_mm", 12.5},
+          {"hz_mm", -3.25},
+          {"yaw_deg", rpy.yaw_deg},
+          {"pitch_deg", rpy.pitch_deg},
+          {"roll_deg", rpy.roll_deg},
+          {"generations", 9},
+          {"evaluations", 540},
           {"frame_ms", 12.345}};
 }
 
@@ -832,8 +854,7 @@ TEST(OverlayWriter, FolderThatCannotBeCreatedIsNamed) {
   const std::string file = dir / "a-file";
   write_text(file, "x");
   EXPECT_CONTAINS(error_of<InputError>([&] { OverlayWriter writer(file + "/overlay", 0); }), file + "/overlay");
-  EXPECT_CONTAINS(error_of<InputError>([&] { OverlayWriter writer(file + "/overlay.avi", 0); }),
-                  file + "/overlay.avi");
+  EXPECT_CONTAINS(error_of<InputError>([&] { OverlayWriter writer(file + "/overlay.avi", 0); }), file + "/overlay.avi");
 }
 
 }  // namespace

@@ -23,8 +23,8 @@ void require(bool ok, std::string_view key, std::string_view rule, double got) {
 
 void require_range(std::string_view key, const std::array<double, 2>& range) {
   if (!(range[0] < range[1]))
-    throw std::invalid_argument(std::string(key) + ": must be [lo, hi] with lo < hi, got [" + shown(range[0]) +
-                                ", " + shown(range[1]) + "]");
+    throw std::invalid_argument(std::string(key) + ": must be [lo, hi] with lo < hi, got [" + shown(range[0]) + ", " +
+                                shown(range[1]) + "]");
 }
 
 }  // namespace
@@ -36,8 +36,7 @@ void validate(const TrackerConfig& config) {
   require_range("search.z_mm", box.z_mm);
   // |eps| <= sqrt(3) e_max must stay <= 1 for the quaternion's w to be real.
   const double e_max_limit = 1.0 / std::sqrt(3.0);
-  require(box.e_max > 0 && box.e_max <= e_max_limit, "search.e_max", "in (0, " + shown(e_max_limit) + "]",
-          box.e_max);
+  require(box.e_max > 0 && box.e_max <= e_max_limit, "search.e_max", "in (0, " + shown(e_max_limit) + "]", box.e_max);
 
   const GaParams& ga = config.ga;
   require(ga.population >= 4, "ga.population", ">= 4", ga.population);
@@ -47,8 +46,7 @@ void validate(const TrackerConfig& config) {
   require(ga.mutation_rate >= 0 && ga.mutation_rate <= 1, "ga.mutation_rate", "in [0, 1]", ga.mutation_rate);
   require(ga.bits >= 2 && ga.bits <= 16, "ga.bits", "in 2..16", ga.bits);
   require(ga.frame_budget_ms > 0, "ga.frame_budget_ms", "> 0", ga.frame_budget_ms);
-  require(ga.reseed_fraction >= 0 && ga.reseed_fraction <= 1, "ga.reseed_fraction", "in [0, 1]",
-          ga.reseed_fraction);
+  require(ga.reseed_fraction >= 0 && ga.reseed_fraction <= 1, "ga.reseed_fraction", "in [0, 1]", ga.reseed_fraction);
 
   const FitnessParams& fitness = config.fitness;
   require(fitness.detect_threshold >= 0 && fitness.detect_threshold <= 1, "fitness.detect_threshold", "in [0, 1]",

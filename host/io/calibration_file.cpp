@@ -64,8 +64,8 @@ struct Entry {
     if (node.isMap()) {
       try {
         node >> value;
-      } catch (const cv::Exception& e) {
-        fail("not a matrix (" + e.err + ")");
+      } catch (const cv::Exception&) {
+        fail("not a matrix (expected rows, cols, dt and data)");
       }
     } else if (node.isSeq()) {
       for (const cv::FileNode& element : node) {
@@ -78,6 +78,7 @@ struct Entry {
     } else {
       fail("not a matrix");
     }
+    if (value.channels() != 1) fail("expected a matrix of one channel, got " + std::to_string(value.channels()));
     value.convertTo(value, CV_64F);
     if (!cv::checkRange(value)) fail("non-finite value");
     return value;
@@ -232,8 +233,8 @@ void check_image_size(StereoRig& rig, const std::string& calib_paths, int width_
   if (rig.left.width_px == 0 && rig.left.height_px == 0) return set_image_size(rig, width_px, height_px);
   if (rig.left.width_px != width_px || rig.left.height_px != height_px)
     throw UsageError(calib_paths + ": image_width/image_height " + std::to_string(rig.left.width_px) + "x" +
-                     std::to_string(rig.left.height_px) + " do not match the frames " + std::to_string(width_px) +
-                     "x" + std::to_string(height_px));
+                     std::to_string(rig.left.height_px) + " do not match the frames " + std::to_string(width_px) + "x" +
+                     std::to_string(height_px));
 }
 
 }  // namespace dualeye

@@ -1,7 +1,7 @@
 #include "host/io/frame_source.hpp"
 
-#include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -33,7 +33,7 @@ class MonoSource {
   virtual double fps() const = 0;
   virtual long frame_count() const = 0;
   virtual std::optional<long> first_index() const { return std::nullopt; }  // image sequences only
-  virtual std::string file_of(long /*frame*/) const { return {}; }  // image sequences only
+  virtual std::string file_of(long /*frame*/) const { return {}; }          // image sequences only
 
   const std::string& name() const { return name_; }
   // InputError "<source>: frame 12 <what> (<file>)": the counter from 0, as in the pose output, and the file.
@@ -55,13 +55,9 @@ class ImageSequence final : public MonoSource {
     static const std::regex one_integer("([^%]|%%)*%0?[0-9]*d([^%]|%%)*");
     if (!std::regex_match(pattern, one_integer))
       throw InputError(pattern + ": cannot open: an image sequence needs one integer field such as %04d");
-    if (first) {
-      first_ = *first;
-    } else if (exists(0) || exists(1)) {
-      first_ = exists(0) ? 0 : 1;
-    } else {
+    if (!exists(0) && !exists(1))
       throw InputError(pattern + ": cannot open: neither " + file(0) + " nor " + file(1) + " exists");
-    }
+    first_ = first.value_or(exists(0) ? 0 : 1);
     while (exists(first_ + count_)) ++count_;
   }
 
@@ -88,6 +84,16 @@ class ImageSequence final : public MonoSource {
   long first_ = 0, count_ = 0;
 };
 
+// A camera index is a text of digits only (no sign) that fits an int.
+std::optional<int> camera_index(const std::string& source) {
+  int index = 0;
+  const char* end = source.data() + source.size();
+  const auto [stop, error] = std::from_chars(source.data(), end, index);
+  const bool digits_only = !source.empty() && std::isdigit(static_cast<unsigned char>(source.front()));
+  if (!digits_only || error != std::errc() || stop != end) return std::nullopt;
+  return index;
+}
+
 // OpenCV logs a warning from every backend that fails to open a source; the user gets one line from us instead.
 class QuietOpenCvLog {
  public:
@@ -105,14 +111,11 @@ class Capture final : public MonoSource {
  public:
   explicit Capture(const std::string& source) : MonoSource(source) {
     const QuietOpenCvLog quiet;
-    const bool index = !source.empty() && std::all_of(source.begin(), source.end(), [](unsigned char c) {
-      return std::isdigit(c);
-    });
     if (source.find("appsink") != std::string::npos) {
       capture_.open(source, cv::CAP_GSTREAMER);
-    } else if (index) {
-      capture_.open(std::stoi(source));
-    } else if (std::filesystem::is_regular_file(source)) {  // else the backends would each warn on stderr
+    } else if (const std::optional<int> index = camera_index(source)) {
+      capture_.open(*index);
+    } else if (std::filesystem::is_regular_file(source)) {  // not worth trying every backend on a missing file
       capture_.open(source);
     }
     if (!capture_.isOpened()) throw InputError(source + ": cannot open");

@@ -21,8 +21,7 @@ std::string shown(double value) {
 
 double number_in(const YamlField& field, double lo, double hi) {
   const double value = field.number();
-  if (value < lo || value > hi)
-    field.fail("must be in [" + shown(lo) + ", " + shown(hi) + "], got " + shown(value));
+  if (value < lo || value > hi) field.fail("must be in [" + shown(lo) + ", " + shown(hi) + "], got " + shown(value));
   return value;
 }
 

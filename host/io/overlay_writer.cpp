@@ -1,5 +1,6 @@
 #include "host/io/overlay_writer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -29,24 +30,27 @@ cv::Scalar class_colour(const Marker& marker, int sphere) {
   const int index = marker.spheres.at(sphere).class_index;
   if (index < 0 || index >= static_cast<int>(marker.classes.size())) return {255, 255, 255};
   const HueClass& hue = marker.classes[index];
-  const double centre_deg = hue.hue_lo_deg <= hue.hue_hi_deg ? (hue.hue_lo_deg + hue.hue_hi_deg) / 2
-                                                             : std::fmod((hue.hue_lo_deg + hue.hue_hi_deg + 360) / 2, 360);
+  const double centre_deg = hue.hue_lo_deg <= hue.hue_hi_deg
+                                ? (hue.hue_lo_deg + hue.hue_hi_deg) / 2
+                                : std::fmod((hue.hue_lo_deg + hue.hue_hi_deg + 360) / 2, 360);
   cv::Mat hsv(1, 1, CV_8UC3, cv::Scalar(centre_deg / 2, 255, 255)), bgr;  // OpenCV's 8-bit hue is 0..180
   cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
   const cv::Vec3b c = bgr.at<cv::Vec3b>(0, 0);
   return {double(c[0]), double(c[1]), double(c[2])};
 }
 
-// Dashed as in the papers' figures, so the image under the model stays visible.
+// Dashed as in the papers' figures, so the image under the model stays visible; dashes about 7 px long at any
+// radius, at least 8 round the circle.
 void dashed_circle(cv::Mat& image, double cx_px, double cy_px, double r_px, const cv::Scalar& colour) {
-  constexpr int kDashes = 24;
+  constexpr double kPeriodPx = 12, kDashFraction = 0.6;
   constexpr int kShift = 4;  // sub-pixel centre and radius, in 1/16 px
   constexpr double kScale = 1 << kShift;
+  const int dashes = std::max(8, cvRound(2 * CV_PI * r_px / kPeriodPx));
+  const double step_deg = 360.0 / dashes;
   const cv::Point centre(cvRound(cx_px * kScale), cvRound(cy_px * kScale));
   const cv::Size axes(cvRound(r_px * kScale), cvRound(r_px * kScale));
-  constexpr double step_deg = 360.0 / kDashes;
-  for (int k = 0; k < kDashes; ++k)
-    cv::ellipse(image, centre, axes, 0, k * step_deg, (k + 0.5) * step_deg, colour, 2, cv::LINE_AA, kShift);
+  for (int k = 0; k < dashes; ++k)
+    cv::ellipse(image, centre, axes, 0, k * step_deg, (k + kDashFraction) * step_deg, colour, 2, cv::LINE_AA, kShift);
 }
 
 }  // namespace

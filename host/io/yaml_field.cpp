@@ -69,9 +69,7 @@ std::string YamlField::text() const {
   return node_.Scalar();
 }
 
-bool YamlField::is_text(std::string_view word) const {
-  return present() && node_.IsScalar() && node_.Scalar() == word;
-}
+bool YamlField::is_text(std::string_view word) const { return present() && node_.IsScalar() && node_.Scalar() == word; }
 
 void YamlField::fail(const std::string& what) const {
   throw UsageError(file_ + ": " + (path_.empty() ? "" : path_ + ": ") + what);

@@ -1,5 +1,5 @@
 // A yaml-cpp node that remembers its file and key path, so that every read names both in its error
-// ("marker.yml: spheres[1].diameter_mm: must be > 0 (got -4)"). Shared by the marker and config loaders.
+// ("marker.yml: spheres[1].diameter_mm: must be > 0, got -4"). Shared by the marker and config loaders.
 #pragma once
 
 #include <array>
@@ -20,7 +20,6 @@ class YamlField {
   static YamlField load_file(const std::string& file);
 
   bool present() const { return node_.IsDefined() && !node_.IsNull(); }
-  const std::string& path() const { return path_; }
 
   // Children: key "a" under "x" is "x.a", element 1 of "x" is "x[1]". A missing key gives an absent field.
   YamlField operator[](const std::string& key) const;
