@@ -623,10 +623,12 @@ TEST_F(FrameSource, CorruptImageIsNamed) {
 
 TEST_F(FrameSource, SourceThatDoesNotOpenIsNamed) {
   write_frames("right", 1);
-  EXPECT_EQ(error_of<InputError>([&] {
-              open_stereo_pair(pattern("left"), pattern("right"));
-            }).rfind(pattern("left") + ": cannot open", 0),
-            0u);
+  const auto opening = [&](const std::string& left, const std::string& right) {
+    return error_of<InputError>([&] { open_stereo_pair(left, right); });
+  };
+  EXPECT_EQ(opening(pattern("left"), pattern("right")).rfind(pattern("left") + ": cannot open", 0), 0u);
+  EXPECT_EQ(opening(pattern("right"), pattern("left")).rfind(pattern("left") + ": cannot open", 0), 0u)
+      << "the side that takes the other's first index must exist too";
   const std::string video = dir_ / "missing.avi";
   EXPECT_EQ(error_of<InputError>([&] { open_side_by_side(video); }), video + ": cannot open");
   const std::string bad_pattern = dir_ / "left/%s.png";
