@@ -38,8 +38,12 @@ std::uint16_t from_gray(std::uint16_t g) {
 
 }  // namespace
 
-RmGa::RmGa(const GeneCodec& codec, const GaParams& params)
-    : codec_(codec), params_(params), elites_(elite_count_for(params)), rng_(params.seed) {}
+RmGa::RmGa(const GeneCodec& codec, const GaParams& params, std::vector<Eigen::Vector3d> pivots_marker_mm)
+    : codec_(codec),
+      params_(params),
+      elites_(elite_count_for(params)),
+      rng_(params.seed),
+      pivots_marker_mm_(std::move(pivots_marker_mm)) {}
 
 void RmGa::reset() {
   genes_.clear();
@@ -59,12 +63,14 @@ Gene RmGa::random_gene() {
 // itself keeps the contract's plain unsigned fields.
 // Parents are drawn from the elites with linearly decreasing probability by rank (density 2(1-u) on [0,1)),
 // the papers' ranking selection.
+int RmGa::pick_parent() {
+  const double u = 1.0 - std::sqrt(1.0 - std::uniform_real_distribution<double>(0.0, 1.0)(rng_));
+  return std::min(elites_ - 1, static_cast<int>(u * elites_));
+}
+
 Gene RmGa::offspring() {
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  auto pick_parent = [&] {
-    const double u = 1.0 - std::sqrt(1.0 - unit(rng_));
-    return std::min(elites_ - 1, static_cast<int>(u * elites_));
-  };
+  if (!pivots_marker_mm_.empty() && std::bernoulli_distribution(params_.pivot_rate)(rng_))
+    return pivot_move(genes_[pick_parent()]);
   const Gene& a = genes_[pick_parent()];
   const Gene& b = genes_[pick_parent()];
 
@@ -89,6 +95,29 @@ Gene RmGa::offspring() {
   }
   for (auto& f : child.field) f = from_gray(f);
   return child;
+}
+
+// Turns the parent's marker about a random sphere centre by a random rotation, or about the axis through two
+// sphere centres by a random angle; the pivot spheres keep their place in the camera frame.
+Gene RmGa::pivot_move(const Gene& parent) {
+  const Transform T = codec_.decode(parent);
+  std::uniform_int_distribution<std::size_t> sphere(0, pivots_marker_mm_.size() - 1);
+  std::uniform_real_distribution<double> angle(-params_.pivot_max_deg, params_.pivot_max_deg);
+  const Eigen::Vector3d pivot_marker = pivots_marker_mm_[sphere(rng_)];
+  Eigen::Vector3d axis_cam;
+  const Eigen::Vector3d other_marker = pivots_marker_mm_[sphere(rng_)];
+  if (std::bernoulli_distribution(0.5)(rng_) && (other_marker - pivot_marker).norm() > 1e-9) {
+    axis_cam = T.rotation * (other_marker - pivot_marker).normalized();
+  } else {
+    std::normal_distribution<double> gauss;
+    axis_cam = Eigen::Vector3d(gauss(rng_), gauss(rng_), gauss(rng_)).normalized();
+  }
+  const Eigen::Quaterniond turn(Eigen::AngleAxisd(angle(rng_) * M_PI / 180.0, axis_cam));
+  const Eigen::Vector3d pivot_cam = T.apply(pivot_marker);
+  Transform moved;
+  moved.rotation = (turn * T.rotation).normalized();
+  moved.translation_mm = pivot_cam - moved.rotation * pivot_marker;
+  return codec_.encode(moved);
 }
 
 void RmGa::score(FitnessBackend& backend, std::size_t first) {
@@ -119,6 +148,11 @@ void RmGa::one_generation(FitnessBackend& backend) {
   rank();
 }
 
+long RmGa::refine(FitnessBackend& backend, int generations) {
+  for (int g = 0; g < generations; ++g) one_generation(backend);
+  return static_cast<long>(generations) * (params_.population - elites_);
+}
+
 EvolveStats RmGa::evolve_frame(FitnessBackend& backend, double detect_threshold) {
   const auto start = Clock::now();
   EvolveStats stats;
@@ -141,7 +175,7 @@ EvolveStats RmGa::evolve_frame(FitnessBackend& backend, double detect_threshold)
 
   const long children = static_cast<long>(n) - elites_;
   if (params_.generations_per_frame > 0) {
-    for (int g = 0; g < params_.generations_per_frame; ++g) one_generation(backend);
+    refine(backend, params_.generations_per_frame);
     stats.generations = params_.generations_per_frame;
   } else {
     // auto: as many generations as fit the budget, judged by the slowest generation so far.

@@ -46,6 +46,11 @@ void validate(const TrackerConfig& config) {
   require(ga.mutation_rate >= 0 && ga.mutation_rate <= 1, "ga.mutation_rate", "in [0, 1]", ga.mutation_rate);
   require(ga.bits >= 2 && ga.bits <= 16, "ga.bits", "in 2..16", ga.bits);
   require(ga.frame_budget_ms > 0, "ga.frame_budget_ms", "> 0", ga.frame_budget_ms);
+  require(ga.islands >= 1, "ga.islands", ">= 1", ga.islands);
+  require(ga.island_restart_frames >= 1, "ga.island_restart_frames", ">= 1", ga.island_restart_frames);
+  require(ga.leader_generations >= 0, "ga.leader_generations", ">= 0", ga.leader_generations);
+  require(ga.pivot_rate >= 0 && ga.pivot_rate <= 1, "ga.pivot_rate", "in [0, 1]", ga.pivot_rate);
+  require(ga.pivot_max_deg > 0 && ga.pivot_max_deg <= 180, "ga.pivot_max_deg", "in (0, 180]", ga.pivot_max_deg);
   require(ga.reseed_fraction >= 0 && ga.reseed_fraction <= 1, "ga.reseed_fraction", "in [0, 1]", ga.reseed_fraction);
 
   const FitnessParams& fitness = config.fitness;

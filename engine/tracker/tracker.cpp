@@ -7,7 +7,7 @@
 #include <string>
 
 #include "engine/fitness/backend.hpp"
-#include "engine/ga/rmga.hpp"
+#include "engine/ga/island_search.hpp"
 #include "engine/geometry/sphere_projection.hpp"
 #include "engine/segmentation/segmented_image.hpp"
 
@@ -39,6 +39,12 @@ void check_marker(const Marker& marker) {
   }
 }
 
+std::vector<Eigen::Vector3d> sphere_centres(const Marker& marker) {
+  std::vector<Eigen::Vector3d> centres;
+  for (const Sphere& s : marker.spheres) centres.push_back(s.center_marker_mm);
+  return centres;
+}
+
 }  // namespace
 
 struct Tracker::Impl {
@@ -49,7 +55,7 @@ struct Tracker::Impl {
         codec(config.search, config.ga.bits),
         stereo{CameraModel(rig.left), CameraModel(rig.right), rig.T_right_left},
         backend(make_backend(config.backend, rig, marker, config.fitness)),
-        ga(codec, config.ga) {}
+        ga(codec, config.ga, sphere_centres(marker)) {}
 
   StereoRig rig;
   Marker marker;
@@ -57,7 +63,7 @@ struct Tracker::Impl {
   GeneCodec codec;
   StereoModel stereo;
   std::unique_ptr<FitnessBackend> backend;
-  RmGa ga;
+  IslandSearch ga;
   SegmentedImage segmented[2];
 };
 

@@ -63,7 +63,7 @@ RenderScenario wide_lens() {
   RenderScenario s{"wide-lens", "800x600 wide-angle rig (strong barrel distortion, 120 mm baseline), marker sweeping "
                                 "out to the image edges",
                    default_scene(), 150, 30,
-                   Sway{{0, 0, 650}, {300, 80, 50}, {5, 7, 9}, {10, 8, 8}, {6, 8, 5}}};
+                   Sway{{0, 0, 650}, {250, 80, 40}, {30, 20, 12}, {10, 8, 8}, {6, 8, 5}}};
   s.scene.rig.left = wide_camera(620, 399.5, 299.5, -0.28);
   s.scene.rig.right = wide_camera(621, 401, 298.5, -0.27);
   s.scene.rig.T_right_left.rotation = Eigen::AngleAxisd(-0.3 * kDegToRad, Eigen::Vector3d::UnitY());

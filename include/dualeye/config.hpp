@@ -19,6 +19,15 @@ struct GaParams {
   // When the best fitness is under the detection threshold, this fraction of the non-elite genes is redrawn
   // uniformly over the whole search box each frame, so a lost marker is found again.
   double reseed_fraction = 0.5;
+  // Independent populations of `population` genes each; the best one gives the pose, the others explore so a
+  // false peak of the fitness is left for the true one (docs/tracking.md has the measurements). 1: the papers'.
+  int islands = 6;
+  // Share of the children made by a pivot move (the marker turned about one or two of its spheres, see
+  // engine/ga/rmga.hpp) instead of crossover and mutation; 0: the papers' operators only.
+  double pivot_rate = 0.3;
+  double pivot_max_deg = 45;
+  int island_restart_frames = 8;  // an exploring island that has not taken the lead by then starts again
+  int leader_generations = 18;    // extra generations per frame for the island whose best gene is the pose
 };
 
 struct FitnessParams {

@@ -1,0 +1,40 @@
+// Several independent RM-GA populations (islands) on the same frames. One population converges on one peak,
+// and this marker's fitness has false ones (one sphere matched scores ~1/3; a rotation about the red-blue
+// axis that slides green in depth scores ~0.85 against ~0.99 at the truth). The island with the best gene
+// leads and gives the pose; the others keep exploring: an island that has climbed the leader's peak, or that
+// has trailed it for `island_restart_frames`, starts again from a uniform draw over the search box. The leader
+// then runs `leader_generations` more generations on the frame.
+#pragma once
+
+#include <vector>
+
+#include "engine/ga/rmga.hpp"
+
+namespace dualeye {
+
+class IslandSearch {
+ public:
+  IslandSearch(const GeneCodec& codec, const GaParams& params, const std::vector<Eigen::Vector3d>& pivots_marker_mm);
+
+  EvolveStats evolve_frame(FitnessBackend& backend, double detect_threshold);
+  void reset();
+
+  const Gene& best() const { return islands_[leader_].best(); }
+  double best_fitness() const { return islands_[leader_].best_fitness(); }
+  int leader() const { return leader_; }
+  const RmGa& island(int i) const { return islands_[i]; }
+  int island_count() const { return static_cast<int>(islands_.size()); }
+
+ private:
+  bool on_leaders_peak(int i) const;
+  void restart_explorers();
+
+  GeneCodec codec_;
+  int restart_frames_;
+  int leader_generations_;
+  std::vector<RmGa> islands_;
+  std::vector<int> age_;  // frames since the island last started from scratch
+  int leader_ = 0;
+};
+
+}  // namespace dualeye
