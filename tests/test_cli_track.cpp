@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <vector>
 
 #include <Eigen/Core>
@@ -36,9 +37,11 @@ class TrackCli : public ::testing::Test {
   static void TearDownTestSuite() { delete seq_; }
 
   static std::string seq(const std::string& name) { return *seq_ / name; }
-  static std::string sources() {
-    return "--calib '" + seq("calib.yml") + "' --marker '" + seq("marker.yml") + "' --left '" +
-           seq("left/%04d.png") + "' --right '" + seq("right/%04d.png") + "'";
+  // The track command line over the shared sequence, with any of its files replaced.
+  static std::string track(const std::string& calib = seq("calib.yml"), const std::string& marker = seq("marker.yml"),
+                           const std::string& left = seq("left/%04d.png"),
+                           const std::string& right = seq("right/%04d.png")) {
+    return "track --calib '" + calib + "' --marker '" + marker + "' --left '" + left + "' --right '" + right + "'";
   }
   // A copy of the left and right frames, so a test can damage one without touching the shared sequence.
   static void copy_frames(const ScratchDir& dir, int count) {
@@ -64,7 +67,7 @@ double median(std::vector<double> v) {
 
 TEST_F(TrackCli, TracksTheRenderedSequenceWithinTwoMillimetres) {
   const std::string out = tmp_ / "poses.csv";
-  const auto r = run_dualeye("track " + sources() + " --out '" + out + "'");
+  const auto r = run_dualeye(track() + " --out '" + out + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("frames"), std::string::npos) << "progress on stderr";
 
@@ -85,7 +88,7 @@ TEST_F(TrackCli, TracksTheRenderedSequenceWithinTwoMillimetres) {
 
 TEST_F(TrackCli, WritesJsonlAndAnOverlayFolder) {
   const std::string out = tmp_ / "poses.jsonl", overlay = tmp_ / "overlay";
-  const auto r = run_dualeye("track " + sources() + " --frames 3 --out '" + out + "' --overlay '" + overlay + "'");
+  const auto r = run_dualeye(track() + " --frames 3 --out '" + out + "' --overlay '" + overlay + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(out);
   std::string line;
@@ -107,10 +110,15 @@ struct BadCase {
   std::string names;  // what the message must mention
 };
 
+// The error is one line starting "dualeye: " (progress lines of the frames done before it may precede it).
 void expect_failure(const test::CommandResult& r, const BadCase& expected) {
   EXPECT_EQ(r.exit_code, expected.exit_code) << r.err;
-  EXPECT_NE(r.err.find(expected.names), std::string::npos) << "message: " << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+  std::istringstream lines(r.err);
+  std::vector<std::string> errors;
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("dualeye: ", 0) == 0) errors.push_back(line);
+  ASSERT_EQ(errors.size(), 1u) << "one error line in: " << r.err;
+  EXPECT_NE(errors[0].find(expected.names), std::string::npos) << "message: " << errors[0];
 }
 
 // Writes a calibration with OpenCV's own FileStorage, leaving out `skip` and overriding image_width.
@@ -127,73 +135,58 @@ void write_calibration(const std::string& path, const std::string& skip, int wid
 TEST_F(TrackCli, MissingCalibrationKeyIsExit2NamingTheKey) {
   const std::string calib = tmp_ / "calib.yml";
   write_calibration(calib, "M2", 640);
-  expect_failure(run_dualeye("track --calib '" + calib + "' --marker '" + seq("marker.yml") + "' --left '" +
-                             seq("left/%04d.png") + "' --right '" + seq("right/%04d.png") + "' --out '" +
-                             tmp_ / "p.csv'"),
-                 {2, "M2"});
+  expect_failure(run_dualeye(track(calib) + " --out '" + tmp_ / "p.csv'"), {2, "M2"});
 }
 
 TEST_F(TrackCli, MalformedCalibrationIsExit2NamingTheFile) {
   const std::string calib = tmp_ / "broken.yml";
   test::write_text(calib, "%YAML:1.0\nM1: [this is: not { a matrix\n");
-  expect_failure(run_dualeye("track --calib '" + calib + "' --marker '" + seq("marker.yml") + "' --left '" +
-                             seq("left/%04d.png") + "' --right '" + seq("right/%04d.png") + "' --out '" +
-                             tmp_ / "p.csv'"),
-                 {2, "broken.yml"});
+  expect_failure(run_dualeye(track(calib) + " --out '" + tmp_ / "p.csv'"), {2, "broken.yml"});
 }
 
 TEST_F(TrackCli, CalibrationImageSizeThatDoesNotMatchTheFramesIsExit2) {
   const std::string calib = tmp_ / "calib800.yml";
   write_calibration(calib, "", 800);
-  expect_failure(run_dualeye("track --calib '" + calib + "' --marker '" + seq("marker.yml") + "' --left '" +
-                             seq("left/%04d.png") + "' --right '" + seq("right/%04d.png") + "' --out '" +
-                             tmp_ / "p.csv'"),
-                 {2, "calib800.yml"});
+  expect_failure(run_dualeye(track(calib) + " --out '" + tmp_ / "p.csv'"), {2, "calib800.yml"});
 }
 
 TEST_F(TrackCli, MarkerWithoutSpheresIsExit2NamingTheKey) {
   const std::string marker = tmp_ / "marker.yml";
   test::write_text(marker, "name: empty\n");
-  expect_failure(run_dualeye("track --calib '" + seq("calib.yml") + "' --marker '" + marker + "' --left '" +
-                             seq("left/%04d.png") + "' --right '" + seq("right/%04d.png") + "' --out '" +
-                             tmp_ / "p.csv'"),
-                 {2, "spheres"});
+  expect_failure(run_dualeye(track(seq("calib.yml"), marker) + " --out '" + tmp_ / "p.csv'"), {2, "spheres"});
 }
 
 TEST_F(TrackCli, UnknownConfigKeyIsExit2NamingTheKey) {
   const std::string config = tmp_ / "cfg.yml";
   test::write_text(config, "ga: {populaton: 80}\n");
-  expect_failure(run_dualeye("track " + sources() + " --config '" + config + "' --out '" + tmp_ / "p.csv'"),
-                 {2, "populaton"});
+  expect_failure(run_dualeye(track() + " --config '" + config + "' --out '" + tmp_ / "p.csv'"), {2, "populaton"});
 }
 
 TEST_F(TrackCli, OutOfRangeConfigValueIsExit2NamingTheKey) {
   const std::string config = tmp_ / "cfg.yml";
   test::write_text(config, "ga: {selection_rate: 1.5}\n");
-  expect_failure(run_dualeye("track " + sources() + " --config '" + config + "' --out '" + tmp_ / "p.csv'"),
+  expect_failure(run_dualeye(track() + " --config '" + config + "' --out '" + tmp_ / "p.csv'"),
                  {2, "selection_rate"});
 }
 
 TEST_F(TrackCli, UnknownBackendIsExit2) {
-  expect_failure(run_dualeye("track " + sources() + " --backend warp-drive --out '" + tmp_ / "p.csv'"),
-                 {2, "warp-drive"});
+  expect_failure(run_dualeye(track() + " --backend warp-drive --out '" + tmp_ / "p.csv'"), {2, "warp-drive"});
 }
 
 TEST_F(TrackCli, SourceThatDoesNotOpenIsExit3NamingIt) {
-  expect_failure(run_dualeye("track --calib '" + seq("calib.yml") + "' --marker '" + seq("marker.yml") +
-                             "' --left '/nonexistent/left/%04d.png' --right '" + seq("right/%04d.png") +
-                             "' --out '" + tmp_ / "p.csv'"),
-                 {3, "/nonexistent/left/%04d.png"});
+  const std::string missing = "/nonexistent/left/%04d.png";
+  expect_failure(run_dualeye(track(seq("calib.yml"), seq("marker.yml"), missing) + " --out '" + tmp_ / "p.csv'"),
+                 {3, missing});
 }
 
 TEST_F(TrackCli, UnreadableFrameIsExit3AndTheRowsBeforeStayValid) {
   copy_frames(tmp_, 8);
   test::write_text(tmp_ / "right/0005.png", "not a png");
   const std::string out = tmp_ / "p.csv";
-  const auto r = run_dualeye("track --calib '" + seq("calib.yml") + "' --marker '" + seq("marker.yml") +
-                             "' --left '" + tmp_ / "left/%04d.png" + "' --right '" + tmp_ / "right/%04d.png" +
-                             "' --out '" + out + "'");
-  expect_failure(r, {3, "5"});
+  const auto r = run_dualeye(track(seq("calib.yml"), seq("marker.yml"), tmp_ / "left/%04d.png",
+                                   tmp_ / "right/%04d.png") +
+                             " --out '" + out + "'");
+  expect_failure(r, {3, "frame 5"});
   const CsvTable rows(out);  // parses, header and all: the file is valid
   EXPECT_EQ(rows.rows(), 5u);
 }
@@ -207,14 +200,14 @@ TEST_F(TrackCli, LeftAndRightSizesThatDifferAreExit3) {
     cv::resize(m, small, cv::Size(320, 240));
     cv::imwrite(tmp_ / name, small);
   }
-  expect_failure(run_dualeye("track --calib '" + seq("calib.yml") + "' --marker '" + seq("marker.yml") +
-                             "' --left '" + tmp_ / "left/%04d.png" + "' --right '" + tmp_ / "right/%04d.png" +
-                             "' --out '" + tmp_ / "p.csv'"),
+  expect_failure(run_dualeye(track(seq("calib.yml"), seq("marker.yml"), tmp_ / "left/%04d.png",
+                                   tmp_ / "right/%04d.png") +
+                             " --out '" + tmp_ / "p.csv'"),
                  {3, "320x240"});
 }
 
 TEST_F(TrackCli, UnknownOutputFormatIsExit2) {
-  expect_failure(run_dualeye("track " + sources() + " --out '" + tmp_ / "poses.txt'"), {2, "poses.txt"});
+  expect_failure(run_dualeye(track() + " --out '" + tmp_ / "poses.txt'"), {2, "poses.txt"});
 }
 
 TEST(Cli, NoSubcommandIsExit2AndHelpIsExit0) {
