@@ -115,3 +115,30 @@ TEST(RmGa, RejectsUnusableParameters) {
 
 }  // namespace
 }  // namespace dualeye
+
+namespace dualeye {
+namespace {
+
+TEST(RmGa, PolishClimbsTheLastMillimetresAlongSingleFields) {
+  const GeneCodec codec(SearchBox{}, 12);
+  GaParams params;
+  params.generations_per_frame = 1;
+  RmGa ga(codec, params);
+  PeakBackend backend(pose(10, 5, 700, 3));
+  for (int frame = 0; frame < 40; ++frame) ga.evolve_frame(backend, 0.6);
+  ASSERT_GT(ga.best_fitness(), 0.5);
+  const double before = ga.best_fitness();
+  const double before_mm = (codec.decode(ga.best()).translation_mm - backend.target_.translation_mm).norm();
+  ASSERT_GT(before_mm, 1.0) << "the GA alone must not have got there yet, or this proves nothing";
+  const long evaluations = ga.polish(backend, 50);
+  EXPECT_GT(evaluations, 0);
+  EXPECT_GE(ga.best_fitness(), before);
+  // A smooth peak: coordinate moves alone reach it to within a few field steps (0.2 mm in x, y, z).
+  const Transform best = codec.decode(ga.best());
+  EXPECT_LT((best.translation_mm - backend.target_.translation_mm).norm(), 1.0);
+  EXPECT_LT(best.rotation.angularDistance(backend.target_.rotation) * 180 / M_PI, 0.5);
+  for (std::size_t i = 1; i < ga.fitness().size(); ++i) EXPECT_GE(ga.fitness()[i - 1], ga.fitness()[i]);
+}
+
+}  // namespace
+}  // namespace dualeye

@@ -54,7 +54,7 @@ class TrackRendered : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(TrackRendered, AcquiresWithin15FramesThenHoldsThreeMillimetresAndOneAndAHalfDegrees) {
   const sim::RenderScenario& scenario = sim::find_render_scenario(GetParam());
-  const RunAccuracy acc = track_rendered(scenario, 75, TrackerConfig{});
+  const RunAccuracy acc = track_rendered(scenario, scenario.frames, TrackerConfig{});
   std::printf("[ %s ] acquired at frame %d, median %.2f mm, %.2f deg, %d undetected\n", GetParam().c_str(),
               acc.acquired_frame, acc.median_mm, acc.median_deg, acc.undetected_after);
   ASSERT_GE(acc.acquired_frame, 0);

@@ -21,7 +21,8 @@ GaParams island_params(GaParams params, int i, int count) {
 
 IslandSearch::IslandSearch(const GeneCodec& codec, const GaParams& params,
                            const std::vector<Eigen::Vector3d>& pivots_marker_mm)
-    : codec_(codec), restart_frames_(params.island_restart_frames), leader_generations_(params.leader_generations) {
+    : codec_(codec), restart_frames_(params.island_restart_frames), leader_generations_(params.leader_generations),
+      polish_rounds_(params.polish_rounds) {
   if (params.islands < 1)
     throw std::invalid_argument("ga.islands: must be >= 1, got " + std::to_string(params.islands));
   for (int i = 0; i < params.islands; ++i) islands_.emplace_back(codec, island_params(params, i, params.islands), pivots_marker_mm);
@@ -46,6 +47,7 @@ EvolveStats IslandSearch::evolve_frame(FitnessBackend& backend, double detect_th
     if (islands_[i].best_fitness() > islands_[leader_].best_fitness()) leader_ = i;
   // The leader's pose is the output: polishing it buys more accuracy than the same evaluations spent exploring.
   total.evaluations += islands_[leader_].refine(backend, leader_generations_);
+  total.evaluations += islands_[leader_].polish(backend, polish_rounds_);
   total.generations += leader_generations_;
   restart_explorers();
   return total;

@@ -3,7 +3,7 @@
 // axis that slides green in depth scores ~0.85 against ~0.99 at the truth). The island with the best gene
 // leads and gives the pose; the others keep exploring: an island that has climbed the leader's peak, or that
 // has trailed it for `island_restart_frames`, starts again from a uniform draw over the search box. The leader
-// then runs `leader_generations` more generations on the frame.
+// then runs `leader_generations` more generations on the frame and a pattern search on its best gene.
 #pragma once
 
 #include <vector>
@@ -32,6 +32,7 @@ class IslandSearch {
   GeneCodec codec_;
   int restart_frames_;
   int leader_generations_;
+  int polish_rounds_;
   std::vector<RmGa> islands_;
   std::vector<int> age_;  // frames since the island last started from scratch
   int leader_ = 0;

@@ -153,6 +153,37 @@ long RmGa::refine(FitnessBackend& backend, int generations) {
   return static_cast<long>(generations) * (params_.population - elites_);
 }
 
+long RmGa::polish(FitnessBackend& backend, int rounds) {
+  constexpr int kLargestStep = 32;
+  long evaluations = 0;
+  std::vector<Gene> candidates;
+  std::vector<double> scores;
+  for (int round = 0; round < rounds; ++round) {
+    candidates.clear();
+    for (int f = 0; f < 6; ++f)
+      for (int step = 1; step <= kLargestStep; step *= 2)
+        for (int sign : {-1, 1}) {
+          const int moved = genes_.front().field[f] + sign * step;
+          if (moved < 0 || moved > codec_.max_field()) continue;
+          Gene g = genes_.front();
+          g.field[f] = static_cast<std::uint16_t>(moved);
+          candidates.push_back(g);
+        }
+    poses_.resize(candidates.size());
+    scores.resize(candidates.size());
+    for (std::size_t i = 0; i < candidates.size(); ++i) poses_[i] = codec_.decode(candidates[i]);
+    backend.evaluate(poses_, scores);
+    evaluations += static_cast<long>(candidates.size());
+    const auto best = std::max_element(scores.begin(), scores.end()) - scores.begin();
+    if (scores[best] <= fitness_.front()) break;
+    // The old best stays as the runner-up; the worst gene makes room.
+    genes_.back() = candidates[best];
+    fitness_.back() = scores[best];
+    rank();
+  }
+  return evaluations;
+}
+
 EvolveStats RmGa::evolve_frame(FitnessBackend& backend, double detect_threshold) {
   const auto start = Clock::now();
   EvolveStats stats;

@@ -37,6 +37,10 @@ class RmGa {
   void reset();  // cold start: the next frame draws the whole population uniformly
   // More generations on the same frame, after evolve_frame; returns the evaluations spent.
   long refine(FitnessBackend& backend, int generations);
+  // Pattern search on the best gene: each field moved by +-1, 2, 4, ... 32 steps, one batch per round, the
+  // best move taken while it improves (at most `rounds`). The GA's random operators rarely make the small
+  // single-field moves (a millimetre of depth) that the last step up a narrow peak needs. Returns evaluations.
+  long polish(FitnessBackend& backend, int rounds);
 
   // Sorted best first after evolve_frame.
   std::span<const Gene> population() const { return genes_; }

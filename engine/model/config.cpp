@@ -49,6 +49,7 @@ void validate(const TrackerConfig& config) {
   require(ga.islands >= 1, "ga.islands", ">= 1", ga.islands);
   require(ga.island_restart_frames >= 1, "ga.island_restart_frames", ">= 1", ga.island_restart_frames);
   require(ga.leader_generations >= 0, "ga.leader_generations", ">= 0", ga.leader_generations);
+  require(ga.polish_rounds >= 0, "ga.polish_rounds", ">= 0", ga.polish_rounds);
   require(ga.pivot_rate >= 0 && ga.pivot_rate <= 1, "ga.pivot_rate", "in [0, 1]", ga.pivot_rate);
   require(ga.pivot_max_deg > 0 && ga.pivot_max_deg <= 180, "ga.pivot_max_deg", "in (0, 180]", ga.pivot_max_deg);
   require(ga.reseed_fraction >= 0 && ga.reseed_fraction <= 1, "ga.reseed_fraction", "in [0, 1]", ga.reseed_fraction);

@@ -43,7 +43,7 @@ void read_search(const YamlField& field, SearchBox& box) {
 void read_ga(const YamlField& field, GaParams& ga) {
   field.allow_only({"population", "generations_per_frame", "selection_rate", "mutation_rate", "bits", "seed",
                     "frame_budget_ms", "reseed_fraction", "islands", "island_restart_frames", "leader_generations",
-                    "pivot_rate", "pivot_max_deg"});
+                    "polish_rounds", "pivot_rate", "pivot_max_deg"});
   set(field["population"], ga.population);
   if (field["generations_per_frame"].is_text("auto"))
     ga.generations_per_frame = 0;
@@ -58,6 +58,7 @@ void read_ga(const YamlField& field, GaParams& ga) {
   set(field["islands"], ga.islands);
   set(field["island_restart_frames"], ga.island_restart_frames);
   set(field["leader_generations"], ga.leader_generations);
+  set(field["polish_rounds"], ga.polish_rounds);
   set(field["pivot_rate"], ga.pivot_rate);
   set(field["pivot_max_deg"], ga.pivot_max_deg);
 }

@@ -28,6 +28,7 @@ struct GaParams {
   double pivot_max_deg = 45;
   int island_restart_frames = 8;  // an exploring island that has not taken the lead by then starts again
   int leader_generations = 18;    // extra generations per frame for the island whose best gene is the pose
+  int polish_rounds = 8;          // pattern-search rounds on the leader's best gene per frame (0: none)
 };
 
 struct FitnessParams {
