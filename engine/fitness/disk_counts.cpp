@@ -49,27 +49,22 @@ DiskCounts count_disk(const SegmentedImage& image, int class_index, const Circle
     return counts;
   }
   const double r2 = r * r, r_outer2 = (ring_scale * r) * (ring_scale * r);
+  const bool has_ring = r_outer2 > r2;  // |ring_scale| <= 1: no ring
 
-  // The whole disk's rows, for its area; class counts only where the row is in the image. The row range has a
-  // row of slack each side so that rounding in cy +- r never drops a row the predicate accepts.
-  const auto disk_last = static_cast<std::int64_t>(std::ceil(cy + r)) + 1;
-  for (auto row = static_cast<std::int64_t>(std::floor(cy - r)) - 1; row <= disk_last; ++row) {
-    const Span s = row_span(cx, static_cast<double>(row) - cy, r2);
-    counts.inside_area += s.size();
-    if (row >= 0 && row < image.height()) {
-      counts.inside_class += clipped_count(image, class_index, static_cast<int>(row), s);
-    }
-  }
-  if (r_outer2 <= r2) return counts;  // |ring_scale| <= 1: no ring
-
-  // The ring only matters inside the image; the inner span of a row lies within its outer span.
-  const auto first = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor(cy - r_outer)) - 1);
-  const auto last = std::min<std::int64_t>(image.height() - 1, static_cast<std::int64_t>(std::ceil(cy + r_outer)) + 1);
-  for (std::int64_t row = first; row <= last; ++row) {
+  // One pass over the rows of the whole ring (a row of slack each side, so rounding in cy +- r never drops a
+  // row the predicate accepts). The disk's span of a row serves its area (unclipped: the perfect score), its
+  // class count and the ring's inner edge; the outer span is only needed inside the image.
+  const double reach = has_ring ? std::sqrt(r_outer2) : r;
+  const auto last = static_cast<std::int64_t>(std::ceil(cy + reach)) + 1;
+  for (auto row = static_cast<std::int64_t>(std::floor(cy - reach)) - 1; row <= last; ++row) {
     const double dy = static_cast<double>(row) - cy;
-    const int k = class_index, row_i = static_cast<int>(row);
-    counts.ring_class += clipped_count(image, k, row_i, row_span(cx, dy, r_outer2)) -
-                         clipped_count(image, k, row_i, row_span(cx, dy, r2));
+    const Span disk = row_span(cx, dy, r2);
+    counts.inside_area += disk.size();
+    if (row < 0 || row >= image.height()) continue;
+    const int row_i = static_cast<int>(row);
+    const std::int32_t inside = clipped_count(image, class_index, row_i, disk);
+    counts.inside_class += inside;
+    if (has_ring) counts.ring_class += clipped_count(image, class_index, row_i, row_span(cx, dy, r_outer2)) - inside;
   }
   return counts;
 }

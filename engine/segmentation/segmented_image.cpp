@@ -18,15 +18,6 @@ SegmentedImage::SegmentedImage(int width, int height, int num_classes)
   labels_.assign(static_cast<std::size_t>(width) * height, 0);
 }
 
-std::int32_t SegmentedImage::row_count(int k, int row, int col_lo, int col_hi) const {
-  if (row < 0 || row >= height_) return 0;
-  col_lo = std::max(col_lo, 0);
-  col_hi = std::min(col_hi, width_ - 1);
-  if (col_lo > col_hi) return 0;
-  const std::int32_t* prefix = prefix_row(k, row);
-  return prefix[col_hi + 1] - prefix[col_lo];
-}
-
 SegmentedImage segment(const ImageViewBGR& image, const std::vector<HueClass>& classes) {
   if (image.width_px < 0 || image.height_px < 0 || (image.data == nullptr && image.width_px * image.height_px > 0)) {
     throw std::invalid_argument("segment: invalid image view");

@@ -2,6 +2,7 @@
 // so the class pixels of any row span cost two lookups.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -24,7 +25,15 @@ class SegmentedImage {
   std::int32_t* prefix_row(int k, int row) { return &prefix_[index(k, row)]; }
   // Class-k pixels of `row` in columns [col_lo, col_hi] (inclusive), clipped to the image; 0 when empty or
   // when the row is outside the image.
-  std::int32_t row_count(int k, int row, int col_lo, int col_hi) const;
+  // Inline: the fitness calls it twice per row of every projected disk.
+  std::int32_t row_count(int k, int row, int col_lo, int col_hi) const {
+    if (row < 0 || row >= height_) return 0;
+    col_lo = std::max(col_lo, 0);
+    col_hi = std::min(col_hi, width_ - 1);
+    if (col_lo > col_hi) return 0;
+    const std::int32_t* prefix = prefix_row(k, row);
+    return prefix[col_hi + 1] - prefix[col_lo];
+  }
 
   // 0: no class; k + 1: the first class (in Marker::classes order) the pixel belongs to. For display.
   const std::vector<std::uint8_t>& labels() const { return labels_; }
