@@ -32,6 +32,11 @@ add_executable(dualeye ${DUALEYE_CLI_SOURCES})
 target_link_libraries(dualeye PRIVATE dualeye_host CLI11::CLI11)
 set_target_properties(dualeye PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+option(DUALEYE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+if(DUALEYE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
 option(DUALEYE_BUILD_TESTS "Build the GoogleTest suite" ON)
 if(DUALEYE_BUILD_TESTS)
   enable_testing()

@@ -7,22 +7,32 @@
 
 namespace dualeye {
 
-SegmentedImage::SegmentedImage(int width, int height, int num_classes)
-    : width_(width), height_(height), num_classes_(num_classes) {
+SegmentedImage::SegmentedImage(int width, int height, int num_classes) { reshape(width, height, num_classes); }
+
+void SegmentedImage::reshape(int width, int height, int num_classes) {
   if (width < 0 || height < 0 || num_classes < 0) {
     throw std::invalid_argument("SegmentedImage: negative width, height or class count");
   }
   // Labels are stored as class + 1 in a byte.
   if (num_classes > 254) throw std::invalid_argument("SegmentedImage: more than 254 hue classes");
+  width_ = width;
+  height_ = height;
+  num_classes_ = num_classes;
   prefix_.assign(static_cast<std::size_t>(num_classes) * height * (width + 1), 0);
   labels_.assign(static_cast<std::size_t>(width) * height, 0);
 }
 
 SegmentedImage segment(const ImageViewBGR& image, const std::vector<HueClass>& classes) {
+  SegmentedImage out;
+  segment_into(image, classes, out);
+  return out;
+}
+
+void segment_into(const ImageViewBGR& image, const std::vector<HueClass>& classes, SegmentedImage& out) {
   if (image.width_px < 0 || image.height_px < 0 || (image.data == nullptr && image.width_px * image.height_px > 0)) {
     throw std::invalid_argument("segment: invalid image view");
   }
-  SegmentedImage out(image.width_px, image.height_px, static_cast<int>(classes.size()));
+  out.reshape(image.width_px, image.height_px, static_cast<int>(classes.size()));
   const int width = out.width(), num_classes = out.num_classes();
   std::vector<std::int32_t*> prefix(num_classes);
   for (int row = 0; row < out.height(); ++row) {
@@ -40,7 +50,6 @@ SegmentedImage segment(const ImageViewBGR& image, const std::vector<HueClass>& c
       labels[col] = label;
     }
   }
-  return out;
 }
 
 }  // namespace dualeye

@@ -16,6 +16,10 @@ class SegmentedImage {
   SegmentedImage() = default;
   SegmentedImage(int width, int height, int num_classes);
 
+  // Sizes the tables for a frame, all counts zero. Keeps the memory of the previous frame when it fits: on the
+  // VMs we run on, first-touch page faults of fresh tables cost several times the segmentation itself.
+  void reshape(int width, int height, int num_classes);
+
   int width() const { return width_; }
   int height() const { return height_; }
   int num_classes() const { return num_classes_; }
@@ -50,5 +54,7 @@ class SegmentedImage {
 
 // A pixel may belong to several classes (overlapping ranges); each class's table counts it.
 SegmentedImage segment(const ImageViewBGR& image, const std::vector<HueClass>& classes);
+// The same into an existing image, reusing its memory (the per-frame path).
+void segment_into(const ImageViewBGR& image, const std::vector<HueClass>& classes, SegmentedImage& out);
 
 }  // namespace dualeye

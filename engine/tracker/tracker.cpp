@@ -81,8 +81,8 @@ TrackResult Tracker::track(const ImageViewBGR& left, const ImageViewBGR& right) 
   const auto t0 = Clock::now();
 
   // Step 1: segment both images into per-class row prefix sums.
-  s.segmented[0] = segment(left, s.marker.classes);
-  s.segmented[1] = segment(right, s.marker.classes);
+  segment_into(left, s.marker.classes, s.segmented[0]);
+  segment_into(right, s.marker.classes, s.segmented[1]);
   const auto t1 = Clock::now();
 
   // Step 2: evolve the surviving population on this frame.
