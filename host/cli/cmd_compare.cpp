@@ -49,14 +49,17 @@ double percentile(std::vector<double> v, double p) {
 int run_compare(const CompareOptions& o) {
   const auto truth = read_poses(o.truth);
   const auto poses = read_poses(o.poses);
-  constexpr double kAcquiredMm = 10.0;  // within this of the truth, the tracker has found the marker
+  // Within both of the truth, the tracker has found the marker (not a false peak of the fitness).
+  constexpr double kAcquiredMm = 10.0, kAcquiredDeg = 5.0;
 
   long acquired = -1;
   std::vector<long> frames;
   for (const auto& [frame, pose] : poses) {
     const auto it = truth.find(frame);
     if (it == truth.end()) throw InputError(o.poses + ": frame " + std::to_string(frame) + " not in " + o.truth);
-    if (acquired < 0 && (pose.t_mm - it->second.t_mm).norm() < kAcquiredMm) acquired = frame;
+    if (acquired < 0 && (pose.t_mm - it->second.t_mm).norm() < kAcquiredMm &&
+        rotation_angle_deg(pose.q, it->second.q) < kAcquiredDeg)
+      acquired = frame;
     frames.push_back(frame);
   }
   const long first = o.skip >= 0 ? o.skip : std::max(0L, acquired);
@@ -74,9 +77,10 @@ int run_compare(const CompareOptions& o) {
   }
   std::printf("frames compared: %zu of %zu (from frame %ld)\n", pos.size(), frames.size(), first);
   if (acquired >= 0)
-    std::printf("acquired: frame %ld (first within %.0f mm of the truth)\n", acquired, kAcquiredMm);
+    std::printf("acquired: frame %ld (first within %.0f mm and %.0f deg of the truth)\n", acquired, kAcquiredMm,
+                kAcquiredDeg);
   else
-    std::printf("acquired: never (no frame within %.0f mm of the truth)\n", kAcquiredMm);
+    std::printf("acquired: never (no frame within %.0f mm and %.0f deg of the truth)\n", kAcquiredMm, kAcquiredDeg);
   std::printf("position error mm: median %.2f  p90 %.2f  max %.2f  (median |dx| %.2f |dy| %.2f |dz| %.2f)\n",
               percentile(pos, 0.5), percentile(pos, 0.9), percentile(pos, 1.0), percentile(dx, 0.5),
               percentile(dy, 0.5), percentile(dz, 0.5));
