@@ -5,6 +5,8 @@
 
 #include "dualeye/gene.hpp"
 
+#include "engine/model/shown.hpp"
+
 namespace dualeye {
 namespace {
 
@@ -13,7 +15,7 @@ constexpr double kMaxEps = 0.57735026918962584;  // 1/sqrt(3): |eps| < 1 for eve
 void check_range(const char* key, const std::array<double, 2>& range) {
   if (!(std::isfinite(range[0]) && std::isfinite(range[1]) && range[0] < range[1]))
     throw std::invalid_argument(std::string("search.") + key + ": needs lo < hi, got [" +
-                                std::to_string(range[0]) + ", " + std::to_string(range[1]) + "]");
+                                shown(range[0]) + ", " + shown(range[1]) + "]");
 }
 
 }  // namespace
@@ -24,7 +26,7 @@ GeneCodec::GeneCodec(const SearchBox& box, int bits) : box_(box), bits_(bits) {
   check_range("y_mm", box.y_mm);
   check_range("z_mm", box.z_mm);
   if (!(box.e_max > 0 && box.e_max <= kMaxEps + 1e-12))
-    throw std::invalid_argument("search.e_max: must be in (0, 0.5774], got " + std::to_string(box.e_max));
+    throw std::invalid_argument("search.e_max: must be in (0, 0.5774], got " + shown(box.e_max));
 }
 
 std::array<double, 6> GeneCodec::resolution() const {

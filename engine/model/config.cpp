@@ -7,14 +7,10 @@
 #include <string>
 #include <string_view>
 
+#include "engine/model/shown.hpp"
+
 namespace dualeye {
 namespace {
-
-std::string shown(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
 
 // Each rule is written so that NaN fails it.
 void require(bool ok, std::string_view key, std::string_view rule, double got) {

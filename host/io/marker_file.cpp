@@ -10,14 +10,10 @@
 #include "host/io/errors.hpp"
 #include "host/io/yaml_field.hpp"
 
+#include "engine/model/shown.hpp"
+
 namespace dualeye {
 namespace {
-
-std::string shown(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
 
 double number_in(const YamlField& field, double lo, double hi) {
   const double value = field.number();
