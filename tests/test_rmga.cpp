@@ -142,3 +142,37 @@ TEST(RmGa, PolishClimbsTheLastMillimetresAlongSingleFields) {
 
 }  // namespace
 }  // namespace dualeye
+
+namespace dualeye {
+namespace {
+
+TEST(RmGa, PivotChildrenKeepOneOfTheirParentsSpheresInPlace) {
+  const GeneCodec codec(SearchBox{}, 12);
+  const std::vector<Eigen::Vector3d> spheres = {{-60, 0, 0}, {0, -60, -20}, {60, 0, 0}};
+  GaParams params;
+  params.pivot_rate = 1.0;  // every child a pivot move
+  params.generations_per_frame = 1;
+  RmGa ga(codec, params, spheres);
+  PeakBackend backend(pose(0, 0, 600, 0));
+  ga.evolve_frame(backend, 0.0);
+  // After the frame's single generation the children are somewhere in the ranking; each must have a sphere
+  // centre (camera frame) where some gene of the population, its parent among them, has the same sphere.
+  const auto genes = ga.population();
+  int children_checked = 0;
+  for (const Gene& child : genes) {
+    const Transform Tc = codec.decode(child);
+    bool pivoted = false;
+    for (const Gene& other : genes) {
+      if (other == child) continue;
+      const Transform To = codec.decode(other);
+      for (const Eigen::Vector3d& c : spheres) pivoted |= (Tc.apply(c) - To.apply(c)).norm() < 0.5;
+    }
+    children_checked += pivoted ? 1 : 0;
+  }
+  // The 24 children at least (the 36 elites were uniform draws and share no sphere by chance).
+  EXPECT_GE(children_checked, 24);
+  EXPECT_LE(children_checked, 48);
+}
+
+}  // namespace
+}  // namespace dualeye

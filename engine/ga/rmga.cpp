@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -59,17 +60,17 @@ Gene RmGa::random_gene() {
   return gene;
 }
 
-// Two-point crossover over the whole 6*bits string, then per-bit mutation. The operators act on the Gray code
-// of each field: neighbouring values then differ in one bit, so a single flip can take the last step to a
-// peak (plain binary needs all bits at once to go from 0111 to 1000, and the search stalls there). The gene
-// itself keeps the contract's plain unsigned fields.
-// Parents are drawn from the elites with linearly decreasing probability by rank (density 2(1-u) on [0,1)),
-// the papers' ranking selection.
+// An elite, with linearly decreasing probability by rank (density 2(1-u) on [0,1)): the papers' ranking
+// selection.
 int RmGa::pick_parent() {
   const double u = 1.0 - std::sqrt(1.0 - std::uniform_real_distribution<double>(0.0, 1.0)(rng_));
   return std::min(elites_ - 1, static_cast<int>(u * elites_));
 }
 
+// Two-point crossover over the whole 6*bits string, then per-bit mutation. The operators act on the Gray code
+// of each field: neighbouring values then differ in one bit, so a single flip can take the last step to a
+// peak (plain binary needs all bits at once to go from 0111 to 1000, and the search stalls there). The gene
+// itself keeps the contract's plain unsigned fields.
 Gene RmGa::offspring() {
   if (!pivots_marker_mm_.empty() && std::bernoulli_distribution(params_.pivot_rate)(rng_))
     return pivot_move(genes_[pick_parent()]);
@@ -114,7 +115,7 @@ Gene RmGa::pivot_move(const Gene& parent) {
     std::normal_distribution<double> gauss;
     axis_cam = Eigen::Vector3d(gauss(rng_), gauss(rng_), gauss(rng_)).normalized();
   }
-  const Eigen::Quaterniond turn(Eigen::AngleAxisd(angle(rng_) * M_PI / 180.0, axis_cam));
+  const Eigen::Quaterniond turn(Eigen::AngleAxisd(angle(rng_) * std::numbers::pi / 180.0, axis_cam));
   const Eigen::Vector3d pivot_cam = T.apply(pivot_marker);
   Transform moved;
   moved.rotation = (turn * T.rotation).normalized();
