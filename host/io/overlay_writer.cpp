@@ -40,7 +40,8 @@ cv::Scalar class_colour(const Marker& marker, int sphere) {
 }
 
 // Dashed as in the papers' figures, so the image under the model stays visible; dashes about 7 px long at any
-// radius, at least 8 round the circle.
+// radius, at least 8 round the circle. Each dash has a dark edge, or a red dash on the red sphere it matches
+// would vanish.
 void dashed_circle(cv::Mat& image, double cx_px, double cy_px, double r_px, const cv::Scalar& colour) {
   constexpr double kPeriodPx = 12, kDashFraction = 0.6;
   constexpr int kShift = 4;  // sub-pixel centre and radius, in 1/16 px
@@ -49,8 +50,10 @@ void dashed_circle(cv::Mat& image, double cx_px, double cy_px, double r_px, cons
   const double step_deg = 360.0 / dashes;
   const cv::Point centre(cvRound(cx_px * kScale), cvRound(cy_px * kScale));
   const cv::Size axes(cvRound(r_px * kScale), cvRound(r_px * kScale));
-  for (int k = 0; k < dashes; ++k)
-    cv::ellipse(image, centre, axes, 0, k * step_deg, (k + kDashFraction) * step_deg, colour, 2, cv::LINE_AA, kShift);
+  for (const auto& [pen, width] : {std::pair{cv::Scalar(20, 20, 20), 4}, std::pair{colour, 2}})
+    for (int k = 0; k < dashes; ++k)
+      cv::ellipse(image, centre, axes, 0, k * step_deg, (k + kDashFraction) * step_deg, pen, width, cv::LINE_AA,
+                  kShift);
 }
 
 }  // namespace
