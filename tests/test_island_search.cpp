@@ -1,0 +1,82 @@
+// The island search on a fitness with a known false peak: a broad one of height 0.85 that a single population
+// falls into, and a narrow true one of height 1.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/ga/island_search.hpp"
+
+namespace dualeye {
+namespace {
+
+class TwoPeaks final : public FitnessBackend {
+ public:
+  const char* name() const override { return "two-peaks"; }
+  void set_frame(const SegmentedImage&, const SegmentedImage&) override {}
+  void evaluate(std::span<const Transform> poses, std::span<double> fitness) override {
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      const Eigen::Vector3d& t = poses[i].translation_mm;
+      fitness[i] = std::max(0.85 * bump(t, false_peak, 150), bump(t, true_peak, 100));
+    }
+  }
+  static double bump(const Eigen::Vector3d& t, const Eigen::Vector3d& centre, double radius_mm) {
+    const double d = (t - centre).norm();
+    return d > radius_mm ? 0.0 : std::exp(-d * d / (2 * radius_mm * radius_mm / 9));
+  }
+  Eigen::Vector3d false_peak{0, 0, 700}, true_peak{-300, 150, 350};
+};
+
+// With `islands: 1` every one of these seeds stays on the false peak (checked when this test was written).
+TEST(IslandSearch, LeavesTheFalsePeakForTheTrueOne) {
+  const GeneCodec codec(SearchBox{}, 12);
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    GaParams params;
+    params.seed = seed;
+    IslandSearch search(codec, params, {});
+    TwoPeaks backend;
+    for (int frame = 0; frame < 80; ++frame) search.evolve_frame(backend, 0.6);
+    const Transform best = codec.decode(search.best());
+    EXPECT_LT((best.translation_mm - backend.true_peak).norm(), 5.0) << "seed " << seed;
+    EXPECT_GT(search.best_fitness(), 0.99) << "seed " << seed;
+  }
+}
+
+TEST(IslandSearch, TheLeaderHoldsTheBestGeneOfAllIslands) {
+  const GeneCodec codec(SearchBox{}, 12);
+  IslandSearch search(codec, GaParams{}, {});
+  TwoPeaks backend;
+  for (int frame = 0; frame < 10; ++frame) {
+    const EvolveStats stats = search.evolve_frame(backend, 0.6);
+    for (int i = 0; i < search.island_count(); ++i)
+      EXPECT_LE(search.island(i).best_fitness(), search.best_fitness());
+    // Six islands of 60, each re-scored and 9 generations of 24 children, plus the leader's 18 generations and
+    // at most 8 polish rounds of at most 72 moves.
+    EXPECT_GE(stats.evaluations, 6 * (60 + 9 * 24) + 18 * 24);
+    EXPECT_LE(stats.evaluations, 6 * (60 + 9 * 24) + 18 * 24 + 8 * 72);
+  }
+}
+
+TEST(IslandSearch, OneIslandWithoutExtrasIsThePlainGa) {
+  const GeneCodec codec(SearchBox{}, 12);
+  GaParams params;
+  params.islands = 1;
+  params.leader_generations = 0;
+  params.polish_rounds = 0;
+  IslandSearch search(codec, params, {});
+  RmGa plain(codec, params);
+  TwoPeaks a, b;
+  for (int frame = 0; frame < 5; ++frame) {
+    search.evolve_frame(a, 0.6);
+    plain.evolve_frame(b, 0.6);
+    EXPECT_EQ(search.best(), plain.best());
+  }
+}
+
+TEST(IslandSearch, RejectsZeroIslands) {
+  GaParams params;
+  params.islands = 0;
+  EXPECT_THROW(IslandSearch(GeneCodec(SearchBox{}, 12), params, {}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace dualeye
