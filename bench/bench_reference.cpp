@@ -11,11 +11,11 @@
 #include "engine/segmentation/segmented_image.hpp"
 #include "host/sim/renderer.hpp"
 #include "host/sim/scene.hpp"
+#include "host/io/image_view.hpp"
 
 namespace dualeye {
 namespace {
 
-ImageViewBGR view_of(const cv::Mat& m) { return {m.data, m.cols, m.rows, static_cast<std::ptrdiff_t>(m.step[0])}; }
 
 struct Fixture {
   sim::Scene scene = sim::default_scene();

@@ -60,11 +60,6 @@ class TrackCli : public ::testing::Test {
 };
 ScratchDir* TrackCli::seq_ = nullptr;
 
-double median(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
 TEST_F(TrackCli, TracksTheRenderedSequenceWithinTwoMillimetres) {
   const std::string out = tmp_ / "poses.csv";
   const auto r = run_dualeye(track() + " --out '" + out + "'");
@@ -83,7 +78,7 @@ TEST_F(TrackCli, TracksTheRenderedSequenceWithinTwoMillimetres) {
     errors.push_back(d.norm());
     EXPECT_EQ(poses.at(i, poses.column("detected")), 1.0) << "frame " << i;
   }
-  EXPECT_LE(median(errors), 2.0);
+  EXPECT_LE(test::median(errors), 2.0);
 }
 
 TEST_F(TrackCli, WritesJsonlAndAnOverlayFolder) {

@@ -14,6 +14,7 @@
 #include "engine/fitness/disk_counts.hpp"
 #include "engine/fitness/reference_backend.hpp"
 #include "engine/segmentation/segmented_image.hpp"
+#include "host/io/image_view.hpp"
 
 namespace dualeye {
 namespace {
@@ -220,9 +221,6 @@ std::array<cv::Mat, 2> paint_marker(const StereoRig& rig, const Marker& marker, 
   return views;
 }
 
-ImageViewBGR view_of(const cv::Mat& bgr) {
-  return {bgr.data, bgr.cols, bgr.rows, static_cast<std::ptrdiff_t>(bgr.step)};
-}
 
 class ReferenceBackendTest : public ::testing::Test {
  protected:

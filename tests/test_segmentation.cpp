@@ -10,13 +10,11 @@
 #include "dualeye/marker.hpp"
 #include "engine/segmentation/hsv.hpp"
 #include "engine/segmentation/segmented_image.hpp"
+#include "host/io/image_view.hpp"
 
 namespace dualeye {
 namespace {
 
-ImageViewBGR view_of(const cv::Mat& bgr) {
-  return {bgr.data, bgr.cols, bgr.rows, static_cast<std::ptrdiff_t>(bgr.step)};
-}
 
 // Distance on a circle of the given period.
 double circular_distance(double a, double b, double period) {

@@ -9,16 +9,12 @@
 #include "dualeye/tracker.hpp"
 #include "host/sim/renderer.hpp"
 #include "host/sim/scenarios.hpp"
+#include "host/io/image_view.hpp"
+#include "support/test_support.hpp"
 
 namespace dualeye {
 namespace {
 
-ImageViewBGR view_of(const cv::Mat& m) { return {m.data, m.cols, m.rows, static_cast<std::ptrdiff_t>(m.step[0])}; }
-
-double median(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
 
 struct RunAccuracy {
   int acquired_frame = -1;  // first frame within 10 mm of the truth
@@ -44,8 +40,8 @@ RunAccuracy track_rendered(const sim::RenderScenario& scenario, int frames, cons
     }
   }
   if (!mm.empty()) {
-    acc.median_mm = median(mm);
-    acc.median_deg = median(deg);
+    acc.median_mm = test::median(mm);
+    acc.median_deg = test::median(deg);
   }
   return acc;
 }

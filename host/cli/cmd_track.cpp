@@ -13,6 +13,7 @@
 #include "host/io/overlay_writer.hpp"
 #include "host/io/pose_writer.hpp"
 #include "host/io/progress.hpp"
+#include "host/io/image_view.hpp"
 
 namespace dualeye::cli {
 namespace {
@@ -23,9 +24,6 @@ struct TrackOptions {
   double fps = 0;
 };
 
-ImageViewBGR view_of(const cv::Mat& m) {
-  return {m.data, m.cols, m.rows, static_cast<std::ptrdiff_t>(m.step[0])};
-}
 
 TrackerConfig tracker_config(const TrackOptions& o, StereoRig& rig) {
   TrackerConfig config;

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace dualeye::test {
 
@@ -28,6 +29,9 @@ struct CommandResult {
 
 // Runs the built `dualeye` binary with the given argument string (shell-quoted by the caller).
 CommandResult run_dualeye(const std::string& args);
+
+// The upper median (the element at size/2 once sorted); v must not be empty.
+double median(std::vector<double> v);
 
 void write_text(const std::string& path, const std::string& text);
 std::string read_text(const std::string& path);
