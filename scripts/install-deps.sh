@@ -6,6 +6,10 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev libopencv-calib3d-dev
   libgtest-dev libbenchmark-dev
+  libhwy-dev
+  # Vulkan loader and headers, Mesa's lavapipe (a CPU Vulkan device, so the Vulkan backend is tested without a
+  # GPU) and glslang, which compiles shaders/ to SPIR-V at build time.
+  libvulkan-dev mesa-vulkan-drivers glslang-tools
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -313,16 +313,17 @@ TEST(ReferenceBackend, ValidatesClassesAndFrames) {
 
 TEST(MakeBackend, KnownNamesAndTheError) {
   const StereoRig rig = test_rig();
-  for (const char* name : {"auto", "cpu", "reference"}) {
+  for (const char* name : {"cpu", "reference"}) {
     const auto backend = make_backend(name, rig, default_marker(), {});
     ASSERT_NE(backend, nullptr);
     EXPECT_STREQ(backend->name(), "reference");
   }
+  EXPECT_STREQ(make_backend("simd", rig, default_marker(), {})->name(), "simd");
   try {
-    make_backend("vulkan", rig, default_marker(), {});
+    make_backend("cuda", rig, default_marker(), {});
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "backend: unknown 'vulkan' (known: auto, cpu, reference)");
+    EXPECT_STREQ(e.what(), "backend: unknown 'cuda' (known: auto, cpu, reference, simd, vulkan)");
   }
 }
 

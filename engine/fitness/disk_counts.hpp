@@ -18,6 +18,18 @@ struct DiskCounts {
 
 DiskCounts count_disk(const SegmentedImage& image, int class_index, const Circle& circle, double ring_scale);
 
+// The bounds a circle's counts are taken over, folded into one number: FNV-1a over (row, disk lo, disk hi,
+// outer lo, outer hi) of every image row whose outer span meets the image, spans clipped to the image (an empty
+// disk span as 0, -1). Two backends whose signatures agree counted the same pixels, so their counts must be
+// identical; GPU shaders compute the same hash (shaders/fitness_common.glsl).
+std::uint32_t bounds_signature(const Circle& circle, double ring_scale, int width, int height);
+inline constexpr std::uint32_t kFnvOffset = 2166136261u, kFnvPrime = 16777619u;
+inline std::uint32_t fnv1a(std::uint32_t hash, std::int32_t value) {
+  auto v = static_cast<std::uint32_t>(value);
+  for (int byte = 0; byte < 4; ++byte, v >>= 8) hash = (hash ^ (v & 0xffu)) * kFnvPrime;
+  return hash;
+}
+
 // (inside_class - ring_class) / inside_area: 1.0 a perfect match, 0 nothing there; 0 when the area is 0.
 double sphere_score(const DiskCounts& counts);
 

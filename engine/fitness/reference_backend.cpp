@@ -70,12 +70,4 @@ PoseFitness ReferenceBackend::evaluate_detail(const Transform& T_cam_marker) con
   return result;
 }
 
-std::unique_ptr<FitnessBackend> make_backend(const std::string& name, const StereoRig& rig, const Marker& marker,
-                                             const FitnessParams& params) {
-  if (name == "auto" || name == "cpu" || name == "reference") {
-    return std::make_unique<ReferenceBackend>(rig, marker, params);
-  }
-  throw std::invalid_argument("backend: unknown '" + name + "' (known: auto, cpu, reference)");
-}
-
 }  // namespace dualeye
