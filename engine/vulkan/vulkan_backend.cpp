@@ -3,7 +3,6 @@
 
 namespace dualeye {
 struct VulkanBackend::Impl {};
-std::vector<VulkanDeviceInfo> list_vulkan_devices() { throw VulkanUnavailable("vulkan backend not built yet"); }
 std::unique_ptr<VulkanBackend> VulkanBackend::create(const StereoRig&, const Marker&, const FitnessParams&,
                                                      const std::string&) {
   throw VulkanUnavailable("vulkan backend not built yet");

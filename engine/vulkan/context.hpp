@@ -1,0 +1,136 @@
+// The small Vulkan layer the compute backends share: one device with a compute queue, host-visible buffers,
+// compute pipelines over storage buffers, and one reusable command buffer submitted synchronously. Kernels
+// record into a CommandStream so several of them (fitness, then the evolution steps) can chain in one
+// submission. Everything here throws VulkanUnavailable (set-up) or VulkanDeviceLost / std::runtime_error
+// (a failed call, named with its VkResult).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <initializer_list>
+#include <span>
+#include <string>
+
+#include <vulkan/vulkan.h>
+
+#include "engine/vulkan/vulkan_backend.hpp"
+
+namespace dualeye::vk {
+
+// Throws VulkanDeviceLost for VK_ERROR_DEVICE_LOST, std::runtime_error naming `call` and the result otherwise.
+void check(VkResult result, const char* call);
+const char* result_name(VkResult result);
+
+class VulkanContext {
+ public:
+  // selector: "" (first discrete GPU, else the first device), an index ("1") or a case-insensitive substring
+  // of the device name. Throws VulkanUnavailable naming the selector and listing the devices found.
+  explicit VulkanContext(const std::string& selector);
+  ~VulkanContext();
+  VulkanContext(const VulkanContext&) = delete;
+  VulkanContext& operator=(const VulkanContext&) = delete;
+
+  VkDevice device() const { return device_; }
+  VkPhysicalDevice physical_device() const { return physical_; }
+  VkQueue queue() const { return queue_; }
+  VkCommandPool command_pool() const { return pool_; }
+  const VulkanDeviceInfo& info() const { return info_; }
+  const VkPhysicalDeviceLimits& limits() const { return limits_; }
+  // A memory type with all of `flags` among `type_bits`; throws VulkanUnavailable when there is none.
+  std::uint32_t memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags flags) const;
+
+ private:
+  VkInstance instance_ = VK_NULL_HANDLE;
+  VkPhysicalDevice physical_ = VK_NULL_HANDLE;
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkQueue queue_ = VK_NULL_HANDLE;
+  VkCommandPool pool_ = VK_NULL_HANDLE;
+  VulkanDeviceInfo info_;
+  VkPhysicalDeviceLimits limits_{};
+  VkPhysicalDeviceMemoryProperties memory_{};
+};
+
+// A storage buffer in host-visible, coherent memory, mapped for its whole life: the host writes inputs and
+// reads results through data() with no explicit flushes (enough on lavapipe and unified-memory devices; a
+// staging path for discrete GPUs can come behind the same interface).
+class DeviceBuffer {
+ public:
+  DeviceBuffer(const VulkanContext& context, VkDeviceSize size);
+  ~DeviceBuffer();
+  DeviceBuffer(DeviceBuffer&& other) noexcept;
+  DeviceBuffer& operator=(DeviceBuffer&& other) noexcept;
+  DeviceBuffer(const DeviceBuffer&) = delete;
+  DeviceBuffer& operator=(const DeviceBuffer&) = delete;
+
+  VkBuffer handle() const { return buffer_; }
+  VkDeviceSize size() const { return size_; }
+  void* data() const { return mapped_; }
+  template <class T>
+  std::span<T> as() const {
+    return {static_cast<T*>(mapped_), static_cast<std::size_t>(size_ / sizeof(T))};
+  }
+
+ private:
+  void release() noexcept;
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkBuffer buffer_ = VK_NULL_HANDLE;
+  VkDeviceMemory memory_ = VK_NULL_HANDLE;
+  VkDeviceSize size_ = 0;
+  void* mapped_ = nullptr;
+};
+
+// A compute shader whose bindings 0..bindings-1 of set 0 are storage buffers, with one push-constant block.
+// Descriptor sets come from the pipeline's own pool (max_sets of them, freed with the pipeline), so a kernel
+// dispatched over different buffers in one submission simply holds several sets.
+class ComputePipeline {
+ public:
+  ComputePipeline(const VulkanContext& context, std::span<const std::uint32_t> spirv, std::uint32_t bindings,
+                  std::uint32_t push_constant_bytes, std::uint32_t max_sets = 4);
+  ~ComputePipeline();
+  ComputePipeline(const ComputePipeline&) = delete;
+  ComputePipeline& operator=(const ComputePipeline&) = delete;
+
+  // A set with buffers[i] (whole) at binding i; exactly `bindings` buffers.
+  VkDescriptorSet make_set(std::initializer_list<const DeviceBuffer*> buffers);
+  // Re-points an existing set (only while no pending submission uses it).
+  void update_set(VkDescriptorSet set, std::initializer_list<const DeviceBuffer*> buffers) const;
+  // Binds the pipeline and set, pushes `push` (push_constant_bytes of it) and dispatches.
+  void dispatch(VkCommandBuffer cmd, VkDescriptorSet set, const void* push, std::uint32_t groups_x,
+                std::uint32_t groups_y = 1, std::uint32_t groups_z = 1) const;
+
+ private:
+  void destroy() noexcept;
+  VkDevice device_ = VK_NULL_HANDLE;
+  std::uint32_t bindings_ = 0, push_bytes_ = 0;
+  VkShaderModule module_ = VK_NULL_HANDLE;
+  VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
+  VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  VkPipeline pipeline_ = VK_NULL_HANDLE;
+  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+};
+
+// Makes every shader write before it visible to later shader reads and to the host (between chained kernels,
+// and before reading results back).
+void compute_barrier(VkCommandBuffer cmd);
+
+// One primary command buffer and its fence, reused call after call: begin(), record kernels into cmd(),
+// submit_and_wait(). The context must outlive it.
+class CommandStream {
+ public:
+  explicit CommandStream(const VulkanContext& context);
+  ~CommandStream();
+  CommandStream(const CommandStream&) = delete;
+  CommandStream& operator=(const CommandStream&) = delete;
+
+  VkCommandBuffer begin();
+  VkCommandBuffer cmd() const { return cmd_; }
+  // Ends recording, submits to the context's queue and waits. VulkanDeviceLost on VK_ERROR_DEVICE_LOST.
+  void submit_and_wait();
+
+ private:
+  const VulkanContext& context_;
+  VkCommandBuffer cmd_ = VK_NULL_HANDLE;
+  VkFence fence_ = VK_NULL_HANDLE;
+};
+
+}  // namespace dualeye::vk
