@@ -54,7 +54,8 @@ add_custom_target(dualeye_shaders DEPENDS ${DUALEYE_SHADER_HEADERS})
 add_dependencies(dualeye_engine dualeye_shaders)
 target_include_directories(dualeye_engine PRIVATE ${CMAKE_BINARY_DIR}/generated)
 
-file(GLOB_RECURSE DUALEYE_HOST_SOURCES CONFIGURE_DEPENDS host/io/*.cpp host/sim/*.cpp host/dock/*.cpp)
+file(GLOB_RECURSE DUALEYE_HOST_SOURCES CONFIGURE_DEPENDS host/io/*.cpp host/sim/*.cpp host/dock/*.cpp
+                                                      host/perf/*.cpp)
 add_library(dualeye_host STATIC ${DUALEYE_HOST_SOURCES})
 target_link_libraries(dualeye_host PUBLIC dualeye_engine dualeye_opencv yaml-cpp)
 

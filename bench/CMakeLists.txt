@@ -1,4 +1,7 @@
 find_package(benchmark REQUIRED)
 
-add_executable(bench_reference bench_reference.cpp)
-target_link_libraries(bench_reference PRIVATE dualeye_host benchmark::benchmark)
+# bench_fitness: fitness per backend and population. bench_pipeline: segmentation and whole tracker frames.
+foreach(program IN ITEMS bench_fitness bench_pipeline)
+  add_executable(${program} ${program}.cpp)
+  target_link_libraries(${program} PRIVATE dualeye_host benchmark::benchmark)
+endforeach()

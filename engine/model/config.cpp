@@ -54,6 +54,7 @@ void validate(const TrackerConfig& config) {
   require(fitness.detect_threshold >= 0 && fitness.detect_threshold <= 1, "fitness.detect_threshold", "in [0, 1]",
           fitness.detect_threshold);
   require(fitness.ring_scale > 1, "fitness.ring_scale", "> 1", fitness.ring_scale);
+  require(config.cpu_threads >= 0, "cpu_threads", ">= 0", config.cpu_threads);
 }
 
 }  // namespace dualeye

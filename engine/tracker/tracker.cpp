@@ -54,7 +54,7 @@ struct Tracker::Impl {
         config((validate(config_in), config_in)),
         codec(config.search, config.ga.bits),
         stereo{CameraModel(rig.left), CameraModel(rig.right), rig.T_right_left},
-        backend(make_backend(config.backend, rig, marker, config.fitness)),
+        backend(make_backend(config.backend, rig, marker, config.fitness, {config.device, config.cpu_threads, {}})),
         ga(codec, config.ga, sphere_centres(marker)) {}
 
   StereoRig rig;

@@ -171,7 +171,7 @@ Runner add_dock_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("dock", "closed-loop docking simulation: the vehicle sees the marker and docks");
   cmd->add_option("--scenario", o->scenario, "scenario name (see `dualeye scenarios`)")->capture_default_str();
   cmd->add_option("--out", o->out, "output folder, created if missing")->capture_default_str();
-  cmd->add_option("--backend", o->backend, "fitness backend (auto | cpu | reference)");
+  cmd->add_option("--backend", o->backend, "fitness backend (auto | cpu | reference | simd | vulkan)");
   cmd->add_option("--runs", o->runs, "number of seeded runs (seeds S..S+N-1)")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();

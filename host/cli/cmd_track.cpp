@@ -94,7 +94,7 @@ Runner add_track_command(CLI::App& app) {
   cmd->add_option("--sbs", o->sbs, "one side-by-side stereo source instead of --left/--right");
   cmd->add_option("--out", o->out, "pose output: .csv or .jsonl")->required();
   cmd->add_option("--overlay", o->overlay, "write frames with the model drawn: a video (.avi/.mp4) or a folder");
-  cmd->add_option("--backend", o->backend, "fitness backend: auto | cpu | reference (overrides the config)");
+  cmd->add_option("--backend", o->backend, "fitness backend: auto | cpu | reference | simd | vulkan (overrides the config)");
   cmd->add_option("--frames", o->frames, "stop after N frames");
   cmd->add_option("--fps", o->fps, "frame rate for time_s when the source does not give one (default 30)");
   return [o] { return run_track(*o); };

@@ -15,5 +15,6 @@ Runner add_render_command(CLI::App& app);
 Runner add_compare_command(CLI::App& app);
 Runner add_dock_command(CLI::App& app);
 Runner add_scenarios_command(CLI::App& app);
+Runner add_bench_command(CLI::App& app);
 
 }  // namespace dualeye::cli

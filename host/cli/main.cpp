@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   add(dualeye::cli::add_compare_command);
   add(dualeye::cli::add_dock_command);
   add(dualeye::cli::add_scenarios_command);
+  add(dualeye::cli::add_bench_command);
 
   try {
     app.parse(argc, argv);

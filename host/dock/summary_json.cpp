@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "host/io/errors.hpp"
+#include "host/io/json_text.hpp"
 #include "host/io/number_format.hpp"
 
 namespace dualeye::dock {
@@ -17,15 +18,6 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-std::string quoted(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) >= 0x20) out += c;
-  }
-  return out + "\"";
-}
-
 std::string time_or_null(double time_s) { return time_s < 0 ? "null" : fixed(time_s, 3); }
 
 std::string outcome_fields(const DockOutcome& run, const std::string& indent) {
@@ -34,8 +26,8 @@ std::string outcome_fields(const DockOutcome& run, const std::string& indent) {
       << indent << "\"docked\": " << (run.docked ? "true" : "false") << ",\n"
       << indent << "\"time_to_dock_s\": " << time_or_null(run.docked ? run.time_to_dock_s : -1) << ",\n"
       << indent << "\"final_error_mm\": " << fixed(run.final_error_mm, 2) << ",\n"
-      << indent << "\"final_state\": " << quoted(to_string(run.final_state)) << ",\n"
-      << indent << "\"final_reason\": " << quoted(run.final_reason) << ",\n"
+      << indent << "\"final_state\": " << json_string(to_string(run.final_state)) << ",\n"
+      << indent << "\"final_reason\": " << json_string(run.final_reason) << ",\n"
       << indent << "\"sim_time_s\": " << fixed(run.sim_time_s, 3) << ",\n"
       << indent << "\"wall_s\": " << fixed(run.wall_s, 2);
   return out.str();
@@ -59,8 +51,8 @@ SummaryStats summary_stats(const std::vector<DockOutcome>& runs) {
 void write_summary_json(const std::string& path, const DockSummary& summary) {
   std::ofstream out(path);
   if (!out) throw InputError(path + ": cannot create");
-  out << "{\n  \"scenario\": " << quoted(summary.scenario) << ",\n  \"vehicle\": " << quoted(summary.vehicle)
-      << ",\n  \"controller\": " << quoted(summary.controller) << ",\n";
+  out << "{\n  \"scenario\": " << json_string(summary.scenario) << ",\n  \"vehicle\": " << json_string(summary.vehicle)
+      << ",\n  \"controller\": " << json_string(summary.controller) << ",\n";
   if (summary.runs.size() == 1) {
     out << outcome_fields(summary.runs.front(), "  ") << "\n}\n";
   } else {

@@ -73,12 +73,15 @@ std::optional<Transform> read_rig(const YamlField& rig) {
 
 ConfigFile load_config(const std::string& path) {
   const YamlField root = YamlField::load_file(path);
-  root.allow_only({"search", "ga", "fitness", "backend", "rig", "control", "docking", "vehicle"});
+  root.allow_only({"search", "ga", "fitness", "backend", "device", "cpu_threads", "rig", "control", "docking",
+                   "vehicle"});
   ConfigFile config;
   read_search(root["search"], config.tracker.search);
   read_ga(root["ga"], config.tracker.ga);
   read_fitness(root["fitness"], config.tracker.fitness);
   set(root["backend"], config.tracker.backend);
+  set(root["device"], config.tracker.device);
+  set(root["cpu_threads"], config.tracker.cpu_threads);
   config.T_H_cam = read_rig(root["rig"]);
   read_dock_sections(root, config.dock);
   try {
