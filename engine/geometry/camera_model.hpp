@@ -25,6 +25,9 @@ class CameraModel {
   // Normalised radius up to which the radial map is monotonic and which covers the image with a margin.
   double max_valid_radius() const { return max_valid_radius_; }
   const CameraIntrinsics& intrinsics() const { return intrinsics_; }
+  // OpenCV's 14 coefficients (zero-padded) and the tilt matrix, for backends that re-evaluate distort_to_pixel.
+  const double* distortion_coefficients() const { return k_; }
+  const Eigen::Matrix3d& tilt_matrix() const { return tilt_; }
 
  private:
   CameraIntrinsics intrinsics_;

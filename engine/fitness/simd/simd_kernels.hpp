@@ -1,0 +1,44 @@
+// The plain data the Highway kernels read (no Highway types here), and their dispatching entry points.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "dualeye/pose.hpp"
+#include "engine/fitness/backend.hpp"
+
+namespace dualeye::simd {
+
+struct KernelCamera {
+  double k[14] = {};  // CameraModel's zero-padded OpenCV coefficients
+  double tilt[9] = {};  // row-major
+  double fx = 0, fy = 0, cx = 0, cy = 0, max_valid_radius = 0;
+  int width = 0, height = 0;
+  // 16-bit prefix sums, [class][row][col], width + 1 entries a row; set per frame.
+  const std::uint16_t* table = nullptr;
+};
+
+struct KernelSphere {
+  double x = 0, y = 0, z = 0, radius_mm = 0;
+  int class_index = 0;
+};
+
+struct KernelModel {
+  KernelCamera cameras[2];
+  double right_left_q[4] = {};  // x, y, z, w of T_right_left
+  double right_left_t[3] = {};
+  std::vector<KernelSphere> spheres;
+  double ring_scale = 1.5;
+};
+
+// fitness[i] of poses[i], i < n; traces, when not null, gets (pose * 2 + camera) * spheres + sphere as
+// SphereTrace (bounds_signature left 0).
+void evaluate_poses(const KernelModel& model, const Transform* poses, std::size_t n, double* fitness,
+                    SphereTrace* traces);
+// count_disk of one circle on the camera's table, as evaluate_poses counts it (exposed for the span tests).
+DiskCounts count_circle(const KernelCamera& camera, int class_index, const Circle& circle, double ring_scale);
+// The instruction set evaluate_poses dispatches to.
+const char* dispatched_target();
+
+}  // namespace dualeye::simd

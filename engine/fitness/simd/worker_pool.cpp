@@ -1,0 +1,65 @@
+#include "engine/fitness/simd/worker_pool.hpp"
+
+#include <algorithm>
+
+namespace dualeye::simd {
+
+WorkerPool::WorkerPool(int threads) {
+  const int total = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  for (int i = 1; i < total; ++i) workers_.emplace_back([this] { worker_loop(); });
+}
+
+WorkerPool::~WorkerPool() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  for (std::thread& t : workers_) t.join();
+}
+
+// Parts are handed out one at a time under the lock: jobs are a handful of large parts, so contention is nil.
+void WorkerPool::take_parts() {
+  std::unique_lock lock(mutex_);
+  while (next_ < parts_) {
+    const std::size_t i = next_++;
+    const auto* job = job_;
+    lock.unlock();
+    (*job)(i);
+    lock.lock();
+    if (++finished_ == parts_) done_.notify_all();
+  }
+}
+
+void WorkerPool::worker_loop() {
+  std::size_t seen = 0;
+  for (;;) {
+    {
+      std::unique_lock lock(mutex_);
+      wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
+      if (stop_) return;
+      seen = generation_;
+    }
+    take_parts();
+  }
+}
+
+void WorkerPool::run(std::size_t parts, const std::function<void(std::size_t)>& part) {
+  if (workers_.empty() || parts <= 1) {
+    for (std::size_t i = 0; i < parts; ++i) part(i);
+    return;
+  }
+  {
+    std::lock_guard lock(mutex_);
+    job_ = &part;
+    parts_ = parts;
+    next_ = finished_ = 0;
+    ++generation_;
+  }
+  wake_.notify_all();
+  take_parts();
+  std::unique_lock lock(mutex_);
+  done_.wait(lock, [&] { return finished_ == parts_; });
+}
+
+}  // namespace dualeye::simd

@@ -1,0 +1,221 @@
+// The simd backend against the scalar reference on rendered frames. The simd backend is bit-identical to the
+// reference: the same circles (every double), the same counts, bounds_signature of the reference's circle and
+// the same fitness, compared with ==, no tolerance.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "engine/fitness/reference_backend.hpp"
+#include "engine/fitness/simd/narrow_prefix.hpp"
+#include "engine/fitness/simd/simd_backend.hpp"
+#include "engine/fitness/simd/simd_kernels.hpp"
+#include "engine/segmentation/segmented_image.hpp"
+#include "host/io/image_view.hpp"
+#include "host/sim/renderer.hpp"
+#include "host/sim/scene.hpp"
+
+namespace dualeye {
+namespace {
+
+struct Frame {
+  sim::Scene scene = sim::default_scene();
+  Transform truth;
+  SegmentedImage left, right;
+  Frame() {
+    truth.translation_mm = {10, 15, 650};
+    truth.rotation = from_rpy_deg({3, -4, 5});
+    const sim::StereoFrame frame = sim::StereoRenderer(scene).render(truth, 1);
+    left = segment(view_of(frame.left), scene.marker.classes);
+    right = segment(view_of(frame.right), scene.marker.classes);
+  }
+};
+
+const Frame& frame() {
+  static const Frame f;
+  return f;
+}
+
+// Around the truth, as a tracking population is.
+std::vector<Transform> near_truth(std::size_t n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> mm(0, 10), deg(0, 3);
+  std::vector<Transform> poses(n);
+  for (Transform& T : poses) {
+    T.translation_mm = frame().truth.translation_mm + Eigen::Vector3d(mm(rng), mm(rng), mm(rng));
+    T.rotation = frame().truth.rotation * from_rpy_deg({deg(rng), deg(rng), deg(rng)});
+  }
+  return poses;
+}
+
+// Anywhere: partly or wholly out of the image, behind the camera, too close (huge disks) or far (tiny ones).
+std::vector<Transform> anywhere(std::size_t n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> x(-600, 600), y(-400, 400), z(-300, 3000), unit(-1, 1);
+  std::vector<Transform> poses(n);
+  for (Transform& T : poses) {
+    T.translation_mm = {x(rng), y(rng), z(rng)};
+    T.rotation = canonical(Eigen::Quaterniond(unit(rng), unit(rng), unit(rng), unit(rng)));
+  }
+  return poses;
+}
+
+void expect_same_circle(const Circle& a, const Circle& b, const std::string& where) {
+  EXPECT_EQ(a.cx_px, b.cx_px) << where;
+  EXPECT_EQ(a.cy_px, b.cy_px) << where;
+  EXPECT_EQ(a.r_px, b.r_px) << where;
+}
+
+void expect_same_counts(const DiskCounts& a, const DiskCounts& b, const std::string& where) {
+  EXPECT_EQ(a.inside_class, b.inside_class) << where;
+  EXPECT_EQ(a.inside_area, b.inside_area) << where;
+  EXPECT_EQ(a.ring_class, b.ring_class) << where;
+}
+
+// Every trace, and fitness from evaluate, equal to the reference's. Returns how many spheres were visible.
+std::size_t expect_identical(const std::vector<Transform>& poses, int threads, const FitnessParams& params = {}) {
+  const Frame& f = frame();
+  ReferenceBackend reference(f.scene.rig, f.scene.marker, params);
+  reference.set_frame(f.left, f.right);
+  SimdBackend simd(f.scene.rig, f.scene.marker, params, threads);
+  simd.set_frame(f.left, f.right);
+  std::vector<double> fitness(poses.size());
+  simd.evaluate(poses, fitness);
+  const PoseTraces traces = simd.trace(poses);
+  const std::size_t spheres = f.scene.marker.spheres.size();
+  ASSERT_EQ(traces.size(), poses.size() * 2 * spheres);
+  const int width = f.left.width(), height = f.left.height();
+  std::size_t visible = 0;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const PoseFitness truth = reference.evaluate_detail(poses[i]);
+    ASSERT_EQ(fitness[i], truth.fitness) << "pose " << i;
+    for (int cam = 0; cam < 2; ++cam) {
+      for (std::size_t s = 0; s < spheres; ++s) {
+        const std::string where = "pose " + std::to_string(i) + " camera " + std::to_string(cam) + " sphere " +
+                                  std::to_string(s);
+        const SphereTrace& t = traces[(i * 2 + cam) * spheres + s];
+        const SphereSilhouette& ref = truth.silhouettes[cam][s];
+        ASSERT_EQ(t.visible, ref.visible) << where;
+        if (!ref.visible) continue;
+        ++visible;
+        expect_same_circle(t.circle, ref.circle, where);
+        expect_same_counts(t.counts, truth.counts[cam][s], where);
+        EXPECT_EQ(t.bounds_signature, bounds_signature(ref.circle, params.ring_scale, width, height)) << where;
+      }
+    }
+  }
+  return visible;
+}
+
+TEST(SimdBackend, DispatchesToAnInstructionSet) {
+  const Frame& f = frame();
+  SimdBackend simd(f.scene.rig, f.scene.marker, FitnessParams{}, 1);
+  EXPECT_STRNE(simd.target(), "");
+  EXPECT_STREQ(simd.name(), "simd");
+}
+
+TEST(SimdBackend, IdenticalToReferenceNearTheTruth) {
+  for (int threads : {1, 2}) {
+    for (std::size_t n : {1u, 7u, 60u, 1000u, 5000u}) {
+      SCOPED_TRACE("threads " + std::to_string(threads) + " population " + std::to_string(n));
+      EXPECT_GT(expect_identical(near_truth(n, static_cast<unsigned>(n + threads)), threads), 0u);
+    }
+  }
+}
+
+TEST(SimdBackend, IdenticalToReferenceAnywhereInTheSearchSpace) {
+  std::size_t visible = 0;
+  for (int threads : {1, 2}) {
+    for (std::size_t n : {1u, 7u, 60u, 1000u, 5000u}) {
+      SCOPED_TRACE("threads " + std::to_string(threads) + " population " + std::to_string(n));
+      visible += expect_identical(anywhere(n, static_cast<unsigned>(100 + n + threads)), threads);
+    }
+  }
+  EXPECT_GT(visible, 100u);
+}
+
+TEST(SimdBackend, IdenticalToReferenceWithOtherRings) {
+  for (double ring_scale : {1.0, 0.5, 2.0, -1.5}) {
+    SCOPED_TRACE("ring_scale " + std::to_string(ring_scale));
+    FitnessParams params;
+    params.ring_scale = ring_scale;
+    expect_identical(near_truth(300, 3), 2, params);
+  }
+}
+
+// Circles whose centres and radii sit on or 1 ulp off lattice points, where rows' spans end exactly on the
+// circle and the sqrt guess must be settled by the predicate.
+TEST(SimdBackend, CountsIdenticalOnLatticeCircles) {
+  const Frame& f = frame();
+  std::vector<std::uint16_t> table;
+  simd::narrow_prefix(f.left, table);
+  simd::KernelCamera camera;
+  camera.width = f.left.width(), camera.height = f.left.height(), camera.table = table.data();
+  const auto around = [](double v) {
+    return std::vector<double>{std::nextafter(v, -1e300), v, std::nextafter(v, 1e300)};
+  };
+  std::vector<double> centres;
+  for (double c : {-3.0, 0.0, 100.0, 100.5, 317.0, 639.0, 640.5}) {
+    for (double v : around(c)) centres.push_back(v);
+  }
+  std::vector<double> radii = {0.0, 1e-300, 0.5, 1.0, 2.0};
+  for (double r2 : {25.0, 50.0, 65.0, 325.0, 425.0, 1105.0}) {  // sums of two squares in several ways
+    for (double v : around(std::sqrt(r2))) radii.push_back(v);
+  }
+  for (double v : around(20.0)) radii.push_back(v);
+  radii.push_back(900.0);
+  int checked = 0;
+  for (double ring_scale : {1.5, 1.0, 2.0}) {
+    for (double cx : centres) {
+      for (double cy : centres) {
+        for (double r : radii) {
+          const Circle circle{cx, cy, r};
+          const DiskCounts want = count_disk(f.left, 0, circle, ring_scale);
+          const DiskCounts got = simd::count_circle(camera, 0, circle, ring_scale);
+          expect_same_counts(got, want,
+                             "circle " + std::to_string(cx) + " " + std::to_string(cy) + " " + std::to_string(r));
+          ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 1000);
+}
+
+TEST(SimdBackend, RejectsFramesAsTheReferenceDoes) {
+  const Frame& f = frame();
+  ReferenceBackend reference(f.scene.rig, f.scene.marker, FitnessParams{});
+  SimdBackend simd(f.scene.rig, f.scene.marker, FitnessParams{});
+  const SegmentedImage small(320, 240, static_cast<int>(f.scene.marker.classes.size()));
+  const SegmentedImage one_class(f.left.width(), f.left.height(), 1);
+  const auto message = [](auto&& call) {
+    try {
+      call();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no throw");
+  };
+  for (const auto& [left, right] : {std::pair{&small, &f.right}, std::pair{&f.left, &small},
+                                    std::pair{&one_class, &f.right}, std::pair{&f.left, &one_class}}) {
+    const std::string want = message([&] { reference.set_frame(*left, *right); });
+    EXPECT_NE(want, "no throw");
+    EXPECT_EQ(message([&] { simd.set_frame(*left, *right); }), want);
+  }
+}
+
+TEST(SimdBackend, EvaluateChecksSizesAndFrame) {
+  const Frame& f = frame();
+  SimdBackend simd(f.scene.rig, f.scene.marker, FitnessParams{});
+  const std::vector<Transform> poses(3);
+  std::vector<double> fitness(3);
+  EXPECT_THROW(simd.evaluate(poses, fitness), std::logic_error);
+  simd.set_frame(f.left, f.right);
+  std::vector<double> short_fitness(2);
+  EXPECT_THROW(simd.evaluate(poses, short_fitness), std::invalid_argument);
+  EXPECT_NO_THROW(simd.evaluate(poses, fitness));
+}
+
+}  // namespace
+}  // namespace dualeye
