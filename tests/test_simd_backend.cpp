@@ -73,8 +73,9 @@ void expect_same_counts(const DiskCounts& a, const DiskCounts& b, const std::str
   EXPECT_EQ(a.ring_class, b.ring_class) << where;
 }
 
-// Every trace, and fitness from evaluate, equal to the reference's. Returns how many spheres were visible.
-std::size_t expect_identical(const std::vector<Transform>& poses, int threads, const FitnessParams& params = {}) {
+// Every trace, and fitness from evaluate, equal to the reference's; visible counts the visible spheres.
+void expect_identical(const std::vector<Transform>& poses, int threads, std::size_t& visible,
+                      const FitnessParams& params = {}) {
   const Frame& f = frame();
   ReferenceBackend reference(f.scene.rig, f.scene.marker, params);
   reference.set_frame(f.left, f.right);
@@ -86,7 +87,6 @@ std::size_t expect_identical(const std::vector<Transform>& poses, int threads, c
   const std::size_t spheres = f.scene.marker.spheres.size();
   ASSERT_EQ(traces.size(), poses.size() * 2 * spheres);
   const int width = f.left.width(), height = f.left.height();
-  std::size_t visible = 0;
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const PoseFitness truth = reference.evaluate_detail(poses[i]);
     ASSERT_EQ(fitness[i], truth.fitness) << "pose " << i;
@@ -105,7 +105,6 @@ std::size_t expect_identical(const std::vector<Transform>& poses, int threads, c
       }
     }
   }
-  return visible;
 }
 
 TEST(SimdBackend, DispatchesToAnInstructionSet) {
@@ -119,7 +118,9 @@ TEST(SimdBackend, IdenticalToReferenceNearTheTruth) {
   for (int threads : {1, 2}) {
     for (std::size_t n : {1u, 7u, 60u, 1000u, 5000u}) {
       SCOPED_TRACE("threads " + std::to_string(threads) + " population " + std::to_string(n));
-      EXPECT_GT(expect_identical(near_truth(n, static_cast<unsigned>(n + threads)), threads), 0u);
+      std::size_t visible = 0;
+      expect_identical(near_truth(n, static_cast<unsigned>(n + threads)), threads, visible);
+      EXPECT_GT(visible, 0u);
     }
   }
 }
@@ -129,7 +130,7 @@ TEST(SimdBackend, IdenticalToReferenceAnywhereInTheSearchSpace) {
   for (int threads : {1, 2}) {
     for (std::size_t n : {1u, 7u, 60u, 1000u, 5000u}) {
       SCOPED_TRACE("threads " + std::to_string(threads) + " population " + std::to_string(n));
-      visible += expect_identical(anywhere(n, static_cast<unsigned>(100 + n + threads)), threads);
+      expect_identical(anywhere(n, static_cast<unsigned>(100 + n + threads)), threads, visible);
     }
   }
   EXPECT_GT(visible, 100u);
@@ -140,7 +141,9 @@ TEST(SimdBackend, IdenticalToReferenceWithOtherRings) {
     SCOPED_TRACE("ring_scale " + std::to_string(ring_scale));
     FitnessParams params;
     params.ring_scale = ring_scale;
-    expect_identical(near_truth(300, 3), 2, params);
+    std::size_t visible = 0;
+    expect_identical(near_truth(300, 3), 2, visible, params);
+    EXPECT_GT(visible, 0u);
   }
 }
 
