@@ -1,0 +1,206 @@
+#include "engine/vulkan/fitness_kernel.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "engine/geometry/camera_model.hpp"
+#include "shaders/fitness.spv.h"
+
+namespace dualeye::vk {
+namespace {
+
+// Mirrors of shaders/fitness_common.glsl's std430 blocks: 4-byte scalars only, so no padding on either side.
+struct CameraParams {
+  float fx, fy, cx, cy;
+  float k[14];
+  float tilt[9];
+  float max_radius;
+  std::int32_t width, height;
+  std::uint32_t table_offset;
+};
+struct SphereParams {
+  float x, y, z, radius;
+  std::int32_t class_index;
+};
+struct ParamsHeader {
+  CameraParams cameras[2];
+  float R_right_left[9];
+  float t_right_left[3];
+  float ring_scale;
+  std::int32_t num_spheres;
+  std::int32_t table_classes;
+};
+static_assert(sizeof(CameraParams) == 31 * 4 && sizeof(SphereParams) == 5 * 4 && sizeof(ParamsHeader) == 77 * 4);
+
+struct Push {
+  std::uint32_t count, base_pose, trace;
+};
+
+constexpr std::uint32_t kWorkgroupSize = 64;  // local_size_x of fitness.comp
+constexpr std::uint32_t kBindings = 5;
+constexpr int kMaxTableWidth = 0xffff;  // a prefix count never exceeds the width; the tables hold 16 bits
+
+int table_classes(const Marker& marker) {
+  int classes = 0;
+  for (std::size_t i = 0; i < marker.spheres.size(); ++i) {
+    const int k = marker.spheres[i].class_index;
+    if (k < 0 || k >= static_cast<int>(marker.classes.size())) {
+      throw std::invalid_argument("fitness: sphere " + std::to_string(i) + " has class_index " + std::to_string(k) +
+                                  ", outside the marker's " + std::to_string(marker.classes.size()) + " classes");
+    }
+    classes = std::max(classes, k + 1);
+  }
+  return classes;
+}
+
+std::size_t camera_entries(const CameraIntrinsics& in, int classes) {
+  return static_cast<std::size_t>(classes) * in.height_px * (in.width_px + 1);
+}
+
+VkDeviceSize table_bytes(const VulkanContext& context, const StereoRig& rig, const Marker& marker) {
+  const int classes = table_classes(marker);
+  for (const CameraIntrinsics* in : {&rig.left, &rig.right}) {
+    if (in->width_px > kMaxTableWidth) {
+      throw VulkanUnavailable("frames " + std::to_string(in->width_px) + " px wide exceed the 16-bit tables");
+    }
+  }
+  const std::size_t entries = camera_entries(rig.left, classes) + camera_entries(rig.right, classes);
+  const VkDeviceSize bytes = (entries + 1) / 2 * 4;
+  if (bytes > context.limits().maxStorageBufferRange) {
+    throw VulkanUnavailable("frame tables of " + std::to_string(bytes) + " bytes exceed device '" +
+                            context.info().name + "''s storage buffer range");
+  }
+  return bytes;
+}
+
+VkDeviceSize params_bytes(const Marker& marker) {
+  // poses_per_group = 64 / (2 * spheres) must be at least one.
+  if (marker.spheres.empty() || marker.spheres.size() * 2 > kWorkgroupSize) {
+    throw VulkanUnavailable("the fitness kernel handles 1 to " + std::to_string(kWorkgroupSize / 2) +
+                            " spheres, the marker has " + std::to_string(marker.spheres.size()));
+  }
+  return sizeof(ParamsHeader) + marker.spheres.size() * sizeof(SphereParams);
+}
+
+CameraParams camera_params(const CameraIntrinsics& intrinsics, std::uint32_t table_offset) {
+  const CameraModel model(intrinsics);
+  CameraParams c{};
+  c.fx = static_cast<float>(intrinsics.fx_px);
+  c.fy = static_cast<float>(intrinsics.fy_px);
+  c.cx = static_cast<float>(intrinsics.cx_px);
+  c.cy = static_cast<float>(intrinsics.cy_px);
+  for (int i = 0; i < 14; ++i) c.k[i] = static_cast<float>(model.distortion_coefficients()[i]);
+  for (int i = 0; i < 9; ++i) c.tilt[i] = static_cast<float>(model.tilt_matrix()(i / 3, i % 3));
+  c.max_radius = static_cast<float>(model.max_valid_radius());
+  c.width = intrinsics.width_px;
+  c.height = intrinsics.height_px;
+  c.table_offset = table_offset;
+  return c;
+}
+
+void write_params(const DeviceBuffer& buffer, const StereoRig& rig, const Marker& marker, const FitnessParams& params,
+                  int classes, const std::size_t* table_offset) {
+  ParamsHeader h{};
+  h.cameras[0] = camera_params(rig.left, static_cast<std::uint32_t>(table_offset[0]));
+  h.cameras[1] = camera_params(rig.right, static_cast<std::uint32_t>(table_offset[1]));
+  const Eigen::Matrix3d R = rig.T_right_left.rotation_matrix();
+  for (int i = 0; i < 9; ++i) h.R_right_left[i] = static_cast<float>(R(i / 3, i % 3));
+  for (int i = 0; i < 3; ++i) h.t_right_left[i] = static_cast<float>(rig.T_right_left.translation_mm[i]);
+  h.ring_scale = static_cast<float>(params.ring_scale);
+  h.num_spheres = static_cast<std::int32_t>(marker.spheres.size());
+  h.table_classes = classes;
+  auto* out = static_cast<unsigned char*>(buffer.data());
+  std::memcpy(out, &h, sizeof h);
+  for (std::size_t i = 0; i < marker.spheres.size(); ++i) {
+    const Sphere& s = marker.spheres[i];
+    const SphereParams p{static_cast<float>(s.center_marker_mm.x()), static_cast<float>(s.center_marker_mm.y()),
+                         static_cast<float>(s.center_marker_mm.z()), static_cast<float>(0.5 * s.diameter_mm),
+                         s.class_index};
+    std::memcpy(out + sizeof h + i * sizeof p, &p, sizeof p);
+  }
+}
+
+}  // namespace
+
+FitnessKernel::FitnessKernel(const VulkanContext& context, const StereoRig& rig, const Marker& marker,
+                             const FitnessParams& params)
+    : context_(context),
+      spheres_(marker.spheres.size()),
+      table_classes_(table_classes(marker)),
+      width_{rig.left.width_px, rig.right.width_px},
+      height_{rig.left.height_px, rig.right.height_px},
+      table_offset_{0, camera_entries(rig.left, table_classes(marker))},
+      pipeline_(context, fitness_spv, kBindings, sizeof(Push), kRecordsPerSubmission),
+      params_(context, params_bytes(marker)),
+      tables_(context, table_bytes(context, rig, marker)),
+      no_trace_(context, 4) {
+  write_params(params_, rig, marker, params, table_classes_, table_offset_);
+  std::memset(tables_.data(), 0, tables_.size());
+  for (std::uint32_t i = 0; i < kRecordsPerSubmission; ++i) {
+    sets_.push_back(pipeline_.make_set({&params_, &tables_, &no_trace_, &no_trace_, &no_trace_}));
+  }
+}
+
+void FitnessKernel::set_frame(const SegmentedImage& left, const SegmentedImage& right) {
+  const SegmentedImage* images[2] = {&left, &right};
+  auto* entries = static_cast<std::uint16_t*>(tables_.data());
+  for (int cam = 0; cam < 2; ++cam) {
+    const SegmentedImage& image = *images[cam];
+    if (image.width() != width_[cam] || image.height() != height_[cam] || image.num_classes() < table_classes_) {
+      throw std::invalid_argument(std::string("fitness: ") + (cam == 0 ? "left" : "right") + " frame is " +
+                                  std::to_string(image.width()) + "x" + std::to_string(image.height()) + " with " +
+                                  std::to_string(image.num_classes()) + " classes, the kernel expects " +
+                                  std::to_string(width_[cam]) + "x" + std::to_string(height_[cam]) + " with " +
+                                  std::to_string(table_classes_));
+    }
+    std::uint16_t* out = entries + table_offset_[cam];
+    for (int k = 0; k < table_classes_; ++k) {
+      for (int row = 0; row < image.height(); ++row) {
+        const std::int32_t* prefix = image.prefix_row(k, row);
+        out = std::transform(prefix, prefix + image.width() + 1, out,
+                             [](std::int32_t v) { return static_cast<std::uint16_t>(v); });
+      }
+    }
+  }
+}
+
+void FitnessKernel::record(VkCommandBuffer cmd, const DeviceBuffer& poses, const DeviceBuffer& fitness,
+                           std::uint32_t count, const DeviceBuffer* trace) {
+  if (count == 0) return;
+  const VkDescriptorSet set = sets_[next_set_];
+  next_set_ = (next_set_ + 1) % kRecordsPerSubmission;
+  pipeline_.update_set(set, {&params_, &tables_, &poses, &fitness, trace != nullptr ? trace : &no_trace_});
+  const auto poses_per_group = static_cast<std::uint32_t>(kWorkgroupSize / (2 * spheres_));
+  const std::uint32_t max_groups = context_.limits().maxComputeWorkGroupCount[0];
+  for (std::uint32_t base = 0; base < count;) {
+    const std::uint32_t groups = std::min((count - base + poses_per_group - 1) / poses_per_group, max_groups);
+    const Push push{count, base, trace != nullptr ? 1u : 0u};
+    pipeline_.dispatch(cmd, set, &push, groups);
+    base += groups * poses_per_group;
+  }
+}
+
+void FitnessKernel::pack_poses(std::span<const Transform> T_cam_marker, std::span<float> out) {
+  for (std::size_t i = 0; i < T_cam_marker.size(); ++i) {
+    const Transform& T = T_cam_marker[i];
+    const double values[kPoseFloats] = {T.rotation.x(),      T.rotation.y(),      T.rotation.z(),     T.rotation.w(),
+                                        T.translation_mm.x(), T.translation_mm.y(), T.translation_mm.z()};
+    for (std::size_t j = 0; j < kPoseFloats; ++j) out[i * kPoseFloats + j] = static_cast<float>(values[j]);
+  }
+}
+
+SphereTrace FitnessKernel::unpack_trace(const std::uint32_t* w) {
+  SphereTrace t;
+  t.visible = w[0] != 0;
+  t.circle = {std::bit_cast<float>(w[1]), std::bit_cast<float>(w[2]), std::bit_cast<float>(w[3])};
+  t.counts.inside_class = static_cast<std::int32_t>(w[4]);
+  t.counts.ring_class = static_cast<std::int32_t>(w[5]);
+  t.counts.inside_area = static_cast<std::int64_t>((static_cast<std::uint64_t>(w[7]) << 32) | w[6]);
+  t.bounds_signature = w[8];
+  return t;
+}
+
+}  // namespace dualeye::vk

@@ -1,0 +1,60 @@
+// The fitness compute kernel (shaders/fitness.comp) and the device copies of what it reads: the rig, the
+// marker and ring_scale (uploaded once), the frame's prefix tables (uploaded by set_frame). record() only
+// appends a dispatch, so other kernels (GPU-resident evolution) can run before and after it in one submission.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "dualeye/camera.hpp"
+#include "dualeye/config.hpp"
+#include "dualeye/marker.hpp"
+#include "dualeye/pose.hpp"
+#include "engine/fitness/backend.hpp"
+#include "engine/segmentation/segmented_image.hpp"
+#include "engine/vulkan/context.hpp"
+
+namespace dualeye::vk {
+
+class FitnessKernel {
+ public:
+  // Poses on the device: T_cam_marker (left camera) as 7 floats, quaternion x y z w then translation in mm.
+  static constexpr std::size_t kPoseFloats = 7;
+  // Trace words per (pose, camera, sphere), at ((pose * 2 + camera) * spheres + sphere) * kTraceWords.
+  static constexpr std::size_t kTraceWords = 9;
+  // record() calls one submission may hold: each takes its own descriptor set from a ring of this many.
+  static constexpr std::uint32_t kRecordsPerSubmission = 16;
+
+  // Throws VulkanUnavailable when the rig's frames or the marker exceed what the kernel handles (16-bit
+  // tables, the device's buffer range, 32 spheres), std::invalid_argument for a sphere with an unknown class.
+  FitnessKernel(const VulkanContext& context, const StereoRig& rig, const Marker& marker,
+                const FitnessParams& params);
+
+  // Uploads both frames' tables; they must match the calibrated sizes (std::invalid_argument otherwise).
+  // Only while no submission that reads them is pending.
+  void set_frame(const SegmentedImage& left, const SegmentedImage& right);
+
+  // Appends the dispatches scoring poses[0, count) into fitness[0, count) (floats); with `trace`, also writes
+  // the per-sphere trace there. Buffers are sized by the caller (poses kPoseFloats floats each).
+  void record(VkCommandBuffer cmd, const DeviceBuffer& poses, const DeviceBuffer& fitness, std::uint32_t count,
+              const DeviceBuffer* trace = nullptr);
+
+  std::size_t spheres() const { return spheres_; }
+  static void pack_poses(std::span<const Transform> T_cam_marker, std::span<float> out);
+  static SphereTrace unpack_trace(const std::uint32_t* words);
+
+ private:
+  const VulkanContext& context_;
+  std::size_t spheres_ = 0;
+  int table_classes_ = 0;
+  int width_[2] = {}, height_[2] = {};
+  std::size_t table_offset_[2] = {};  // 16-bit entries
+  ComputePipeline pipeline_;
+  DeviceBuffer params_, tables_, no_trace_;
+  std::vector<VkDescriptorSet> sets_;
+  std::uint32_t next_set_ = 0;
+};
+
+}  // namespace dualeye::vk

@@ -1,0 +1,93 @@
+#version 450
+// Fitness of a population: one invocation per (pose, camera, sphere) projects its sphere and counts its disk
+// and ring; the invocations of a pose then meet in shared memory and one of them averages the scores as
+// ReferenceBackend::evaluate_detail does (over spheres, then over the two cameras).
+#extension GL_GOOGLE_include_directive : require
+
+layout(local_size_x = 64) in;
+
+#include "fitness_common.glsl"
+
+// Per pose: quaternion x y z w, translation x y z (mm), T_cam_marker of the left camera.
+layout(std430, binding = 2) readonly buffer Poses { float poses[]; };
+layout(std430, binding = 3) writeonly buffer Fitness { float fitness[]; };
+// Per (pose, camera, sphere), when `trace` is set: visible, cx, cy, r (float bits), inside_class, ring_class,
+// area lo, area hi, bounds signature.
+layout(std430, binding = 4) writeonly buffer Trace { uint trace_words[]; };
+
+layout(push_constant) uniform Push {
+  uint count;      // poses in the buffers
+  uint base_pose;  // first pose of this dispatch (dispatches are split at the group-count limit)
+  uint trace;      // non-zero: write Trace
+};
+
+const uint kTraceWords = 9;
+shared float scores[gl_WorkGroupSize.x];
+
+vec3 marker_point_in_camera(uint pose, vec3 p) {
+  const uint o = pose * 7u;
+  const vec4 q = vec4(poses[o], poses[o + 1], poses[o + 2], poses[o + 3]);
+  const vec3 t = vec3(poses[o + 4], poses[o + 5], poses[o + 6]);
+  // Hamilton rotation of p by the unit quaternion q: p + 2 w (v x p) + 2 v x (v x p).
+  const vec3 uv = cross(q.xyz, p);
+  return p + 2.0 * (q.w * uv + cross(q.xyz, uv)) + t;
+}
+
+vec3 right_from_left(vec3 X) {
+  return vec3(R_right_left[0] * X.x + R_right_left[1] * X.y + R_right_left[2] * X.z,
+              R_right_left[3] * X.x + R_right_left[4] * X.y + R_right_left[5] * X.z,
+              R_right_left[6] * X.x + R_right_left[7] * X.y + R_right_left[8] * X.z) +
+         vec3(t_right_left[0], t_right_left[1], t_right_left[2]);
+}
+
+void main() {
+  const uint lane = gl_LocalInvocationID.x;
+  const uint per_pose = uint(2 * num_spheres);
+  const uint poses_per_group = gl_WorkGroupSize.x / per_pose;
+  const uint pose_in_group = lane / per_pose;
+  const uint item = lane % per_pose;
+  const uint pose = base_pose + gl_WorkGroupID.x * poses_per_group + pose_in_group;
+  const bool in_use = pose_in_group < poses_per_group && pose < count;
+
+  float score = 0;
+  if (in_use) {
+    const int cam = int(item) / num_spheres, sphere = int(item) % num_spheres;
+    const SphereParams sp = spheres[sphere];
+    vec3 C = marker_point_in_camera(pose, vec3(sp.x, sp.y, sp.z));
+    if (cam == 1) C = right_from_left(C);
+    vec3 circle;
+    const bool visible = project_sphere(cameras[cam], C, sp.radius, circle);
+    Counts c = Counts(0, 0, 0u, 0u, 0u);
+    if (visible) {
+      c = count_disk(cameras[cam], sp.class_index, circle, trace != 0u);
+      score = sphere_score(c);
+    }
+    if (trace != 0u) {
+      const uint o = ((pose * 2u + uint(cam)) * uint(num_spheres) + uint(sphere)) * kTraceWords;
+      trace_words[o] = visible ? 1u : 0u;
+      trace_words[o + 1] = floatBitsToUint(circle.x);
+      trace_words[o + 2] = floatBitsToUint(circle.y);
+      trace_words[o + 3] = floatBitsToUint(circle.z);
+      trace_words[o + 4] = uint(c.inside_class);
+      trace_words[o + 5] = uint(c.ring_class);
+      trace_words[o + 6] = c.area_lo;
+      trace_words[o + 7] = c.area_hi;
+      trace_words[o + 8] = c.signature;
+    }
+  }
+  scores[lane] = score;
+  barrier();
+  if (lane < poses_per_group) {
+    const uint p = base_pose + gl_WorkGroupID.x * poses_per_group + lane;
+    if (p < count) {
+      const uint first = lane * per_pose;
+      float camera_fitness[2] = float[2](0, 0);
+      for (int cam = 0; cam < 2; ++cam) {
+        float sum = 0;
+        for (int s = 0; s < num_spheres; ++s) sum += scores[first + uint(cam * num_spheres + s)];
+        camera_fitness[cam] = sum / float(num_spheres);
+      }
+      fitness[p] = (camera_fitness[0] + camera_fitness[1]) / 2.0;
+    }
+  }
+}
