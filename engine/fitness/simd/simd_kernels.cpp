@@ -185,7 +185,7 @@ struct CircleColumns {
   double cx, near, dmin;
 };
 
-// Spans of N rows: lo, hi (empty as near, near - 1). ceil/floor of cx -+ sqrt(R2 - dy2) is proven exact when lo
+// Spans of N rows: lo, hi (empty as near, near - 1). ceil/floor of cx -+ ~sqrt(R2 - dy2) is proven exact when lo
 // is inside and lo - 1 is not (likewise hi); other lanes are settled one by one.
 HWY_INLINE void RowSpans(const CircleColumns& cc, V dy2, double R2, V& lo, V& hi) {
   const D d;
@@ -195,7 +195,10 @@ HWY_INLINE void RowSpans(const CircleColumns& cc, V dy2, double R2, V& lo, V& hi
     return hn::Le(hn::Add(hn::Mul(dx, dx), dy2), R2v);
   };
   const M nonempty = hn::Le(hn::Add(hn::Set(d, cc.dmin), dy2), R2v);
-  const V w = hn::Sqrt(hn::Max(hn::Sub(R2v, dy2), hn::Zero(d)));
+  // A float sqrt is several times cheaper than a double one and off by ~1e-7 of the width, so a guess is almost
+  // always settled by the checks below.
+  const hn::Rebind<float, D> df;
+  const V w = hn::PromoteTo(d, hn::Sqrt(hn::DemoteTo(df, hn::Max(hn::Sub(R2v, dy2), hn::Zero(d)))));
   const V l = hn::Ceil(hn::Sub(cxv, w)), h = hn::Floor(hn::Add(cxv, w));
   const M exact = hn::And(hn::AndNot(inside(hn::Sub(l, one)), inside(l)), hn::AndNot(inside(hn::Add(h, one)), inside(h)));
   lo = hn::IfThenElse(nonempty, l, nearv);
