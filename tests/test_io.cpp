@@ -440,6 +440,8 @@ ga:      {population: 80, generations_per_frame: 7, selection_rate: 0.5, mutatio
           bits: 10, seed: 4000000000, frame_budget_ms: 20, reseed_fraction: 0.25}
 fitness: {detect_threshold: 0.7, ring_scale: 1.8}
 backend: cpu
+device: llvmpipe
+cpu_threads: 3
 rig:     {T_H_cam: {translation_mm: [100, -20, 35], rpy_deg: [0, 0, 0]}}
 )"));
   const TrackerConfig& t = config.tracker;
@@ -458,10 +460,17 @@ rig:     {T_H_cam: {translation_mm: [100, -20, 35], rpy_deg: [0, 0, 0]}}
   EXPECT_EQ(t.fitness.detect_threshold, 0.7);
   EXPECT_EQ(t.fitness.ring_scale, 1.8);
   EXPECT_EQ(t.backend, "cpu");
+  EXPECT_EQ(t.device, "llvmpipe");
+  EXPECT_EQ(t.cpu_threads, 3);
   ASSERT_TRUE(config.T_H_cam.has_value());
   EXPECT_EQ(config.T_H_cam->translation_mm, Eigen::Vector3d(100, -20, 35));
   EXPECT_LT(rotation_angle_deg(config.T_H_cam->rotation, default_T_H_cam().rotation), 1e-9)
       << "rpy [0, 0, 0] is the contract's default forward-looking mount";
+}
+
+TEST_F(ConfigFileTest, BackendKeys) {
+  EXPECT_EQ(load_config(write("device: 1\n")).tracker.device, "1") << "an index is kept as the selector text";
+  EXPECT_EQ(error("cpu_threads: -1\n"), "cpu_threads: must be >= 0, got -1");
 }
 
 TEST_F(ConfigFileTest, EmptyFileKeepsTheDefaults) {

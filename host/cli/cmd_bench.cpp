@@ -1,6 +1,7 @@
 // `dualeye bench [--json FILE]`: the headline throughput set (host/perf/headline.hpp) as a table, one row as
 // each is measured, and optionally as JSON.
 #include <cstdio>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,8 @@ void check(const BenchOptions& o) {
   for (int n : o.headline.populations)
     if (n < 1) throw UsageError("--populations: " + std::to_string(n) + " is not a positive population");
   if (!(o.headline.min_time_s > 0)) throw UsageError("--min-time: must be positive");
+  // Found out now, not after minutes of measuring.
+  if (!o.json.empty() && !std::ofstream(o.json)) throw InputError(o.json + ": cannot create");
 }
 
 void print_row(const perf::HeadlineRow& r) {
