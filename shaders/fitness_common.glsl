@@ -27,11 +27,12 @@ layout(std430, binding = 0) readonly buffer Params {
   SphereParams spheres[];
 };
 
-// Per camera, class, row: width + 1 prefix counts as 16-bit values, two to a word (a count never exceeds the
-// width, which the host keeps below 2^16): half the memory traffic of the int32 tables.
-layout(std430, binding = 1) readonly buffer Tables { uint table_words[]; };
+// Per camera, class, row: width + 1 prefix counts as 16-bit texels (a count never exceeds the width, which the
+// host keeps below 2^16): half the memory of the int32 tables, and a texel fetch, which lavapipe gathers as a
+// vector where it would load a storage buffer lane by lane.
+layout(binding = 1) uniform usamplerBuffer tables;
 
-uint prefix_at(uint entry) { return (table_words[entry >> 1] >> ((entry & 1u) << 4)) & 0xffffu; }
+uint prefix_at(uint entry) { return texelFetch(tables, int(entry)).r; }
 
 const uint kFnvOffset = 2166136261u;
 const uint kFnvPrime = 16777619u;

@@ -201,7 +201,7 @@ DeviceBuffer::DeviceBuffer(const VulkanContext& context, VkDeviceSize size)
   VkBufferCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO;
   info.size = std::max<VkDeviceSize>(size, 4);  // Vulkan forbids empty buffers
-  info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+  info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   try {
     check(vkCreateBuffer(device_, &info, nullptr, &buffer_), "vkCreateBuffer");
@@ -245,9 +245,35 @@ DeviceBuffer& DeviceBuffer::operator=(DeviceBuffer&& other) noexcept {
   return *this;
 }
 
+TexelView::TexelView(const VulkanContext& context, const DeviceBuffer& buffer, VkFormat format)
+    : device_(context.device()) {
+  VkBufferViewCreateInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO;
+  info.buffer = buffer.handle();
+  info.format = format;
+  info.offset = 0;
+  info.range = VK_WHOLE_SIZE;
+  check(vkCreateBufferView(device_, &info, nullptr, &view_), "vkCreateBufferView");
+}
+
+TexelView::~TexelView() { vkDestroyBufferView(device_, view_, nullptr); }
+
+namespace {
+std::vector<Binding> storage_bindings(std::initializer_list<const DeviceBuffer*> buffers) {
+  return {buffers.begin(), buffers.end()};
+}
+}  // namespace
+
 ComputePipeline::ComputePipeline(const VulkanContext& context, std::span<const std::uint32_t> spirv,
                                  std::uint32_t bindings, std::uint32_t push_constant_bytes, std::uint32_t max_sets)
-    : device_(context.device()), bindings_(bindings), push_bytes_(push_constant_bytes) {
+    : ComputePipeline(context, spirv, std::vector<VkDescriptorType>(bindings, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
+                      push_constant_bytes, max_sets) {}
+
+ComputePipeline::ComputePipeline(const VulkanContext& context, std::span<const std::uint32_t> spirv,
+                                 std::span<const VkDescriptorType> types, std::uint32_t push_constant_bytes,
+                                 std::uint32_t max_sets)
+    : device_(context.device()), types_(types.begin(), types.end()), push_bytes_(push_constant_bytes) {
+  const auto bindings = static_cast<std::uint32_t>(types_.size());
   try {
     VkShaderModuleCreateInfo module_info{};
     module_info.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO;
@@ -256,9 +282,18 @@ ComputePipeline::ComputePipeline(const VulkanContext& context, std::span<const s
     check(vkCreateShaderModule(device_, &module_info, nullptr, &module_), "vkCreateShaderModule");
 
     std::vector<VkDescriptorSetLayoutBinding> layout_bindings(bindings);
+    std::vector<VkDescriptorPoolSize> pool_sizes;
     for (std::uint32_t i = 0; i < bindings; ++i) {
-      layout_bindings[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+      layout_bindings[i] = {i, types_[i], 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+      const auto same = std::find_if(pool_sizes.begin(), pool_sizes.end(),
+                                     [&](const VkDescriptorPoolSize& p) { return p.type == types_[i]; });
+      if (same != pool_sizes.end()) {
+        same->descriptorCount += max_sets;
+      } else {
+        pool_sizes.push_back({types_[i], max_sets});
+      }
     }
+    if (pool_sizes.empty()) pool_sizes.push_back({VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1});
     VkDescriptorSetLayoutCreateInfo set_info{};
     set_info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
     set_info.bindingCount = bindings;
@@ -275,7 +310,6 @@ ComputePipeline::ComputePipeline(const VulkanContext& context, std::span<const s
     check(vkCreatePipelineLayout(device_, &layout_info, nullptr, &layout_), "vkCreatePipelineLayout");
 
     VkComputePipelineCreateInfo pipeline_info{};
-
     pipeline_info.sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO;
     pipeline_info.stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
     pipeline_info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
@@ -285,12 +319,11 @@ ComputePipeline::ComputePipeline(const VulkanContext& context, std::span<const s
     check(vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &pipeline_info, nullptr, &pipeline_),
           "vkCreateComputePipelines");
 
-    const VkDescriptorPoolSize pool_size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, std::max(1u, bindings * max_sets)};
     VkDescriptorPoolCreateInfo pool_info{};
     pool_info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
     pool_info.maxSets = max_sets;
-    pool_info.poolSizeCount = 1;
-    pool_info.pPoolSizes = &pool_size;
+    pool_info.poolSizeCount = static_cast<std::uint32_t>(pool_sizes.size());
+    pool_info.pPoolSizes = pool_sizes.data();
     check(vkCreateDescriptorPool(device_, &pool_info, nullptr, &pool_), "vkCreateDescriptorPool");
   } catch (...) {
     destroy();
@@ -310,6 +343,10 @@ void ComputePipeline::destroy() noexcept {
 }
 
 VkDescriptorSet ComputePipeline::make_set(std::initializer_list<const DeviceBuffer*> buffers) {
+  return make_set(storage_bindings(buffers));
+}
+
+VkDescriptorSet ComputePipeline::make_set(std::span<const Binding> bindings) {
   VkDescriptorSetAllocateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
   info.descriptorPool = pool_;
@@ -317,28 +354,39 @@ VkDescriptorSet ComputePipeline::make_set(std::initializer_list<const DeviceBuff
   info.pSetLayouts = &set_layout_;
   VkDescriptorSet set = VK_NULL_HANDLE;
   check(vkAllocateDescriptorSets(device_, &info, &set), "vkAllocateDescriptorSets");
-  update_set(set, buffers);
+  update_set(set, bindings);
   return set;
 }
 
 void ComputePipeline::update_set(VkDescriptorSet set, std::initializer_list<const DeviceBuffer*> buffers) const {
-  if (buffers.size() != bindings_) {
-    throw std::logic_error("vulkan: " + std::to_string(buffers.size()) + " buffers for a pipeline of " +
-                           std::to_string(bindings_) + " bindings");
+  update_set(set, storage_bindings(buffers));
+}
+
+void ComputePipeline::update_set(VkDescriptorSet set, std::span<const Binding> bindings) const {
+  const std::size_t n = types_.size();
+  bool types_match = bindings.size() == n;
+  for (std::size_t i = 0; types_match && i < n; ++i) types_match = bindings[i].type == types_[i];
+  if (!types_match) {
+    throw std::logic_error("vulkan: " + std::to_string(bindings.size()) +
+                           " bindings do not match the pipeline's " + std::to_string(n) + " in number or type");
   }
-  std::vector<VkDescriptorBufferInfo> infos;
-  for (const DeviceBuffer* b : buffers) infos.push_back({b->handle(), 0, VK_WHOLE_SIZE});
-  std::vector<VkWriteDescriptorSet> writes(bindings_);
-  for (std::uint32_t i = 0; i < bindings_; ++i) {
+  std::vector<VkDescriptorBufferInfo> infos(n);
+  std::vector<VkWriteDescriptorSet> writes(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    infos[i] = {bindings[i].buffer, 0, VK_WHOLE_SIZE};
     writes[i] = {};
     writes[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
     writes[i].dstSet = set;
-    writes[i].dstBinding = i;
+    writes[i].dstBinding = static_cast<std::uint32_t>(i);
     writes[i].descriptorCount = 1;
-    writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    writes[i].pBufferInfo = &infos[i];
+    writes[i].descriptorType = types_[i];
+    if (types_[i] == VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER) {
+      writes[i].pTexelBufferView = &bindings[i].view;
+    } else {
+      writes[i].pBufferInfo = &infos[i];
+    }
   }
-  vkUpdateDescriptorSets(device_, bindings_, writes.data(), 0, nullptr);
+  vkUpdateDescriptorSets(device_, static_cast<std::uint32_t>(n), writes.data(), 0, nullptr);
 }
 
 void ComputePipeline::dispatch(VkCommandBuffer cmd, VkDescriptorSet set, const void* push, std::uint32_t groups_x,

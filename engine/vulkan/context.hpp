@@ -10,6 +10,7 @@
 #include <initializer_list>
 #include <span>
 #include <string>
+#include <vector>
 
 #include <vulkan/vulkan.h>
 
@@ -79,21 +80,52 @@ class DeviceBuffer {
   void* mapped_ = nullptr;
 };
 
-// A compute shader whose bindings 0..bindings-1 of set 0 are storage buffers, with one push-constant block.
-// Descriptor sets come from the pipeline's own pool (max_sets of them, freed with the pipeline), so a kernel
-// dispatched over different buffers in one submission simply holds several sets.
+// A view of a DeviceBuffer as a uniform texel buffer (GLSL samplerBuffer / usamplerBuffer), for tables read at
+// scattered places: lavapipe gathers texel fetches as vectors, where it loads storage buffers lane by lane.
+class TexelView {
+ public:
+  TexelView(const VulkanContext& context, const DeviceBuffer& buffer, VkFormat format);
+  ~TexelView();
+  TexelView(const TexelView&) = delete;
+  TexelView& operator=(const TexelView&) = delete;
+  VkBufferView handle() const { return view_; }
+
+ private:
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkBufferView view_ = VK_NULL_HANDLE;
+};
+
+// What one binding of a descriptor set points at: a whole storage buffer or a texel view.
+struct Binding {
+  Binding(const DeviceBuffer* buffer) : type(VK_DESCRIPTOR_TYPE_STORAGE_BUFFER), buffer(buffer->handle()) {}
+  Binding(const TexelView* view) : type(VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER), view(view->handle()) {}
+  VkDescriptorType type;
+  VkBuffer buffer = VK_NULL_HANDLE;
+  VkBufferView view = VK_NULL_HANDLE;
+};
+
+// A compute shader over set 0, bindings 0..n-1, with one push-constant block. Descriptor sets come from the
+// pipeline's own pool (max_sets of them, freed with the pipeline), so a kernel dispatched over different
+// buffers in one submission simply holds several sets.
 class ComputePipeline {
  public:
+  // Every binding a storage buffer.
   ComputePipeline(const VulkanContext& context, std::span<const std::uint32_t> spirv, std::uint32_t bindings,
                   std::uint32_t push_constant_bytes, std::uint32_t max_sets = 4);
+  // Binding i of type types[i] (storage buffers and uniform texel buffers).
+  ComputePipeline(const VulkanContext& context, std::span<const std::uint32_t> spirv,
+                  std::span<const VkDescriptorType> types, std::uint32_t push_constant_bytes,
+                  std::uint32_t max_sets = 4);
   ~ComputePipeline();
   ComputePipeline(const ComputePipeline&) = delete;
   ComputePipeline& operator=(const ComputePipeline&) = delete;
 
-  // A set with buffers[i] (whole) at binding i; exactly `bindings` buffers.
+  // A set with buffers[i] (whole) at binding i; one per binding, of the binding's type.
   VkDescriptorSet make_set(std::initializer_list<const DeviceBuffer*> buffers);
+  VkDescriptorSet make_set(std::span<const Binding> bindings);
   // Re-points an existing set (only while no pending submission uses it).
   void update_set(VkDescriptorSet set, std::initializer_list<const DeviceBuffer*> buffers) const;
+  void update_set(VkDescriptorSet set, std::span<const Binding> bindings) const;
   // Binds the pipeline and set, pushes `push` (push_constant_bytes of it) and dispatches.
   void dispatch(VkCommandBuffer cmd, VkDescriptorSet set, const void* push, std::uint32_t groups_x,
                 std::uint32_t groups_y = 1, std::uint32_t groups_z = 1) const;
@@ -101,7 +133,8 @@ class ComputePipeline {
  private:
   void destroy() noexcept;
   VkDevice device_ = VK_NULL_HANDLE;
-  std::uint32_t bindings_ = 0, push_bytes_ = 0;
+  std::vector<VkDescriptorType> types_;
+  std::uint32_t push_bytes_ = 0;
   VkShaderModule module_ = VK_NULL_HANDLE;
   VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;

@@ -40,7 +40,11 @@ struct Push {
 };
 
 constexpr std::uint32_t kWorkgroupSize = 64;  // local_size_x of fitness.comp
-constexpr std::uint32_t kBindings = 5;
+constexpr VkFormat kTableFormat = VK_FORMAT_R16_UINT;
+// Bindings of fitness.comp: params, tables, poses, fitness, trace.
+constexpr VkDescriptorType kBindingTypes[] = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER,
+                                              VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                                              VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
 constexpr int kMaxTableWidth = 0xffff;  // a prefix count never exceeds the width; the tables hold 16 bits
 
 int table_classes(const Marker& marker) {
@@ -67,13 +71,18 @@ VkDeviceSize table_bytes(const VulkanContext& context, const StereoRig& rig, con
       throw VulkanUnavailable("frames " + std::to_string(in->width_px) + " px wide exceed the 16-bit tables");
     }
   }
-  const std::size_t entries = camera_entries(rig.left, classes) + camera_entries(rig.right, classes);
-  const VkDeviceSize bytes = (entries + 1) / 2 * 4;
-  if (bytes > context.limits().maxStorageBufferRange) {
-    throw VulkanUnavailable("frame tables of " + std::to_string(bytes) + " bytes exceed device '" +
-                            context.info().name + "''s storage buffer range");
+  VkFormatProperties format;
+  vkGetPhysicalDeviceFormatProperties(context.physical_device(), kTableFormat, &format);
+  if (!(format.bufferFeatures & VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT)) {
+    throw VulkanUnavailable("device '" + context.info().name + "' cannot read R16_UINT texel buffers");
   }
-  return bytes;
+  const std::size_t entries = camera_entries(rig.left, classes) + camera_entries(rig.right, classes);
+  if (entries > context.limits().maxTexelBufferElements) {
+    throw VulkanUnavailable("frame tables of " + std::to_string(entries) + " entries exceed device '" +
+                            context.info().name + "''s texel buffer limit of " +
+                            std::to_string(context.limits().maxTexelBufferElements));
+  }
+  return entries * sizeof(std::uint16_t);
 }
 
 VkDeviceSize params_bytes(const Marker& marker) {
@@ -133,14 +142,16 @@ FitnessKernel::FitnessKernel(const VulkanContext& context, const StereoRig& rig,
       width_{rig.left.width_px, rig.right.width_px},
       height_{rig.left.height_px, rig.right.height_px},
       table_offset_{0, camera_entries(rig.left, table_classes(marker))},
-      pipeline_(context, fitness_spv, kBindings, sizeof(Push), kRecordsPerSubmission),
+      pipeline_(context, fitness_spv, kBindingTypes, sizeof(Push), kRecordsPerSubmission),
       params_(context, params_bytes(marker)),
       tables_(context, table_bytes(context, rig, marker)),
-      no_trace_(context, 4) {
+      no_trace_(context, 4),
+      tables_view_(context, tables_, kTableFormat) {
   write_params(params_, rig, marker, params, table_classes_, table_offset_);
   std::memset(tables_.data(), 0, tables_.size());
   for (std::uint32_t i = 0; i < kRecordsPerSubmission; ++i) {
-    sets_.push_back(pipeline_.make_set({&params_, &tables_, &no_trace_, &no_trace_, &no_trace_}));
+    const Binding bindings[] = {&params_, &tables_view_, &no_trace_, &no_trace_, &no_trace_};
+    sets_.push_back(pipeline_.make_set(bindings));
   }
 }
 
@@ -172,7 +183,8 @@ void FitnessKernel::record(VkCommandBuffer cmd, const DeviceBuffer& poses, const
   if (count == 0) return;
   const VkDescriptorSet set = sets_[next_set_];
   next_set_ = (next_set_ + 1) % kRecordsPerSubmission;
-  pipeline_.update_set(set, {&params_, &tables_, &poses, &fitness, trace != nullptr ? trace : &no_trace_});
+  const Binding bindings[] = {&params_, &tables_view_, &poses, &fitness, trace != nullptr ? trace : &no_trace_};
+  pipeline_.update_set(set, bindings);
   const auto poses_per_group = static_cast<std::uint32_t>(kWorkgroupSize / (2 * spheres_));
   const std::uint32_t max_groups = context_.limits().maxComputeWorkGroupCount[0];
   for (std::uint32_t base = 0; base < count;) {

@@ -28,7 +28,7 @@ class FitnessKernel {
   static constexpr std::uint32_t kRecordsPerSubmission = 16;
 
   // Throws VulkanUnavailable when the rig's frames or the marker exceed what the kernel handles (16-bit
-  // tables, the device's buffer range, 32 spheres), std::invalid_argument for a sphere with an unknown class.
+  // tables, the device's texel buffer size, 32 spheres), std::invalid_argument for a sphere with an unknown class.
   FitnessKernel(const VulkanContext& context, const StereoRig& rig, const Marker& marker,
                 const FitnessParams& params);
 
@@ -53,6 +53,7 @@ class FitnessKernel {
   std::size_t table_offset_[2] = {};  // 16-bit entries
   ComputePipeline pipeline_;
   DeviceBuffer params_, tables_, no_trace_;
+  TexelView tables_view_;
   std::vector<VkDescriptorSet> sets_;
   std::uint32_t next_set_ = 0;
 };
