@@ -261,6 +261,15 @@ TEST(VulkanDevices, SelectedByIndexAndByNameIgnoringCase) {
   EXPECT_EQ(by_name->device().name, wanted.name);
 }
 
+TEST(VulkanBackendContract, EvaluateBeforeSetFrameIsAnError) {
+  const sim::Scene scene = sim::default_scene();
+  std::unique_ptr<VulkanBackend> vulkan = make_vulkan(scene.rig, scene.marker, "");
+  ASSERT_NE(vulkan, nullptr);
+  const Transform pose;
+  double fitness = 0;
+  EXPECT_THROW(vulkan->evaluate(std::span(&pose, 1), std::span(&fitness, 1)), std::logic_error);
+}
+
 TEST(VulkanDevices, UnmatchedSelectorNamesItselfAndListsTheDevices) {
   const sim::Scene scene = sim::default_scene();
   try {

@@ -1,6 +1,7 @@
 #include "engine/vulkan/context.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <stdexcept>
 #include <utility>
@@ -103,6 +104,9 @@ std::vector<VulkanDeviceInfo> list_vulkan_devices() {
 }
 
 namespace vk {
+namespace {
+std::atomic<std::uint64_t> next_buffer_id{1};
+}  // namespace
 
 const char* result_name(VkResult result) {
   switch (result) {
@@ -197,7 +201,7 @@ std::uint32_t VulkanContext::memory_type(std::uint32_t type_bits, VkMemoryProper
 }
 
 DeviceBuffer::DeviceBuffer(const VulkanContext& context, VkDeviceSize size)
-    : device_(context.device()), size_(size) {
+    : device_(context.device()), size_(size), id_(next_buffer_id++) {
   VkBufferCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO;
   info.size = std::max<VkDeviceSize>(size, 4);  // Vulkan forbids empty buffers
@@ -241,6 +245,7 @@ DeviceBuffer& DeviceBuffer::operator=(DeviceBuffer&& other) noexcept {
     memory_ = std::exchange(other.memory_, VK_NULL_HANDLE);
     size_ = std::exchange(other.size_, 0);
     mapped_ = std::exchange(other.mapped_, nullptr);
+    id_ = std::exchange(other.id_, 0);
   }
   return *this;
 }

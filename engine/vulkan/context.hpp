@@ -64,6 +64,9 @@ class DeviceBuffer {
   DeviceBuffer& operator=(const DeviceBuffer&) = delete;
 
   VkBuffer handle() const { return buffer_; }
+  // Unique over the process's buffers, never reused (a VkBuffer handle may be), so a cached descriptor set
+  // can tell whether it still points at this buffer.
+  std::uint64_t id() const { return id_; }
   VkDeviceSize size() const { return size_; }
   void* data() const { return mapped_; }
   template <class T>
@@ -78,6 +81,7 @@ class DeviceBuffer {
   VkDeviceMemory memory_ = VK_NULL_HANDLE;
   VkDeviceSize size_ = 0;
   void* mapped_ = nullptr;
+  std::uint64_t id_ = 0;
 };
 
 // A view of a DeviceBuffer as a uniform texel buffer (GLSL samplerBuffer / usamplerBuffer), for tables read at

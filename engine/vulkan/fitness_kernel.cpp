@@ -151,7 +151,7 @@ FitnessKernel::FitnessKernel(const VulkanContext& context, const StereoRig& rig,
   std::memset(tables_.data(), 0, tables_.size());
   for (std::uint32_t i = 0; i < kRecordsPerSubmission; ++i) {
     const Binding bindings[] = {&params_, &tables_view_, &no_trace_, &no_trace_, &no_trace_};
-    sets_.push_back(pipeline_.make_set(bindings));
+    sets_.push_back({0, 0, 0, pipeline_.make_set(bindings)});
   }
 }
 
@@ -176,15 +176,25 @@ void FitnessKernel::set_frame(const SegmentedImage& left, const SegmentedImage& 
       }
     }
   }
+  has_frame_ = true;
 }
 
 void FitnessKernel::record(VkCommandBuffer cmd, const DeviceBuffer& poses, const DeviceBuffer& fitness,
                            std::uint32_t count, const DeviceBuffer* trace) {
+  if (!has_frame_) throw std::logic_error("fitness: record before set_frame");
   if (count == 0) return;
-  const VkDescriptorSet set = sets_[next_set_];
-  next_set_ = (next_set_ + 1) % kRecordsPerSubmission;
-  const Binding bindings[] = {&params_, &tables_view_, &poses, &fitness, trace != nullptr ? trace : &no_trace_};
-  pipeline_.update_set(set, bindings);
+  const DeviceBuffer& trace_out = trace != nullptr ? *trace : no_trace_;
+  auto bound = std::find_if(sets_.begin(), sets_.end(), [&](const BoundSet& b) {
+    return b.poses == poses.id() && b.fitness == fitness.id() && b.trace == trace_out.id();
+  });
+  if (bound == sets_.end()) {
+    bound = sets_.begin() + next_set_;
+    next_set_ = (next_set_ + 1) % kRecordsPerSubmission;
+    const Binding bindings[] = {&params_, &tables_view_, &poses, &fitness, &trace_out};
+    pipeline_.update_set(bound->set, bindings);
+    *bound = {poses.id(), fitness.id(), trace_out.id(), bound->set};
+  }
+  const VkDescriptorSet set = bound->set;
   const auto poses_per_group = static_cast<std::uint32_t>(kWorkgroupSize / (2 * spheres_));
   const std::uint32_t max_groups = context_.limits().maxComputeWorkGroupCount[0];
   for (std::uint32_t base = 0; base < count;) {

@@ -24,7 +24,9 @@ class FitnessKernel {
   static constexpr std::size_t kPoseFloats = 7;
   // Trace words per (pose, camera, sphere), at ((pose * 2 + camera) * spheres + sphere) * kTraceWords.
   static constexpr std::size_t kTraceWords = 9;
-  // record() calls one submission may hold: each takes its own descriptor set from a ring of this many.
+  // Distinct (poses, fitness, trace) buffer combinations one submission may record: each has its own
+  // descriptor set, from a ring of this many (records over buffers already bound reuse their set, so any
+  // number of generations over the same buffers fit in one submission).
   static constexpr std::uint32_t kRecordsPerSubmission = 16;
 
   // Throws VulkanUnavailable when the rig's frames or the marker exceed what the kernel handles (16-bit
@@ -37,7 +39,8 @@ class FitnessKernel {
   void set_frame(const SegmentedImage& left, const SegmentedImage& right);
 
   // Appends the dispatches scoring poses[0, count) into fitness[0, count) (floats); with `trace`, also writes
-  // the per-sphere trace there. Buffers are sized by the caller (poses kPoseFloats floats each).
+  // the per-sphere trace there. Buffers are sized by the caller (poses kPoseFloats floats each). Throws
+  // std::logic_error before the first set_frame.
   void record(VkCommandBuffer cmd, const DeviceBuffer& poses, const DeviceBuffer& fitness, std::uint32_t count,
               const DeviceBuffer* trace = nullptr);
 
@@ -54,8 +57,13 @@ class FitnessKernel {
   ComputePipeline pipeline_;
   DeviceBuffer params_, tables_, no_trace_;
   TexelView tables_view_;
-  std::vector<VkDescriptorSet> sets_;
+  struct BoundSet {
+    std::uint64_t poses = 0, fitness = 0, trace = 0;  // DeviceBuffer ids; 0 for none
+    VkDescriptorSet set = VK_NULL_HANDLE;
+  };
+  std::vector<BoundSet> sets_;
   std::uint32_t next_set_ = 0;
+  bool has_frame_ = false;
 };
 
 }  // namespace dualeye::vk
