@@ -69,7 +69,6 @@ int select(const std::vector<VulkanDeviceInfo>& devices, const std::string& sele
 }
 
 std::string device_list(const std::vector<VulkanDeviceInfo>& devices) {
-  if (devices.empty()) return "no devices found";
   std::string list = "devices found:";
   for (const VulkanDeviceInfo& d : devices) {
     list += " " + std::to_string(d.index) + " '" + d.name + "'" + (d.discrete ? " (discrete)" : "") + ";";
@@ -149,6 +148,7 @@ VulkanContext::VulkanContext(const std::string& selector) {
     const std::vector<VkPhysicalDevice> devices = physical_devices(instance_);
     const std::vector<VulkanDeviceInfo> infos = describe(devices);
     const int chosen = select(infos, selector);
+    if (infos.empty()) throw VulkanUnavailable("the Vulkan driver reports no devices");
     if (chosen < 0) {
       throw VulkanUnavailable("no Vulkan device matches '" + selector + "' (" + device_list(infos) + ")");
     }

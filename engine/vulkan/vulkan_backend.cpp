@@ -1,6 +1,7 @@
 #include "engine/vulkan/vulkan_backend.hpp"
 
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "engine/vulkan/context.hpp"
