@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 
@@ -184,6 +185,51 @@ TEST(SimdBackend, CountsIdenticalOnLatticeCircles) {
     }
   }
   EXPECT_GT(checked, 1000);
+}
+
+// Circles whose span ends fall within 1e-3 .. 1e-13 px (about the float error of the fast path and far below it) of a lattice column (chosen through r for a row dy and
+// a column offset dx: r = hypot(dx + eps, dy)), and whose top and bottom rows sit a few ulps either side of
+// dy^2 = r^2: spans the certified fast path must hand to the exact proof, or certify correctly.
+TEST(SimdBackend, CountsIdenticalWhenSpanEndsGrazeTheLattice) {
+  const Frame& f = frame();
+  std::vector<std::uint16_t> table;
+  simd::narrow_prefix(f.left, table);
+  simd::KernelCamera camera;
+  camera.width = f.left.width(), camera.height = f.left.height(), camera.table = table.data();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(0, 1);
+  int checked = 0;
+  const auto check = [&](const Circle& circle, double ring_scale) {
+    const DiskCounts want = count_disk(f.left, 0, circle, ring_scale);
+    const DiskCounts got = simd::count_circle(camera, 0, circle, ring_scale);
+    char where[160];
+    std::snprintf(where, sizeof where, "circle %.17g %.17g %.17g ring %g", circle.cx_px, circle.cy_px, circle.r_px,
+                  ring_scale);
+    expect_same_counts(got, want, where);
+    ++checked;
+  };
+  for (double eps : {1e-3, 1e-4, 5e-5, 3e-5, 2e-5, 1e-5, 1e-6, 1e-7, 1e-9, 1e-12, 1e-13, 0.0}) {
+    for (double sign : {-1.0, 1.0}) {
+      for (int trial = 0; trial < 120; ++trial) {
+        // Centres just above a power of two put the left end on a finer float grid than the centre's.
+        const double cx = trial % 2 ? 20 + 600 * unit(rng) : (trial % 4 ? 256 : 512) + 8 * unit(rng);
+        const double cy = 20 + 440 * unit(rng);
+        const double dy = std::floor(cy) + 1 + std::floor(15 * unit(rng)) - cy;  // a row below cy
+        const double k = 5 + std::floor(10 * unit(rng));
+        const double dx = trial % 3 ? std::ceil(cx) + k - cx : cx - (std::floor(cx) - k);  // to a column right, left
+        const double r = std::hypot(dx + sign * eps, dy);
+        check({cx, cy, r}, 1.5);
+        check({cx, cy, r / 1.5}, 1.5);  // the ring's outer edge grazes instead
+        // The last row of the disk: r a few ulps around |dy|, centred on or off a column.
+        for (double r_top : {std::nextafter(std::abs(dy), 0.0), std::abs(dy), std::nextafter(std::abs(dy), 1e9)}) {
+          check({cx, cy, r_top}, 1.5);
+          check({std::round(cx), cy, r_top}, 1.5);
+          check({std::round(cx) + sign * eps, cy, r_top}, 1.0);
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 5000);
 }
 
 TEST(SimdBackend, RejectsFramesAsTheReferenceDoes) {

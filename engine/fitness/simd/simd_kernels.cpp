@@ -219,10 +219,38 @@ HWY_INLINE void RowSpans(const CircleColumns& cc, V dy2, double R2, V& lo, V& hi
   hi = hn::Load(d, hi_a);
 }
 
-// count_disk over rows in lanes: unclipped disk areas summed in lanes; each row's clipped span is turned into
-// the two table indices of its count (equal when empty or outside the image), looked up scalar.
+// Spans of N rows from a float sqrt, certified rather than proven end by end. The reference's span is the set of
+// columns where the double predicate holds; that predicate agrees with the real-number disk
+// |col - cx| <= W = sqrt(R2 - dy2) wherever the real boundary cx -+ W lies more than ~2e-8 * reach from every
+// column (its rounding is ~4 ulp of the squared distance). The float ends e = cx -+ ~W are within
+// (|cx| + 2 reach) * 2^-23 of the real ones, so when both lie further than `tol` (which covers both margins, see
+// CountCircle) from an integer, ceil/floor of e are the reference's ends. A row with R2 < dy2 (exact in the sign of
+// the double difference) gets W = 0: empty, as the predicate is, once cx itself is certified off the lattice.
+// Returns false when some lane is not certified; lo, end (= hi + 1) are then unspecified.
+template <class DF, class VF = hn::Vec<DF>, class VI = hn::Vec<hn::RebindToSigned<DF>>>
+HWY_INLINE bool CertifiedSpans(DF df, V dy2, V R2v, VF cxf, VF tol, VF one_minus_tol, VI& lo, VI& end) {
+  const hn::RebindToSigned<DF> di;
+  const VF w = hn::Sqrt(hn::Max(hn::DemoteTo(df, hn::Sub(R2v, dy2)), hn::Zero(df)));
+  const VF e_lo = hn::Sub(cxf, w), e_hi = hn::Add(cxf, w);
+  const VF l = hn::Ceil(e_lo), h = hn::Floor(e_hi);
+  const VF f_lo = hn::Sub(l, e_lo), f_hi = hn::Sub(e_hi, h);
+  const auto certified = hn::And(hn::Gt(hn::Min(f_lo, f_hi), tol), hn::Lt(hn::Max(f_lo, f_hi), one_minus_tol));
+  lo = hn::ConvertTo(di, l);
+  end = hn::ConvertTo(di, hn::Add(h, hn::Set(df, 1.0f)));
+  return hn::AllTrue(df, certified);
+}
+
+// Past this reach no span is certified: the int32 area lanes could overflow.
+constexpr double kMaxCertifiedReach = 16384;
+
+// count_disk over rows in lanes: each row's disk and outer spans, certified or proven (RowSpans), are turned into
+// the table indices of their counts (equal when empty or outside the image), looked up scalar; unclipped disk
+// areas are summed in lanes.
 DiskCounts CountCircle(const KernelCamera& cam, int class_index, double cx, double cy, double r, double ring_scale) {
   const D d;
+  const hn::Rebind<float, D> df;
+  const hn::Rebind<std::int32_t, D> di;
+  using VI = hn::Vec<decltype(di)>;
   const std::size_t N = hn::Lanes(d);
   const double r_outer = std::max(r, std::abs(ring_scale) * r);
   if (!(r >= 0) || !(std::abs(cx) + r_outer < kMaxCoordinatePx) || !(std::abs(cy) + r_outer < kMaxCoordinatePx)) {
@@ -230,6 +258,7 @@ DiskCounts CountCircle(const KernelCamera& cam, int class_index, double cx, doub
   }
   const double r2 = r * r, r_outer2 = (ring_scale * r) * (ring_scale * r);
   const bool has_ring = r_outer2 > r2;
+  const double R2_outer = has_ring ? r_outer2 : r2;  // no ring: the outer span is the disk's
   const double reach = has_ring ? std::sqrt(r_outer2) : r;
   const auto first = static_cast<std::int64_t>(std::floor(cy - reach)) - 1;
   const auto last = static_cast<std::int64_t>(std::ceil(cy + reach)) + 1;
@@ -238,45 +267,63 @@ DiskCounts CountCircle(const KernelCamera& cam, int class_index, double cx, doub
   const double da = (f - cx) * (f - cx), db = (f + 1 - cx) * (f + 1 - cx);
   const CircleColumns cc{cx, da <= db ? f : f + 1, std::min(da, db)};
 
+  // The end error bound of CertifiedSpans (float cx, sqrt and sum: (|cx| + 2 reach) 2^-23), twice over, plus the
+  // predicate's margin (2e-8 reach < reach 2^-21) and 2^-20 for the rounding of the fractions near 0.
+  const double tol = reach < kMaxCertifiedReach
+                         ? 0x1p-20 + reach * 0x1p-21 + (std::abs(cx) + 2 * reach) * 0x1p-22
+                         : 1.0;
+  const auto tol_f = hn::Set(df, static_cast<float>(tol)), one_minus_tol_f = hn::Set(df, static_cast<float>(1 - tol));
+  const auto cxf = hn::Set(df, static_cast<float>(cx));
+
   const double stride = cam.width + 1.0;
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0), cyv = hn::Set(d, cy);
+  const V r2v = hn::Set(d, r2), R2_outer_v = hn::Set(d, R2_outer);
   const V width = hn::Set(d, cam.width), height = hn::Set(d, cam.height), last_row = hn::Set(d, cam.height - 1.0);
   const V stride_v = hn::Set(d, stride), class_base = hn::Set(d, class_index * cam.height * stride);
-  const auto clamp_col = [&](V col) { return hn::Min(hn::Max(col, zero), width); };
-  const hn::Rebind<std::int32_t, D> di;
+  const VI zero_i = hn::Zero(di);
   alignas(64) std::int32_t idx[4][HWY_MAX_BYTES / 8];
   const std::uint16_t* table = cam.table;
 
-  V area = zero;
+  V proven_area = zero;
+  VI certified_area = zero_i;
   std::int64_t disk_sum = 0, outer_sum = 0;
   // Rows past `last` are empty for both spans, so the tail needs no mask.
   for (std::int64_t row0 = first; row0 <= last; row0 += static_cast<std::int64_t>(N)) {
     const V rows = hn::Add(hn::Set(d, static_cast<double>(row0)), hn::Iota(d, 0));
     const V dy = hn::Sub(rows, cyv), dy2 = hn::Mul(dy, dy);
-    V disk_lo, disk_hi, outer_lo, outer_hi;
-    RowSpans(cc, dy2, r2, disk_lo, disk_hi);
-    if (has_ring) {
-      RowSpans(cc, dy2, r_outer2, outer_lo, outer_hi);
+    VI disk_lo, disk_end, outer_lo, outer_end;
+    if (HWY_LIKELY(CertifiedSpans(df, dy2, r2v, cxf, tol_f, one_minus_tol_f, disk_lo, disk_end) &&
+                   CertifiedSpans(df, dy2, R2_outer_v, cxf, tol_f, one_minus_tol_f, outer_lo, outer_end))) {
+      certified_area = hn::Add(certified_area, hn::Sub(disk_end, disk_lo));
     } else {
-      outer_lo = disk_lo, outer_hi = disk_hi;
+      V lo, hi;
+      const auto to_index = [&](V col) { return hn::DemoteTo(di, hn::Min(hn::Max(col, zero), width)); };
+      RowSpans(cc, dy2, r2, lo, hi);
+      proven_area = hn::Add(proven_area, hn::Add(hn::Sub(hi, lo), one));
+      disk_lo = to_index(lo), disk_end = to_index(hn::Add(hi, one));
+      RowSpans(cc, dy2, R2_outer, lo, hi);
+      outer_lo = to_index(lo), outer_end = to_index(hn::Add(hi, one));
     }
-    area = hn::Add(area, hn::Add(hn::Sub(disk_hi, disk_lo), one));
+    // Rows outside the image clamp both ends of a span to column 0, so their lookups cancel.
     const M in_image = hn::And(hn::Ge(rows, zero), hn::Lt(rows, height));
-    const V base = hn::Add(hn::Mul(hn::Min(hn::Max(rows, zero), last_row), stride_v), class_base);
-    const auto index = [&](V col, std::int32_t* out) {
-      hn::Store(hn::DemoteTo(di, hn::IfThenElseZero(in_image, hn::Add(base, clamp_col(col)))), di, out);
+    const VI col_max = hn::DemoteTo(di, hn::IfThenElseZero(in_image, width));
+    const VI base = hn::DemoteTo(di, hn::Add(hn::Mul(hn::Min(hn::Max(rows, zero), last_row), stride_v), class_base));
+    const auto index = [&](VI col, std::int32_t* out) {
+      hn::Store(hn::Add(base, hn::Min(hn::Max(col, zero_i), col_max)), di, out);
     };
     index(disk_lo, idx[0]);
-    index(hn::Add(disk_hi, one), idx[1]);
+    index(disk_end, idx[1]);
     index(outer_lo, idx[2]);
-    index(hn::Add(outer_hi, one), idx[3]);
+    index(outer_end, idx[3]);
     for (std::size_t j = 0; j < N; ++j) {
       disk_sum += table[idx[1][j]] - table[idx[0][j]];
       outer_sum += table[idx[3][j]] - table[idx[2][j]];
     }
   }
+  const hn::Rebind<std::int64_t, D> d64;
   DiskCounts counts;
-  counts.inside_area = static_cast<std::int64_t>(hn::GetLane(hn::SumOfLanes(d, area)));
+  counts.inside_area = static_cast<std::int64_t>(hn::GetLane(hn::SumOfLanes(d, proven_area))) +
+                       hn::GetLane(hn::SumOfLanes(d64, hn::PromoteTo(d64, certified_area)));
   counts.inside_class = disk_sum;
   counts.ring_class = outer_sum - disk_sum;
   return counts;
