@@ -244,8 +244,8 @@ HWY_INLINE bool CertifiedSpans(DF df, V dy2, V R2v, VF cxf, VF tol, VF one_minus
 constexpr double kMaxCertifiedReach = 16384;
 
 // count_disk over rows in lanes: each row's disk and outer spans, certified or proven (RowSpans), are turned into
-// the table indices of their counts (equal when empty or outside the image), looked up scalar; unclipped disk
-// areas are summed in lanes.
+// the table indices of their counts (equal when empty or outside the image), queued and looked up scalar;
+// unclipped disk areas are summed in lanes.
 DiskCounts CountCircle(const KernelCamera& cam, int class_index, double cx, double cy, double r, double ring_scale) {
   const D d;
   const hn::Rebind<float, D> df;
@@ -281,12 +281,23 @@ DiskCounts CountCircle(const KernelCamera& cam, int class_index, double cx, doub
   const V width = hn::Set(d, cam.width), height = hn::Set(d, cam.height), last_row = hn::Set(d, cam.height - 1.0);
   const V stride_v = hn::Set(d, stride), class_base = hn::Set(d, class_index * cam.height * stride);
   const VI zero_i = hn::Zero(di);
-  alignas(64) std::int32_t idx[4][HWY_MAX_BYTES / 8];
   const std::uint16_t* table = cam.table;
+  // Indices of a run of row vectors, looked up in one tight loop once the run is done: the lookups then overlap
+  // freely instead of waiting on each vector's lane extracts.
+  constexpr std::size_t kRunRows = 256;
+  alignas(64) std::int32_t idx[4][kRunRows];
+  std::size_t queued = 0;
+  std::int64_t disk_sum = 0, outer_sum = 0;
+  const auto look_up = [&] {
+    for (std::size_t j = 0; j < queued; ++j) {
+      disk_sum += table[idx[1][j]] - table[idx[0][j]];
+      outer_sum += table[idx[3][j]] - table[idx[2][j]];
+    }
+    queued = 0;
+  };
 
   V proven_area = zero;
   VI certified_area = zero_i;
-  std::int64_t disk_sum = 0, outer_sum = 0;
   // Rows past `last` are empty for both spans, so the tail needs no mask.
   for (std::int64_t row0 = first; row0 <= last; row0 += static_cast<std::int64_t>(N)) {
     const V rows = hn::Add(hn::Set(d, static_cast<double>(row0)), hn::Iota(d, 0));
@@ -309,17 +320,16 @@ DiskCounts CountCircle(const KernelCamera& cam, int class_index, double cx, doub
     const VI col_max = hn::DemoteTo(di, hn::IfThenElseZero(in_image, width));
     const VI base = hn::DemoteTo(di, hn::Add(hn::Mul(hn::Min(hn::Max(rows, zero), last_row), stride_v), class_base));
     const auto index = [&](VI col, std::int32_t* out) {
-      hn::Store(hn::Add(base, hn::Min(hn::Max(col, zero_i), col_max)), di, out);
+      hn::Store(hn::Add(base, hn::Min(hn::Max(col, zero_i), col_max)), di, out + queued);
     };
     index(disk_lo, idx[0]);
     index(disk_end, idx[1]);
     index(outer_lo, idx[2]);
     index(outer_end, idx[3]);
-    for (std::size_t j = 0; j < N; ++j) {
-      disk_sum += table[idx[1][j]] - table[idx[0][j]];
-      outer_sum += table[idx[3][j]] - table[idx[2][j]];
-    }
+    queued += N;
+    if (queued + N > kRunRows) look_up();
   }
+  look_up();
   const hn::Rebind<std::int64_t, D> d64;
   DiskCounts counts;
   counts.inside_area = static_cast<std::int64_t>(hn::GetLane(hn::SumOfLanes(d, proven_area))) +
