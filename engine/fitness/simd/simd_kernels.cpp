@@ -227,21 +227,20 @@ HWY_INLINE void RowSpans(const CircleColumns& cc, V dy2, double R2, V& lo, V& hi
 // CountCircle) from an integer, ceil/floor of e are the reference's ends. A row with R2 < dy2 (exact in the sign of
 // the double difference) gets W = 0: empty, as the predicate is, once cx itself is certified off the lattice.
 // Returns false when some lane is not certified; lo, end (= hi + 1) are then unspecified.
-template <class DF, class VF = hn::Vec<DF>, class VI = hn::Vec<hn::RebindToSigned<DF>>>
-HWY_INLINE bool CertifiedSpans(DF df, V dy2, V R2v, VF cxf, VF tol, VF one_minus_tol, VI& lo, VI& end) {
-  const hn::RebindToSigned<DF> di;
+template <class DF, class VF = hn::Vec<DF>>
+HWY_INLINE bool CertifiedSpans(DF df, V dy2, V R2v, VF cxf, VF tol, VF one_minus_tol, VF& lo, VF& end) {
   const VF w = hn::Sqrt(hn::Max(hn::DemoteTo(df, hn::Sub(R2v, dy2)), hn::Zero(df)));
   const VF e_lo = hn::Sub(cxf, w), e_hi = hn::Add(cxf, w);
-  const VF l = hn::Ceil(e_lo), h = hn::Floor(e_hi);
-  const VF f_lo = hn::Sub(l, e_lo), f_hi = hn::Sub(e_hi, h);
+  const VF h = hn::Floor(e_hi);
+  lo = hn::Ceil(e_lo);
+  const VF f_lo = hn::Sub(lo, e_lo), f_hi = hn::Sub(e_hi, h);
   const auto certified = hn::And(hn::Gt(hn::Min(f_lo, f_hi), tol), hn::Lt(hn::Max(f_lo, f_hi), one_minus_tol));
-  lo = hn::ConvertTo(di, l);
-  end = hn::ConvertTo(di, hn::Add(h, hn::Set(df, 1.0f)));
+  end = hn::Add(h, hn::Set(df, 1.0f));
   return hn::AllTrue(df, certified);
 }
 
-// Past this reach no span is certified: the int32 area lanes could overflow.
-constexpr double kMaxCertifiedReach = 16384;
+// Past this reach no span is certified: the float area lanes would no longer be exact integers.
+constexpr double kMaxCertifiedReach = 1024;
 
 // count_disk over rows in lanes: each row's disk and outer spans, certified or proven (RowSpans), are turned into
 // the table indices of their counts (equal when empty or outside the image), queued and looked up scalar;
@@ -249,8 +248,9 @@ constexpr double kMaxCertifiedReach = 16384;
 DiskCounts CountCircle(const KernelCamera& cam, int class_index, double cx, double cy, double r, double ring_scale) {
   const D d;
   const hn::Rebind<float, D> df;
-  const hn::Rebind<std::int32_t, D> di;
-  using VI = hn::Vec<decltype(di)>;
+  const hn::Rebind<std::uint32_t, D> du;
+  using VF = hn::Vec<decltype(df)>;
+  using VU = hn::Vec<decltype(du)>;
   const std::size_t N = hn::Lanes(d);
   const double r_outer = std::max(r, std::abs(ring_scale) * r);
   if (!(r >= 0) || !(std::abs(cx) + r_outer < kMaxCoordinatePx) || !(std::abs(cy) + r_outer < kMaxCoordinatePx)) {
@@ -272,20 +272,25 @@ DiskCounts CountCircle(const KernelCamera& cam, int class_index, double cx, doub
   const double tol = reach < kMaxCertifiedReach
                          ? 0x1p-20 + reach * 0x1p-21 + (std::abs(cx) + 2 * reach) * 0x1p-22
                          : 1.0;
-  const auto tol_f = hn::Set(df, static_cast<float>(tol)), one_minus_tol_f = hn::Set(df, static_cast<float>(1 - tol));
-  const auto cxf = hn::Set(df, static_cast<float>(cx));
+  const VF tol_f = hn::Set(df, static_cast<float>(tol)), one_minus_tol_f = hn::Set(df, static_cast<float>(1 - tol));
+  const VF cxf = hn::Set(df, static_cast<float>(cx)), zero_f = hn::Zero(df), width_f = hn::Set(df, cam.width);
 
-  const double stride = cam.width + 1.0;
+  const std::int64_t stride = cam.width + 1;
+  const std::int64_t class_base = static_cast<std::int64_t>(class_index) * cam.height * stride;
   const V zero = hn::Zero(d), one = hn::Set(d, 1.0), cyv = hn::Set(d, cy);
   const V r2v = hn::Set(d, r2), R2_outer_v = hn::Set(d, R2_outer);
   const V width = hn::Set(d, cam.width), height = hn::Set(d, cam.height), last_row = hn::Set(d, cam.height - 1.0);
-  const V stride_v = hn::Set(d, stride), class_base = hn::Set(d, class_index * cam.height * stride);
-  const VI zero_i = hn::Zero(di);
+  const V stride_v = hn::Set(d, static_cast<double>(stride)), class_base_v = hn::Set(d, static_cast<double>(class_base));
+  // A column in [0, 2^23) as a float plus 2^23 has the column in its low mantissa bits: the bit pattern minus
+  // 2^23's is the integer, one add instead of a checked conversion. The row bases carry the minus.
+  const VF magic = hn::Set(df, 0x1p23f);
+  const VU magic_bits = hn::BitCast(du, magic);
+  const VU row_offsets = hn::Mul(hn::Iota(du, 0), hn::Set(du, static_cast<std::uint32_t>(stride)));
   const std::uint16_t* table = cam.table;
   // Indices of a run of row vectors, looked up in one tight loop once the run is done: the lookups then overlap
   // freely instead of waiting on each vector's lane extracts.
   constexpr std::size_t kRunRows = 256;
-  alignas(64) std::int32_t idx[4][kRunRows];
+  alignas(64) std::uint32_t idx[4][kRunRows];
   std::size_t queued = 0;
   std::int64_t disk_sum = 0, outer_sum = 0;
   const auto look_up = [&] {
@@ -297,43 +302,51 @@ DiskCounts CountCircle(const KernelCamera& cam, int class_index, double cx, doub
   };
 
   V proven_area = zero;
-  VI certified_area = zero_i;
-  // Rows past `last` are empty for both spans, so the tail needs no mask.
+  VF certified_area = zero_f;
   for (std::int64_t row0 = first; row0 <= last; row0 += static_cast<std::int64_t>(N)) {
     const V rows = hn::Add(hn::Set(d, static_cast<double>(row0)), hn::Iota(d, 0));
     const V dy = hn::Sub(rows, cyv), dy2 = hn::Mul(dy, dy);
-    VI disk_lo, disk_end, outer_lo, outer_end;
+    VF disk_lo, disk_end, outer_lo, outer_end;
     if (HWY_LIKELY(CertifiedSpans(df, dy2, r2v, cxf, tol_f, one_minus_tol_f, disk_lo, disk_end) &&
                    CertifiedSpans(df, dy2, R2_outer_v, cxf, tol_f, one_minus_tol_f, outer_lo, outer_end))) {
       certified_area = hn::Add(certified_area, hn::Sub(disk_end, disk_lo));
     } else {
       V lo, hi;
-      const auto to_index = [&](V col) { return hn::DemoteTo(di, hn::Min(hn::Max(col, zero), width)); };
+      const auto to_column = [&](V col) { return hn::DemoteTo(df, hn::Min(hn::Max(col, zero), width)); };
       RowSpans(cc, dy2, r2, lo, hi);
       proven_area = hn::Add(proven_area, hn::Add(hn::Sub(hi, lo), one));
-      disk_lo = to_index(lo), disk_end = to_index(hn::Add(hi, one));
+      disk_lo = to_column(lo), disk_end = to_column(hn::Add(hi, one));
       RowSpans(cc, dy2, R2_outer, lo, hi);
-      outer_lo = to_index(lo), outer_end = to_index(hn::Add(hi, one));
+      outer_lo = to_column(lo), outer_end = to_column(hn::Add(hi, one));
     }
-    // Rows outside the image clamp both ends of a span to column 0, so their lookups cancel.
-    const M in_image = hn::And(hn::Ge(rows, zero), hn::Lt(rows, height));
-    const VI col_max = hn::DemoteTo(di, hn::IfThenElseZero(in_image, width));
-    const VI base = hn::DemoteTo(di, hn::Add(hn::Mul(hn::Min(hn::Max(rows, zero), last_row), stride_v), class_base));
-    const auto index = [&](VI col, std::int32_t* out) {
-      hn::Store(hn::Add(base, hn::Min(hn::Max(col, zero_i), col_max)), di, out + queued);
+    VU base;
+    VF col_max;
+    if (HWY_LIKELY(row0 >= 0 && row0 + static_cast<std::int64_t>(N) <= cam.height)) {
+      base = hn::Add(hn::Set(du, static_cast<std::uint32_t>(class_base + row0 * stride)), row_offsets);
+      col_max = width_f;
+    } else {  // rows outside the image clamp both ends of a span to column 0, so their lookups cancel
+      const M in_image = hn::And(hn::Ge(rows, zero), hn::Lt(rows, height));
+      col_max = hn::DemoteTo(df, hn::IfThenElseZero(in_image, width));
+      const V base_d = hn::Add(hn::Mul(hn::Min(hn::Max(rows, zero), last_row), stride_v), class_base_v);
+      base = hn::BitCast(du, hn::DemoteTo(hn::Rebind<std::int32_t, D>(), base_d));
+    }
+    base = hn::Sub(base, magic_bits);
+    const auto index = [&](VF col, std::uint32_t* out) {
+      const VU bits = hn::BitCast(du, hn::Add(hn::Min(hn::Max(col, zero_f), col_max), magic));
+      hn::Store(hn::Add(base, bits), du, out + queued);
     };
     index(disk_lo, idx[0]);
     index(disk_end, idx[1]);
     index(outer_lo, idx[2]);
     index(outer_end, idx[3]);
-    queued += N;
+    // Lanes past `last` hold empty spans: they are left out of the run, and overwritten by nothing else.
+    queued += static_cast<std::size_t>(std::min<std::int64_t>(static_cast<std::int64_t>(N), last - row0 + 1));
     if (queued + N > kRunRows) look_up();
   }
   look_up();
-  const hn::Rebind<std::int64_t, D> d64;
   DiskCounts counts;
-  counts.inside_area = static_cast<std::int64_t>(hn::GetLane(hn::SumOfLanes(d, proven_area))) +
-                       hn::GetLane(hn::SumOfLanes(d64, hn::PromoteTo(d64, certified_area)));
+  counts.inside_area =
+      static_cast<std::int64_t>(hn::GetLane(hn::SumOfLanes(d, hn::Add(proven_area, hn::PromoteTo(d, certified_area)))));
   counts.inside_class = disk_sum;
   counts.ring_class = outer_sum - disk_sum;
   return counts;
