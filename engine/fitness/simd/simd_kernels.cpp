@@ -356,16 +356,18 @@ void EvaluatePoses(const KernelModel& model, const Transform* poses, std::size_t
                    SphereTrace* traces) {
   const std::size_t spheres = model.spheres.size();
   BlockCircles circles(spheres);
+  std::vector<double> scores(circles.cx.size());  // as the circles, [camera][sphere][pose in block]
   for (std::size_t b0 = 0; b0 < n; b0 += kBlock) {
     const std::size_t count = std::min(kBlock, n - b0);
     ProjectBlock(model, poses + b0, count, circles);
-    for (std::size_t i = 0; i < count; ++i) {
-      double camera_fitness[2];
-      for (int cam = 0; cam < 2; ++cam) {
-        double sum = 0;
-        for (std::size_t s = 0; s < spheres; ++s) {
+    // One (camera, sphere) at a time over the block: its circles are near each other, so their rows share the
+    // cache lines of one region of one class table.
+    for (int cam = 0; cam < 2; ++cam) {
+      for (std::size_t s = 0; s < spheres; ++s) {
+        for (std::size_t i = 0; i < count; ++i) {
           const std::size_t at = (cam * spheres + s) * kBlock + i;
           SphereTrace* trace = traces ? &traces[((b0 + i) * 2 + cam) * spheres + s] : nullptr;
+          scores[at] = 0;
           if (circles.visible[at] == 0) {
             if (trace) *trace = {};
             continue;
@@ -373,9 +375,17 @@ void EvaluatePoses(const KernelModel& model, const Transform* poses, std::size_t
           const Circle circle{circles.cx[at], circles.cy[at], circles.r[at]};
           const DiskCounts counts = CountCircle(model.cameras[cam], model.spheres[s].class_index, circle.cx_px,
                                                 circle.cy_px, circle.r_px, model.ring_scale);
-          sum += sphere_score(counts);
+          scores[at] = sphere_score(counts);
           if (trace) *trace = {true, circle, counts, 0};
         }
+      }
+    }
+    // Summed in the reference's order; an unseen sphere's +0 leaves the sum as the reference's skip does.
+    for (std::size_t i = 0; i < count; ++i) {
+      double camera_fitness[2];
+      for (int cam = 0; cam < 2; ++cam) {
+        double sum = 0;
+        for (std::size_t s = 0; s < spheres; ++s) sum += scores[(cam * spheres + s) * kBlock + i];
         camera_fitness[cam] = spheres == 0 ? 0.0 : sum / static_cast<double>(spheres);
       }
       fitness[b0 + i] = (camera_fitness[0] + camera_fitness[1]) / 2.0;
