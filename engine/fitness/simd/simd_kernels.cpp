@@ -292,12 +292,19 @@ DiskCounts CountCircle(const KernelCamera& cam, int class_index, double cx, doub
   constexpr std::size_t kRunRows = 256;
   alignas(64) std::uint32_t idx[4][kRunRows];
   std::size_t queued = 0;
-  std::int64_t disk_sum = 0, outer_sum = 0;
+  std::int64_t run_first = first;  // the row of idx[.][0]
+  // Rows further than r + 1 from cy have empty disk spans (dy2 > r2 by far more than rounding), as the
+  // reference's own row range for a ring-less circle says: the ring's extra rows need no disk lookups.
+  const auto disk_first = static_cast<std::int64_t>(std::floor(cy - r)) - 1;
+  const auto disk_last = static_cast<std::int64_t>(std::ceil(cy + r)) + 1;
+  // Lane sums of class pixels never exceed the image's pixel count, so 32 bits hold them.
+  std::uint32_t disk_sum = 0, outer_sum = 0;
   const auto look_up = [&] {
-    for (std::size_t j = 0; j < queued; ++j) {
-      disk_sum += table[idx[1][j]] - table[idx[0][j]];
-      outer_sum += table[idx[3][j]] - table[idx[2][j]];
-    }
+    for (std::size_t j = 0; j < queued; ++j) outer_sum += table[idx[3][j]] - table[idx[2][j]];
+    const auto from = static_cast<std::size_t>(std::clamp<std::int64_t>(disk_first - run_first, 0, queued));
+    const auto to = static_cast<std::size_t>(std::clamp<std::int64_t>(disk_last - run_first + 1, from, queued));
+    for (std::size_t j = from; j < to; ++j) disk_sum += table[idx[1][j]] - table[idx[0][j]];
+    run_first += static_cast<std::int64_t>(queued);
     queued = 0;
   };
 
@@ -348,7 +355,7 @@ DiskCounts CountCircle(const KernelCamera& cam, int class_index, double cx, doub
   counts.inside_area =
       static_cast<std::int64_t>(hn::GetLane(hn::SumOfLanes(d, hn::Add(proven_area, hn::PromoteTo(d, certified_area)))));
   counts.inside_class = disk_sum;
-  counts.ring_class = outer_sum - disk_sum;
+  counts.ring_class = static_cast<std::int64_t>(outer_sum) - disk_sum;
   return counts;
 }
 
