@@ -226,10 +226,10 @@ HWY_INLINE void RowSpans(const CircleColumns& cc, V dy2, double R2, V& lo, V& hi
 // (|cx| + 2 reach) * 2^-23 of the real ones, so when both lie further than `tol` (which covers both margins, see
 // CountCircle) from an integer, ceil/floor of e are the reference's ends. A row with R2 < dy2 (exact in the sign of
 // the double difference) gets W = 0: empty, as the predicate is, once cx itself is certified off the lattice.
-// Returns false when some lane is not certified; lo, end (= hi + 1) are then unspecified.
+// Returns false when some lane is not certified; lo, end (= hi + 1) are then unspecified. w2: R2 - dy2, demoted.
 template <class DF, class VF = hn::Vec<DF>>
-HWY_INLINE bool CertifiedSpans(DF df, V dy2, V R2v, VF cxf, VF tol, VF one_minus_tol, VF& lo, VF& end) {
-  const VF w = hn::Sqrt(hn::Max(hn::DemoteTo(df, hn::Sub(R2v, dy2)), hn::Zero(df)));
+HWY_INLINE bool CertifiedSpans(DF df, VF w2, VF cxf, VF tol, VF one_minus_tol, VF& lo, VF& end) {
+  const VF w = hn::Sqrt(hn::Max(w2, hn::Zero(df)));
   const VF e_lo = hn::Sub(cxf, w), e_hi = hn::Add(cxf, w);
   const VF h = hn::Floor(e_hi);
   lo = hn::Ceil(e_lo);
@@ -237,6 +237,27 @@ HWY_INLINE bool CertifiedSpans(DF df, V dy2, V R2v, VF cxf, VF tol, VF one_minus
   const auto certified = hn::And(hn::Gt(hn::Min(f_lo, f_hi), tol), hn::Lt(hn::Max(f_lo, f_hi), one_minus_tol));
   end = hn::Add(h, hn::Set(df, 1.0f));
   return hn::AllTrue(df, certified);
+}
+
+// The disk's and the outer spans of N rows: both in one vector of twice the lanes, so the float work is done
+// once, except on the scalar target, whose one lane cannot be doubled.
+template <class DF, class VF = hn::Vec<DF>>
+HWY_INLINE bool CertifiedRowSpans(DF df, V dy2, V r2v, V R2_outer_v, float cx, float tol, VF& disk_lo,
+                                  VF& disk_end, VF& outer_lo, VF& outer_end) {
+  const VF w2_disk = hn::DemoteTo(df, hn::Sub(r2v, dy2)), w2_outer = hn::DemoteTo(df, hn::Sub(R2_outer_v, dy2));
+#if HWY_TARGET == HWY_SCALAR
+  const VF cxf = hn::Set(df, cx), tol_f = hn::Set(df, tol), one_minus_tol_f = hn::Set(df, 1 - tol);
+  return CertifiedSpans(df, w2_disk, cxf, tol_f, one_minus_tol_f, disk_lo, disk_end) &&
+         CertifiedSpans(df, w2_outer, cxf, tol_f, one_minus_tol_f, outer_lo, outer_end);
+#else
+  const hn::Twice<DF> df2;
+  hn::Vec<decltype(df2)> lo, end;
+  const bool certified = CertifiedSpans(df2, hn::Combine(df2, w2_outer, w2_disk), hn::Set(df2, cx),
+                                        hn::Set(df2, tol), hn::Set(df2, 1 - tol), lo, end);
+  disk_lo = hn::LowerHalf(df, lo), outer_lo = hn::UpperHalf(df, lo);
+  disk_end = hn::LowerHalf(df, end), outer_end = hn::UpperHalf(df, end);
+  return certified;
+#endif
 }
 
 // Past this reach no span is certified: the float area lanes would no longer be exact integers.
@@ -272,8 +293,8 @@ DiskCounts CountCircle(const KernelCamera& cam, int class_index, double cx, doub
   const double tol = reach < kMaxCertifiedReach
                          ? 0x1p-20 + reach * 0x1p-21 + (std::abs(cx) + 2 * reach) * 0x1p-22
                          : 1.0;
-  const VF tol_f = hn::Set(df, static_cast<float>(tol)), one_minus_tol_f = hn::Set(df, static_cast<float>(1 - tol));
-  const VF cxf = hn::Set(df, static_cast<float>(cx)), zero_f = hn::Zero(df), width_f = hn::Set(df, cam.width);
+  const float tol_f = static_cast<float>(tol), cx_f = static_cast<float>(cx);
+  const VF zero_f = hn::Zero(df), width_f = hn::Set(df, cam.width);
 
   const std::int64_t stride = cam.width + 1;
   const std::int64_t class_base = static_cast<std::int64_t>(class_index) * cam.height * stride;
@@ -314,8 +335,8 @@ DiskCounts CountCircle(const KernelCamera& cam, int class_index, double cx, doub
     const V rows = hn::Add(hn::Set(d, static_cast<double>(row0)), hn::Iota(d, 0));
     const V dy = hn::Sub(rows, cyv), dy2 = hn::Mul(dy, dy);
     VF disk_lo, disk_end, outer_lo, outer_end;
-    if (HWY_LIKELY(CertifiedSpans(df, dy2, r2v, cxf, tol_f, one_minus_tol_f, disk_lo, disk_end) &&
-                   CertifiedSpans(df, dy2, R2_outer_v, cxf, tol_f, one_minus_tol_f, outer_lo, outer_end))) {
+    if (HWY_LIKELY(
+            CertifiedRowSpans(df, dy2, r2v, R2_outer_v, cx_f, tol_f, disk_lo, disk_end, outer_lo, outer_end))) {
       certified_area = hn::Add(certified_area, hn::Sub(disk_end, disk_lo));
     } else {
       V lo, hi;
