@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "dualeye/marker.hpp"
+#include "engine/segmentation/classify_row.hpp"
 #include "engine/segmentation/hsv.hpp"
 #include "engine/segmentation/segmented_image.hpp"
 #include "host/io/image_view.hpp"
@@ -245,6 +246,38 @@ TEST(Segment, PrefixRowsHaveWidthPlusOneEntries) {
       }
     }
   }
+}
+
+// The vectorised row classifier against the scalar bgr_to_hsv + in_class on every one of the 2^24 colours, with
+// classes whose bounds sit exactly on values pixels take (hue 20, 120, s 0.35, v 40/255) and one that wraps.
+TEST(ClassifyRow, EveryColourAsTheScalarFunctions) {
+  std::vector<HueClass> classes = palette_classes();
+  classes.push_back({"edges", 20, 120, 7.0 / 20.0, 40.0 / 255.0});
+  classes.push_back({"all", 0, 360, 0, 0});
+  std::vector<ClassBounds> bounds;
+  for (const HueClass& c : classes) bounds.push_back(bounds_of(c));
+  const int width = 4096, n = static_cast<int>(classes.size());
+  std::vector<std::uint8_t> bgr(3 * width), hits(static_cast<std::size_t>(n) * width), labels(width);
+  long mismatches = 0;
+  for (int row = 0; row < 4096; ++row) {  // row = b * 16 + g / 16, col = (g % 16) * 256 + r
+    for (int col = 0; col < width; ++col) {
+      bgr[3 * col] = static_cast<std::uint8_t>(row >> 4);
+      bgr[3 * col + 1] = static_cast<std::uint8_t>(((row & 15) << 4) | (col >> 8));
+      bgr[3 * col + 2] = static_cast<std::uint8_t>(col & 255);
+    }
+    classify_row(bgr.data(), width, bounds, hits.data(), labels.data());
+    for (int col = 0; col < width; ++col) {
+      const Hsv hsv = bgr_to_hsv(bgr[3 * col], bgr[3 * col + 1], bgr[3 * col + 2]);
+      int label = 0;
+      for (int k = n - 1; k >= 0; --k) {
+        const bool hit = in_class(hsv, classes[k]);
+        mismatches += hits[static_cast<std::size_t>(k) * width + col] != hit;
+        if (hit) label = k + 1;
+      }
+      mismatches += labels[col] != label;
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
 }
 
 TEST(Segment, EmptyImageAndNoClasses) {

@@ -35,14 +35,24 @@ inline Hsv bgr_to_hsv(std::uint8_t b, std::uint8_t g, std::uint8_t r) {
   return hsv;
 }
 
-inline bool in_class(const Hsv& hsv, const HueClass& cls) {
-  // Bounds compared in float, the precision of the pixel's values: s = 7/20 is 0.35f, which is below the double
-  // 0.35 and would fail sat_min 0.35 in double.
-  const auto lo = static_cast<float>(cls.hue_lo_deg), hi = static_cast<float>(cls.hue_hi_deg);
-  const bool above_lo = hsv.h_deg >= lo, below_hi = hsv.h_deg <= hi;
-  const bool hue_ok = lo <= hi ? above_lo && below_hi : above_lo || below_hi;
-  return hsv.s >= static_cast<float>(cls.sat_min) && hsv.v >= static_cast<float>(cls.val_min) && hue_ok;
+// A hue class's bounds in the precision of the pixel's values: s = 7/20 is 0.35f, which is below the double 0.35
+// and would fail sat_min 0.35 in double.
+struct ClassBounds {
+  float hue_lo = 0, hue_hi = 0, sat_min = 0, val_min = 0;
+};
+
+inline ClassBounds bounds_of(const HueClass& cls) {
+  return {static_cast<float>(cls.hue_lo_deg), static_cast<float>(cls.hue_hi_deg), static_cast<float>(cls.sat_min),
+          static_cast<float>(cls.val_min)};
 }
+
+inline bool in_class(const Hsv& hsv, const ClassBounds& c) {
+  const bool above_lo = hsv.h_deg >= c.hue_lo, below_hi = hsv.h_deg <= c.hue_hi;
+  const bool hue_ok = c.hue_lo <= c.hue_hi ? above_lo && below_hi : above_lo || below_hi;
+  return hsv.s >= c.sat_min && hsv.v >= c.val_min && hue_ok;
+}
+
+inline bool in_class(const Hsv& hsv, const HueClass& cls) { return in_class(hsv, bounds_of(cls)); }
 
 // The hue range wraps when lo > hi.
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "engine/segmentation/hsv.hpp"
+#include "engine/segmentation/classify_row.hpp"
 
 namespace dualeye {
 
@@ -34,20 +34,16 @@ void segment_into(const ImageViewBGR& image, const std::vector<HueClass>& classe
   }
   out.reshape(image.width_px, image.height_px, static_cast<int>(classes.size()));
   const int width = out.width(), num_classes = out.num_classes();
-  std::vector<std::int32_t*> prefix(num_classes);
+  std::vector<ClassBounds> bounds;
+  for (const HueClass& cls : classes) bounds.push_back(bounds_of(cls));
+  std::vector<std::uint8_t> hits(static_cast<std::size_t>(num_classes) * width);
   for (int row = 0; row < out.height(); ++row) {
-    for (int k = 0; k < num_classes; ++k) prefix[k] = out.prefix_row(k, row);
-    const std::uint8_t* px = image.pixel(0, row);
-    std::uint8_t* labels = out.labels().data() + static_cast<std::size_t>(row) * width;
-    for (int col = 0; col < width; ++col, px += 3) {
-      const Hsv hsv = bgr_to_hsv(px[0], px[1], px[2]);
-      std::uint8_t label = 0;
-      for (int k = 0; k < num_classes; ++k) {
-        const bool hit = in_class(hsv, classes[k]);
-        prefix[k][col + 1] = prefix[k][col] + hit;
-        if (hit && label == 0) label = static_cast<std::uint8_t>(k + 1);
-      }
-      labels[col] = label;
+    classify_row(image.pixel(0, row), width, bounds, hits.data(),
+                 out.labels().data() + static_cast<std::size_t>(row) * width);
+    for (int k = 0; k < num_classes; ++k) {
+      std::int32_t* prefix = out.prefix_row(k, row);
+      const std::uint8_t* hit = hits.data() + static_cast<std::size_t>(k) * width;
+      for (int col = 0; col < width; ++col) prefix[col + 1] = prefix[col] + hit[col];
     }
   }
 }
