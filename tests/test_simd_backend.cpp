@@ -3,6 +3,7 @@
 // the same fitness, compared with ==, no tolerance.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -150,7 +151,7 @@ TEST(SimdBackend, IdenticalToReferenceWithOtherRings) {
 
 // Circles whose centres and radii sit on or 1 ulp off lattice points, where rows' spans end exactly on the
 // circle and the sqrt guess must be settled by the predicate.
-TEST(SimdBackend, CountsIdenticalOnLatticeCircles) {
+void check_lattice_circles() {
   const Frame& f = frame();
   std::vector<std::uint16_t> table;
   simd::narrow_prefix(f.left, table);
@@ -187,10 +188,12 @@ TEST(SimdBackend, CountsIdenticalOnLatticeCircles) {
   EXPECT_GT(checked, 1000);
 }
 
+TEST(SimdBackend, CountsIdenticalOnLatticeCircles) { check_lattice_circles(); }
+
 // Circles whose span ends fall within 1e-3 .. 1e-13 px (about the float error of the fast path and far below it) of a lattice column (chosen through r for a row dy and
 // a column offset dx: r = hypot(dx + eps, dy)), and whose top and bottom rows sit a few ulps either side of
 // dy^2 = r^2: spans the certified fast path must hand to the exact proof, or certify correctly.
-TEST(SimdBackend, CountsIdenticalWhenSpanEndsGrazeTheLattice) {
+void check_grazing_circles() {
   const Frame& f = frame();
   std::vector<std::uint16_t> table;
   simd::narrow_prefix(f.left, table);
@@ -230,6 +233,31 @@ TEST(SimdBackend, CountsIdenticalWhenSpanEndsGrazeTheLattice) {
     }
   }
   EXPECT_GT(checked, 5000);
+}
+
+TEST(SimdBackend, CountsIdenticalWhenSpanEndsGrazeTheLattice) { check_grazing_circles(); }
+
+// The kernels differ per instruction set (lane counts; the scalar target certifies spans one by one): every
+// target this machine runs must give the reference's counts and fitness. Highway 1.0.3's test mock does not
+// reach every target (here AVX2 and SSSE3 stay on the best one); those that it reaches, the scalar one among
+// them, are checked.
+TEST(SimdBackend, EveryTargetIdenticalToReference) {
+  std::vector<std::string> covered;
+  for (const char* target : simd::runnable_targets()) {
+    SCOPED_TRACE(target);
+    simd::dispatch_to_for_test(target);
+    if (std::string(simd::dispatched_target()) != target) continue;
+    covered.push_back(target);
+    std::size_t visible = 0;
+    expect_identical(near_truth(200, 11), 1, visible);
+    expect_identical(anywhere(200, 12), 1, visible);
+    EXPECT_GT(visible, 0u);
+    check_lattice_circles();
+    check_grazing_circles();
+  }
+  simd::dispatch_to_for_test(nullptr);
+  EXPECT_NE(std::find(covered.begin(), covered.end(), "SCALAR"), covered.end());
+  EXPECT_GE(covered.size(), 2u);
 }
 
 TEST(SimdBackend, RejectsFramesAsTheReferenceDoes) {

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
 
 #include "engine/fitness/simd/simd_kernels.hpp"
 
@@ -450,6 +451,21 @@ DiskCounts count_circle(const KernelCamera& camera, int class_index, const Circl
 }
 
 const char* dispatched_target() { return HWY_DYNAMIC_DISPATCH(TargetName)(); }
+
+std::vector<const char*> runnable_targets() {
+  std::vector<const char*> names;
+  for (std::int64_t target : hwy::SupportedAndGeneratedTargets()) names.push_back(hwy::TargetName(target));
+  return names;
+}
+
+void dispatch_to_for_test(const char* target) {
+  std::int64_t mask = 0;
+  for (std::int64_t t : hwy::SupportedAndGeneratedTargets()) {
+    if (target && std::string_view(target) == hwy::TargetName(t)) mask = t;
+  }
+  hwy::SetSupportedTargetsForTest(mask);
+  hwy::GetChosenTarget().Update(hwy::SupportedTargets());
+}
 
 }  // namespace dualeye::simd
 #endif
