@@ -8,19 +8,20 @@
 
 #include <vector>
 
+#include "engine/ga/pose_search.hpp"
 #include "engine/ga/rmga.hpp"
 
 namespace dualeye {
 
-class IslandSearch {
+class IslandSearch final : public PoseSearch {
  public:
   IslandSearch(const GeneCodec& codec, const GaParams& params, const std::vector<Eigen::Vector3d>& pivots_marker_mm);
 
-  EvolveStats evolve_frame(FitnessBackend& backend, double detect_threshold);
-  void reset();
+  EvolveStats evolve_frame(FitnessBackend& backend, double detect_threshold) override;
+  void reset() override;
 
-  const Gene& best() const { return islands_[leader_].best(); }
-  double best_fitness() const { return islands_[leader_].best_fitness(); }
+  const Gene& best() const override { return islands_[leader_].best(); }
+  double best_fitness() const override { return islands_[leader_].best_fitness(); }
   int leader() const { return leader_; }
   const RmGa& island(int i) const { return islands_[i]; }
   int island_count() const { return static_cast<int>(islands_.size()); }

@@ -35,6 +35,8 @@ void validate(const TrackerConfig& config) {
   require(box.e_max > 0 && box.e_max <= e_max_limit, "search.e_max", "in (0, " + shown(e_max_limit) + "]", box.e_max);
 
   const GaParams& ga = config.ga;
+  if (ga.search != "islands" && ga.search != "wide")
+    throw std::invalid_argument("ga.search: must be islands or wide, got '" + ga.search + "'");
   require(ga.population >= 4, "ga.population", ">= 4", ga.population);
   require(ga.generations_per_frame >= 0, "ga.generations_per_frame", ">= 0 (0 or auto: fit the frame budget)",
           ga.generations_per_frame);

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "engine/fitness/backend.hpp"
-#include "engine/ga/island_search.hpp"
+#include "engine/ga/pose_search.hpp"
 #include "engine/geometry/sphere_projection.hpp"
 #include "engine/segmentation/segmented_image.hpp"
 
@@ -54,16 +54,19 @@ struct Tracker::Impl {
         config((validate(config_in), config_in)),
         codec(config.search, config.ga.bits),
         stereo{CameraModel(rig.left), CameraModel(rig.right), rig.T_right_left},
-        backend(make_backend(config.backend, rig, marker, config.fitness, {config.device, config.cpu_threads, {}})),
-        ga(codec, config.ga, sphere_centres(marker)) {}
+        backend_options{config.device, config.cpu_threads, {}},
+        backend(make_backend(config.backend, rig, marker, config.fitness, backend_options)),
+        ga(make_pose_search(codec, config.ga, sphere_centres(marker), *backend)) {}
 
   StereoRig rig;
   Marker marker;
   TrackerConfig config;
   GeneCodec codec;
   StereoModel stereo;
+  // make_backend's CPU fall-back, made when a device is lost, reads these (and rig, marker, config) by reference.
+  BackendOptions backend_options;
   std::unique_ptr<FitnessBackend> backend;
-  IslandSearch ga;
+  std::unique_ptr<PoseSearch> ga;  // after the backend: a device search must go before the device it runs on
   SegmentedImage segmented[2];
 };
 
@@ -85,17 +88,17 @@ TrackResult Tracker::track(const ImageViewBGR& left, const ImageViewBGR& right) 
   segment_into(right, s.marker.classes, s.segmented[1]);
   const auto t1 = Clock::now();
 
-  // Step 2: evolve the surviving population on this frame.
+  // Step 2: evolve the surviving population on this frame (ga.search picks the GA).
   s.backend->set_frame(s.segmented[0], s.segmented[1]);
-  const EvolveStats stats = s.ga.evolve_frame(*s.backend, s.config.fitness.detect_threshold);
+  const EvolveStats stats = s.ga->evolve_frame(*s.backend, s.config.fitness.detect_threshold);
   const auto t2 = Clock::now();
 
   // Step 3: the best gene is the pose.
-  result.T_cam_marker = s.codec.decode(s.ga.best());
+  result.T_cam_marker = s.codec.decode(s.ga->best());
   result.T_cam_marker.rotation = canonical(result.T_cam_marker.rotation);
   result.T_H_marker = s.rig.T_H_cam * result.T_cam_marker;
   result.T_H_marker.rotation = canonical(result.T_H_marker.rotation);
-  result.fitness = s.ga.best_fitness();
+  result.fitness = s.ga->best_fitness();
   result.detected = result.fitness >= s.config.fitness.detect_threshold;
   result.generations = stats.generations;
   result.evaluations = stats.evaluations;
@@ -105,7 +108,7 @@ TrackResult Tracker::track(const ImageViewBGR& left, const ImageViewBGR& right) 
   return result;
 }
 
-void Tracker::reset() { impl_->ga.reset(); }
+void Tracker::reset() { impl_->ga->reset(); }
 
 std::vector<ProjectedSphere> Tracker::project(const Transform& T_cam_marker) const {
   const MarkerSilhouettes silhouettes = project_marker(impl_->stereo, impl_->marker, T_cam_marker);

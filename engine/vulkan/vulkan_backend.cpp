@@ -1,5 +1,6 @@
 #include "engine/vulkan/vulkan_backend.hpp"
 
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -18,35 +19,43 @@ struct VulkanBackend::Impl {
   vk::CommandStream stream;
   // Grown to the largest population seen, so steady-state calls allocate nothing.
   std::optional<vk::DeviceBuffer> poses, fitness, trace;
-  bool lost = false, simulate_loss = false;
+  std::string lost;  // why the device was lost; empty while it works
+  bool simulate_loss = false;
 
   static void ensure(std::optional<vk::DeviceBuffer>& buffer, const vk::VulkanContext& context, VkDeviceSize bytes) {
     if (!buffer || buffer->size() < bytes) buffer.emplace(context, bytes);
   }
 
+  // Every submission goes through here, so a loss is seen once and repeated to every later call.
+  void guarded(const std::function<void()>& work) {
+    if (!lost.empty()) throw VulkanDeviceLost(lost);
+    if (simulate_loss) {
+      lost = "device '" + context.info().name + "' lost (simulated)";
+      throw VulkanDeviceLost(lost);
+    }
+    try {
+      work();
+    } catch (const VulkanDeviceLost& e) {
+      lost = "device '" + context.info().name + "' lost: " + e.what();
+      throw VulkanDeviceLost(lost);
+    }
+  }
+
   // Uploads the poses and runs the kernel; the results are in `fitness` (and `trace`) afterwards.
   void run(std::span<const Transform> T_cam_marker, bool with_trace) {
-    if (lost) throw VulkanDeviceLost("device '" + context.info().name + "' was lost earlier");
-    if (simulate_loss) {
-      lost = true;
-      throw VulkanDeviceLost("device '" + context.info().name + "' lost (simulated)");
-    }
-    const std::size_t n = T_cam_marker.size();
-    ensure(poses, context, n * vk::FitnessKernel::kPoseFloats * sizeof(float));
-    ensure(fitness, context, n * sizeof(float));
-    if (with_trace) {
-      ensure(trace, context, n * 2 * kernel.spheres() * vk::FitnessKernel::kTraceWords * sizeof(std::uint32_t));
-    }
-    vk::FitnessKernel::pack_poses(T_cam_marker, poses->as<float>());
-    try {
+    guarded([&] {
+      const std::size_t n = T_cam_marker.size();
+      ensure(poses, context, n * vk::FitnessKernel::kPoseFloats * sizeof(float));
+      ensure(fitness, context, n * sizeof(float));
+      if (with_trace) {
+        ensure(trace, context, n * 2 * kernel.spheres() * vk::FitnessKernel::kTraceWords * sizeof(std::uint32_t));
+      }
+      vk::FitnessKernel::pack_poses(T_cam_marker, poses->as<float>());
       const VkCommandBuffer cmd = stream.begin();
       kernel.record(cmd, *poses, *fitness, static_cast<std::uint32_t>(n), with_trace ? &*trace : nullptr);
       vk::compute_barrier(cmd);
       stream.submit_and_wait();
-    } catch (const VulkanDeviceLost&) {
-      lost = true;
-      throw;
-    }
+    });
   }
 };
 
@@ -66,7 +75,7 @@ VulkanBackend::VulkanBackend(std::unique_ptr<Impl> impl) : impl_(std::move(impl)
 VulkanBackend::~VulkanBackend() = default;
 
 void VulkanBackend::set_frame(const SegmentedImage& left, const SegmentedImage& right) {
-  if (impl_->lost) throw VulkanDeviceLost("device '" + impl_->context.info().name + "' was lost earlier");
+  if (!impl_->lost.empty()) throw VulkanDeviceLost(impl_->lost);
   impl_->kernel.set_frame(left, right);
 }
 
@@ -93,6 +102,10 @@ PoseTraces VulkanBackend::trace(std::span<const Transform> T_cam_marker) {
 }
 
 const VulkanDeviceInfo& VulkanBackend::device() const { return impl_->context.info(); }
+
+vk::VulkanContext& VulkanBackend::context() { return impl_->context; }
+vk::FitnessKernel& VulkanBackend::kernel() { return impl_->kernel; }
+void VulkanBackend::run_on_device(const std::function<void()>& work) { impl_->guarded(work); }
 
 void VulkanBackend::simulate_device_loss() { impl_->simulate_loss = true; }
 

@@ -2,6 +2,7 @@
 // poses in, fitness out. Float arithmetic on the device; tests bound its difference from the reference.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -10,6 +11,11 @@
 #include "engine/fitness/backend.hpp"
 
 namespace dualeye {
+
+namespace vk {
+class VulkanContext;
+class FitnessKernel;
+}  // namespace vk
 
 // No Vulkan loader, no device, no device matching the selector, or a device without what the shaders need.
 struct VulkanUnavailable : std::runtime_error {
@@ -40,6 +46,13 @@ class VulkanBackend final : public FitnessBackend {
   void evaluate(std::span<const Transform> T_cam_marker, std::span<double> fitness) override;
   PoseTraces trace(std::span<const Transform> T_cam_marker);
   const VulkanDeviceInfo& device() const;
+  // The device and its fitness kernel (frame set by set_frame), for work that stays on the device across
+  // calls (engine/ga/wide_search.hpp keeps a whole population there).
+  vk::VulkanContext& context();
+  vk::FitnessKernel& kernel();
+  // Runs `work`, which submits on this device. A loss there (or a simulated one) marks the backend lost as
+  // one in evaluate does, so a FallbackBackend hands over on its next call; the VulkanDeviceLost is rethrown.
+  void run_on_device(const std::function<void()>& work);
   // For tests of the fall-back: the next evaluate behaves as if the device had been lost.
   void simulate_device_loss();
 

@@ -21,9 +21,10 @@ void read_search(const YamlField& field, SearchBox& box) {
 }
 
 void read_ga(const YamlField& field, GaParams& ga) {
-  field.allow_only({"population", "generations_per_frame", "selection_rate", "mutation_rate", "bits", "seed",
-                    "frame_budget_ms", "reseed_fraction", "islands", "island_restart_frames", "leader_generations",
-                    "polish_rounds", "pivot_rate", "pivot_max_deg"});
+  field.allow_only({"search", "population", "generations_per_frame", "selection_rate", "mutation_rate", "bits",
+                    "seed", "frame_budget_ms", "reseed_fraction", "islands", "island_restart_frames",
+                    "leader_generations", "polish_rounds", "pivot_rate", "pivot_max_deg"});
+  set(field["search"], ga.search);
   set(field["population"], ga.population);
   if (field["generations_per_frame"].is_text("auto"))
     ga.generations_per_frame = 0;

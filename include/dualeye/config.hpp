@@ -9,8 +9,12 @@
 namespace dualeye {
 
 struct GaParams {
+  // islands: the RM-GA islands below, on any backend. wide: one large population of the exact wide RM-GA,
+  // kept on the Vulkan device when the backend scores there (docs/tracking.md, "Wide search").
+  std::string search = "islands";
   int population = 60;
-  int generations_per_frame = 9;  // 0 means `auto`: as many as fit frame_budget_ms
+  // 0 means `auto`: islands run as many as fit frame_budget_ms, wide a fixed 10.
+  int generations_per_frame = 9;
   double selection_rate = 0.6;    // top fraction kept unchanged (elites) and used as parents
   double mutation_rate = 0.01;    // per bit, for the offspring
   int bits = 12;

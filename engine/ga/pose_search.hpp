@@ -1,0 +1,31 @@
+// What the tracker asks of a search over poses, whichever GA runs it (ga.search), so its per-frame path stays
+// one line per stage.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "dualeye/config.hpp"
+#include "dualeye/gene.hpp"
+#include "engine/fitness/backend.hpp"
+#include "engine/ga/rmga.hpp"
+
+namespace dualeye {
+
+class PoseSearch {
+ public:
+  virtual ~PoseSearch() = default;
+  // Evolves the surviving population on the frame the backend holds.
+  virtual EvolveStats evolve_frame(FitnessBackend& backend, double detect_threshold) = 0;
+  virtual void reset() = 0;  // the next frame starts cold, uniformly over the search box
+  virtual const Gene& best() const = 0;
+  virtual double best_fitness() const = 0;
+};
+
+// islands: IslandSearch. wide: WideSearch, on the device when `backend` scores on Vulkan; the backend must
+// outlive the search. Throws std::invalid_argument for an unknown params.search.
+std::unique_ptr<PoseSearch> make_pose_search(const GeneCodec& codec, const GaParams& params,
+                                             const std::vector<Eigen::Vector3d>& pivots_marker_mm,
+                                             FitnessBackend& backend);
+
+}  // namespace dualeye

@@ -1,0 +1,216 @@
+// ga.search: wide through the Tracker on rendered sequences: cold-start acquisition and accuracy against the
+// renderer's truth on the CPU twin (simd) and on the Vulkan device (lavapipe in CI; no device is a failure),
+// re-acquisition after a jump, repeatability, the device-loss hand-over and the config key.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "dualeye/tracker.hpp"
+#include "engine/fitness/fallback_backend.hpp"
+#include "engine/ga/wide_search.hpp"
+#include "engine/segmentation/segmented_image.hpp"
+#include "engine/vulkan/vulkan_backend.hpp"
+#include "host/io/config_file.hpp"
+#include "host/io/errors.hpp"
+#include "host/io/image_view.hpp"
+#include "host/sim/renderer.hpp"
+#include "host/sim/scenarios.hpp"
+#include "support/test_support.hpp"
+
+namespace dualeye {
+namespace {
+
+using Truth = std::function<Transform(int frame)>;
+
+struct TrackRun {
+  std::vector<double> mm, deg;  // per frame, against the renderer's truth
+  double ms_per_frame = 0;      // Tracker::track, mean
+};
+
+TrackRun track_rendered(const sim::Scene& scene, const Truth& truth, int frames, const TrackerConfig& config) {
+  const sim::StereoRenderer renderer(scene);
+  Tracker tracker(scene.rig, scene.marker, config);
+  TrackRun run;
+  for (int f = 0; f < frames; ++f) {
+    const Transform t = truth(f);
+    const sim::StereoFrame frame = renderer.render(t, 1000 + f);
+    const TrackResult r = tracker.track(view_of(frame.left), view_of(frame.right));
+    run.ms_per_frame += r.frame_ms / frames;
+    run.mm.push_back((r.T_cam_marker.translation_mm - t.translation_mm).norm());
+    run.deg.push_back(rotation_angle_deg(r.T_cam_marker.rotation, t.rotation));
+  }
+  return run;
+}
+
+// The first frame at or after `from` within 10 mm of the truth; -1 if none.
+int acquired_at(const TrackRun& run, int from = 0) {
+  for (int f = from; f < static_cast<int>(run.mm.size()); ++f)
+    if (run.mm[f] < 10) return f;
+  return -1;
+}
+
+double median_from(const std::vector<double>& v, int from) {
+  return test::median(std::vector<double>(v.begin() + from, v.end()));
+}
+
+TrackerConfig wide_config(const std::string& backend, int population, int generations) {
+  TrackerConfig config;
+  config.backend = backend;
+  config.ga.search = "wide";
+  config.ga.population = population;
+  config.ga.generations_per_frame = generations;
+  return config;
+}
+
+Truth pool_truth() {
+  const sim::RenderScenario& pool = sim::find_render_scenario("pool");
+  return [&pool](int f) { return pool.T_cam_marker(f / pool.fps); };
+}
+
+void expect_acquires_and_holds(const TrackerConfig& config, int frames, int acquire_within) {
+  const sim::RenderScenario& pool = sim::find_render_scenario("pool");
+  const TrackRun run = track_rendered(pool.scene, pool_truth(), frames, config);
+  const int acquired = acquired_at(run);
+  ASSERT_GE(acquired, 0) << "never within 10 mm";
+  const double median_mm = median_from(run.mm, acquired), median_deg = median_from(run.deg, acquired);
+  const double worst_mm = *std::max_element(run.mm.begin() + acquired, run.mm.end());
+  std::printf("[ wide %s %d x %s ] acquired at frame %d, then median %.2f mm (worst %.2f), %.2f deg, %.1f ms/frame\n",
+              config.backend.c_str(), config.ga.population,
+              config.ga.generations_per_frame == 0 ? "auto" : std::to_string(config.ga.generations_per_frame).c_str(),
+              acquired, median_mm,
+              worst_mm, median_deg, run.ms_per_frame);
+  EXPECT_LE(acquired, acquire_within);
+  EXPECT_LE(median_mm, 3.0);
+  EXPECT_LE(median_deg, 2.0);
+}
+
+// 16384 genes x `auto` (10) generations with the default rates: seeds 1-3 on simd acquired at frames 3-4 and
+// held 1.6-1.8 mm, 1.4-1.5 deg median. 4096 genes is cheaper but settled on the fitness's false peak (7-8 mm,
+// 9-10 deg) for one seed in three, as one population without the islands' restarts can.
+TEST(TrackerWide, OnSimdAcquiresFromColdThenHoldsThreeMillimetres) {
+  expect_acquires_and_holds(wide_config("simd", 16384, 0), 20, 5);
+}
+
+// Half the genes: lavapipe shares this machine's two cores (about 570 ms a frame at 16384).
+TEST(TrackerWide, OnVulkanAcquiresFromColdThenHoldsThreeMillimetres) {
+  expect_acquires_and_holds(wide_config("vulkan", 8192, 0), 15, 5);
+}
+
+// The marker holds still, then jumps 150 mm sideways between two frames.
+Truth jumping_truth(int jump_frame) {
+  return [jump_frame](int f) {
+    Transform t;
+    t.translation_mm = {f < jump_frame ? -60.0 : 90.0, 10, 650};
+    t.rotation = from_rpy_deg({4, -6, 10});
+    return t;
+  };
+}
+
+int frames_to_reacquire(const TrackerConfig& config) {
+  constexpr int kJump = 5, kFrames = 8;
+  const TrackRun run = track_rendered(sim::default_scene(), jumping_truth(kJump), kFrames, config);
+  EXPECT_GE(acquired_at(run), 0);
+  EXPECT_LT(acquired_at(run), kJump) << "not acquired before the jump";
+  const int back = acquired_at(run, kJump);
+  std::printf("[ %s %d ] 150 mm jump: back within 10 mm %d frame(s) after it, %.1f ms/frame\n",
+              config.ga.search.c_str(), config.ga.population, back < 0 ? -1 : back - kJump, run.ms_per_frame);
+  return back < 0 ? kFrames : back - kJump;
+}
+
+// The frame of the jump evolves the population converged before it; its best is then under detect_threshold, so
+// the next frame redraws part of it over the box and finds the marker. The default islands were back on the
+// jump frame itself (their explorers restart over the whole box anyway): printed, not asserted against.
+TEST(TrackerWide, ALargePopulationReacquiresA150MillimetreJumpWithinTwoFrames) {
+  EXPECT_LE(frames_to_reacquire(wide_config("simd", 16384, 0)), 1);
+  frames_to_reacquire(TrackerConfig{});
+}
+
+TEST(TrackerWide, SameSeedGivesTheSameTrackOnTheCpuTwin) {
+  const sim::RenderScenario& pool = sim::find_render_scenario("pool");
+  const TrackerConfig config = wide_config("simd", 1024, 4);
+  const TrackRun a = track_rendered(pool.scene, pool_truth(), 3, config);
+  const TrackRun b = track_rendered(pool.scene, pool_truth(), 3, config);
+  EXPECT_EQ(a.mm, b.mm);
+  EXPECT_EQ(a.deg, b.deg);
+}
+
+TEST(TrackerWide, DeviceLossHandsTheFrameToTheCpuTwinWithOneNotice) {
+  const sim::Scene scene = sim::default_scene();
+  const Truth truth = pool_truth();
+  std::vector<std::string> notices;
+  BackendOptions options;
+  options.notice = [&](const std::string& line) { notices.push_back(line); };
+  // make_backend's fall-back factory keeps references to its arguments: they must outlive the backend.
+  const FitnessParams fitness;
+  std::unique_ptr<FitnessBackend> backend = make_backend("vulkan", scene.rig, scene.marker, fitness, options);
+  auto* fallback = dynamic_cast<FallbackBackend*>(backend.get());
+  ASSERT_NE(fallback, nullptr) << "no Vulkan device (CI installs lavapipe): " << (notices.empty() ? "" : notices.back());
+  const GeneCodec codec(SearchBox{}, 12);
+  WideSearch search(codec, wide_config("vulkan", 16384, 0).ga, *backend);
+  ASSERT_TRUE(search.on_device());
+  const sim::StereoRenderer renderer(scene);
+  SegmentedImage images[2];
+  const auto error_mm_of_frame = [&](int f) {
+    const sim::StereoFrame frame = renderer.render(truth(f), 2000 + f);
+    segment_into(view_of(frame.left), scene.marker.classes, images[0]);
+    segment_into(view_of(frame.right), scene.marker.classes, images[1]);
+    backend->set_frame(images[0], images[1]);
+    search.evolve_frame(*backend, fitness.detect_threshold);
+    return (codec.decode(search.best()).translation_mm - truth(f).translation_mm).norm();
+  };
+  for (int f = 0; f < 3; ++f) error_mm_of_frame(f);
+  dynamic_cast<VulkanBackend&>(fallback->active()).simulate_device_loss();
+  std::vector<double> after;
+  for (int f = 3; f < 10; ++f) after.push_back(error_mm_of_frame(f));
+  EXPECT_FALSE(search.on_device());
+  EXPECT_STREQ(backend->name(), "simd");
+  const long losses = std::count_if(notices.begin(), notices.end(),
+                                    [](const std::string& n) { return n.find("lost") != std::string::npos; });
+  EXPECT_EQ(losses, 1);
+  // Cold on the CPU twin, it acquires again as from a cold start (frame 3 or 4 of the simd test).
+  std::printf("after the loss, on simd from cold: %.1f mm on the first frame, %.1f mm on the last\n", after.front(),
+              after.back());
+  EXPECT_LT(after.back(), 10.0);
+}
+
+TEST(TrackerWide, ValidationNamesTheKey) {
+  const sim::Scene scene = sim::default_scene();
+  const auto message = [&](const TrackerConfig& config) {
+    try {
+      Tracker(scene.rig, scene.marker, config);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  TrackerConfig unknown;
+  unknown.ga.search = "wider";
+  EXPECT_EQ(message(unknown), "ga.search: must be islands or wide, got 'wider'");
+  EXPECT_EQ(message(wide_config("simd", 3, 10)), "ga.population: must be >= 4, got 3");
+}
+
+TEST(TrackerWide, ConfigFileReadsTheSearchKey) {
+  const test::ScratchDir dir("tracker-wide");
+  test::write_text(dir / "wide.yml", "ga: {search: wide, population: 8192, generations_per_frame: auto}\n");
+  const ConfigFile config = load_config(dir / "wide.yml");
+  EXPECT_EQ(config.tracker.ga.search, "wide");
+  EXPECT_EQ(config.tracker.ga.population, 8192);
+  EXPECT_EQ(config.tracker.ga.generations_per_frame, 0);
+  EXPECT_EQ(load_config((test::write_text(dir / "none.yml", "backend: simd\n"), dir / "none.yml")).tracker.ga.search,
+            "islands");
+  test::write_text(dir / "bad.yml", "ga: {search: sideways}\n");
+  try {
+    load_config(dir / "bad.yml");
+    ADD_FAILURE() << "expected a UsageError";
+  } catch (const UsageError& e) {
+    EXPECT_EQ(std::string(e.what()), dir / "bad.yml" + ": ga.search: must be islands or wide, got 'sideways'");
+  }
+}
+
+}  // namespace
+}  // namespace dualeye
