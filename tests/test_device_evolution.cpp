@@ -119,12 +119,32 @@ TEST_F(DeviceEvolutionTest, FindsTheRenderedMarkerWithTheImageFitnessKernel) {
   EXPECT_EQ(device.population()[r.best_index], r.best);
 }
 
-TEST_F(DeviceEvolutionTest, RefusesMoreGenerationsThanTheKernelStageHoldsInOneSubmission) {
+// The kernel stage scores the same buffers every generation, so its descriptor set is reused and a frame far
+// longer than FitnessKernel's ring of sets (kRecordsPerSubmission) is still one submission.
+TEST_F(DeviceEvolutionTest, FortyGenerationsOfTheImageFitnessInOneSubmission) {
   const sim::Scene scene = sim::default_scene();
+  Transform truth;
+  truth.translation_mm = {-20, 10, 700};
+  truth.rotation = from_rpy_deg({-5, 3, 8});
+  const sim::StereoFrame frame = sim::StereoRenderer(scene).render(truth, 2);
   vk::FitnessKernel kernel(*context_, scene.rig, scene.marker, FitnessParams{});
-  vk::KernelFitnessStage stage(*context_, kernel, GeneCodec(SearchBox{}, 12), 256);
-  vk::DeviceEvolution device(*context_, params_for(256, 1), stage);
-  EXPECT_THROW(device.evolve_frame(vk::FitnessKernel::kRecordsPerSubmission, 0.6), std::invalid_argument);
+  kernel.set_frame(segment(view_of(frame.left), scene.marker.classes),
+                   segment(view_of(frame.right), scene.marker.classes));
+  const GeneCodec codec(SearchBox{}, 12);
+  const std::uint32_t population = 16384;
+  vk::KernelFitnessStage stage(*context_, kernel, codec, population);
+  vk::DeviceEvolution device(*context_, params_for(population, 3), stage);
+  static_assert(40 + 1 > vk::FitnessKernel::kRecordsPerSubmission);
+  const vk::DeviceFrameResult r = device.evolve_frame(40, FitnessParams{}.detect_threshold);
+  EXPECT_EQ(r.stats.generations, 40);
+  const Transform best = codec.decode(r.best);
+  const double error_mm = (best.translation_mm - truth.translation_mm).norm();
+  const double error_deg = best.rotation.angularDistance(truth.rotation) * 180 / M_PI;
+  std::printf("40 generations, one submission: best fitness %.4f, error %.2f mm, %.2f deg\n", r.best_fitness,
+              error_mm, error_deg);
+  // One cold frame, not the ten of the test above: acquired (as the tracker counts it), not yet polished.
+  EXPECT_LT(error_mm, 10.0);
+  EXPECT_LT(error_deg, 5.0);
 }
 
 }  // namespace

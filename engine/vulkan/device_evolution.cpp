@@ -224,11 +224,6 @@ DeviceFrameResult DeviceEvolution::evolve_frame(int generations, double detect_t
                                                 bool submit_every_generation) {
   Impl& s = *impl_;
   if (generations < 0) throw std::invalid_argument("generations: must be >= 0, got " + std::to_string(generations));
-  const std::uint32_t records_per_submission = submit_every_generation ? 1 : static_cast<std::uint32_t>(generations) + 1;
-  if (records_per_submission > s.fitness_stage.max_records())
-    throw std::invalid_argument("DeviceEvolution: " + std::to_string(generations) +
-                                " generations need more fitness records than one submission of this stage holds (" +
-                                std::to_string(s.fitness_stage.max_records()) + ")");
   const std::uint32_t n = s.layout.population;
   DeviceFrameResult out;
   out.stats.generations = generations;

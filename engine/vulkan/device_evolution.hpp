@@ -7,7 +7,6 @@
 
 #include <array>
 #include <cstdint>
-#include <limits>
 #include <memory>
 #include <vector>
 
@@ -31,8 +30,6 @@ class DeviceFitnessStage {
   virtual ~DeviceFitnessStage() = default;
   virtual void record(VkCommandBuffer cmd, const DeviceBuffer& genes, const DeviceBuffer& fitness,
                       std::uint32_t first, std::uint32_t count) = 0;
-  // The most record() calls one submission may hold.
-  virtual std::uint32_t max_records() const { return std::numeric_limits<std::uint32_t>::max(); }
 };
 
 // shaders/fitness_analytic.comp: dualeye::analytic_fitness(target) on the device, exact.
@@ -49,7 +46,9 @@ class AnalyticFitnessStage final : public DeviceFitnessStage {
 };
 
 // The image fitness: genes decoded to float poses (shaders/evolve_decode.comp), scored by the FitnessKernel
-// into a scratch buffer, placed into the population's fitness. The kernel's frame is set by its owner.
+// into a scratch buffer, placed into the population's fitness. The kernel's frame is set by its owner. Every
+// record() scores the same two buffers, so the kernel reuses one descriptor set and a submission holds any
+// number of generations.
 class KernelFitnessStage final : public DeviceFitnessStage {
  public:
   KernelFitnessStage(const VulkanContext& context, FitnessKernel& kernel, const GeneCodec& codec,
@@ -57,8 +56,6 @@ class KernelFitnessStage final : public DeviceFitnessStage {
   ~KernelFitnessStage() override;
   void record(VkCommandBuffer cmd, const DeviceBuffer& genes, const DeviceBuffer& fitness, std::uint32_t first,
               std::uint32_t count) override;
-  // FitnessKernel::record takes a descriptor set from a ring per call.
-  std::uint32_t max_records() const override { return FitnessKernel::kRecordsPerSubmission; }
 
  private:
   struct Impl;
@@ -81,8 +78,7 @@ class DeviceEvolution {
   DeviceEvolution& operator=(const DeviceEvolution&) = delete;
 
   // One frame, one submission. `submit_every_generation`: the same work, submitted and waited for after each
-  // generation (to measure what the single submission saves). Throws std::invalid_argument when the stage
-  // cannot take generations + 1 records in one submission.
+  // generation (to measure what the single submission saves). Throws std::invalid_argument for generations < 0.
   DeviceFrameResult evolve_frame(int generations, double detect_threshold, bool submit_every_generation = false);
   void reset();  // the next frame is a cold start
 
