@@ -319,7 +319,7 @@ DiskCounts CountCircle(const KernelCamera& cam, int class_index, double cx, doub
   // reference's own row range for a ring-less circle says: the ring's extra rows need no disk lookups.
   const auto disk_first = static_cast<std::int64_t>(std::floor(cy - r)) - 1;
   const auto disk_last = static_cast<std::int64_t>(std::ceil(cy + r)) + 1;
-  // Lane sums of class pixels never exceed the image's pixel count, so 32 bits hold them.
+  // Class pixel counts never exceed the image's pixel count, so 32 bits hold them.
   std::uint32_t disk_sum = 0, outer_sum = 0;
   const auto look_up = [&] {
     for (std::size_t j = 0; j < queued; ++j) outer_sum += table[idx[3][j]] - table[idx[2][j]];
