@@ -42,8 +42,9 @@ const std::vector<std::string>& backend_names() {
 std::unique_ptr<FitnessBackend> make_backend(const std::string& name, const StereoRig& rig, const Marker& marker,
                                              const FitnessParams& params, const BackendOptions& options) {
   if (name == "cpu" || name == "reference") return std::make_unique<ReferenceBackend>(rig, marker, params);
-  const auto make_simd = [&]() -> std::unique_ptr<FitnessBackend> {
-    return std::make_unique<SimdBackend>(rig, marker, params, options.threads);
+  // By value: FallbackBackend calls this when the device is lost, long after the caller's arguments are gone.
+  const auto make_simd = [rig, marker, params, threads = options.threads]() -> std::unique_ptr<FitnessBackend> {
+    return std::make_unique<SimdBackend>(rig, marker, params, threads);
   };
   if (name == "simd") return make_simd();
   if (name != "vulkan" && name != "auto") {
