@@ -521,8 +521,10 @@ TEST_F(ConfigFileTest, OutOfRangeValueIsNamed) {
 }
 
 TEST(Validate, AcceptsTheDefaultsAndRejectsEachRangeByName) {
-  EXPECT_NO_THROW(validate(TrackerConfig{}));
+  const TrackerConfig defaults;  // named: GCC 12 warns on a temporary inside EXPECT_NO_THROW's try block
+  EXPECT_NO_THROW(validate(defaults));
   const std::vector<std::pair<std::string, void (*)(TrackerConfig&)>> cases = {
+      {"cpu_threads", [](TrackerConfig& c) { c.cpu_threads = -1; }},
       {"ga.mutation_rate", [](TrackerConfig& c) { c.ga.mutation_rate = -0.1; }},
       {"ga.generations_per_frame", [](TrackerConfig& c) { c.ga.generations_per_frame = -1; }},
       {"ga.frame_budget_ms", [](TrackerConfig& c) { c.ga.frame_budget_ms = 0; }},
