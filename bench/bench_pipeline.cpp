@@ -29,15 +29,22 @@ void BM_SegmentStereoFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_SegmentStereoFrame)->Unit(benchmark::kMillisecond);
 
-void track_frames(benchmark::State& state, TrackerConfig config, const std::string& backend) {
+// max_error_mm: what the configuration is known to reach on this still frame; the papers' single population can
+// settle on a false peak (docs/tracking.md), so its rows only report their error.
+void track_frames(benchmark::State& state, TrackerConfig config, const std::string& backend, double max_error_mm) {
   const perf::BenchFrame& f = perf::bench_frame();
   config.backend = backend;
   Tracker tracker(f.scene.rig, f.scene.marker, config);
-  for (int warm = 0; warm < 10; ++warm) tracker.track(view_of(f.images.left), view_of(f.images.right));
+  const auto track = [&] { return tracker.track(view_of(f.images.left), view_of(f.images.right)); };
+  // Then on until locked on: the papers' single population of 60 can take many frames from a cold start.
+  int warm = 0;
+  for (; warm < 10; ++warm) track();
+  for (; warm < 1000 && !track().detected; ++warm) {
+  }
   TrackResult r;
-  for (auto _ : state) r = tracker.track(view_of(f.images.left), view_of(f.images.right));
+  for (auto _ : state) r = track();
   const double error_mm = (r.T_cam_marker.translation_mm - f.T_cam_marker_truth.translation_mm).norm();
-  if (!(error_mm < 10)) state.SkipWithError(("tracker is " + std::to_string(error_mm) + " mm off").c_str());
+  if (!(error_mm < max_error_mm)) state.SkipWithError(("tracker is " + std::to_string(error_mm) + " mm off").c_str());
   state.counters["evaluations"] = static_cast<double>(r.evaluations);
   state.counters["error_mm"] = error_mm;
   state.SetLabel(tracker.backend_name());
@@ -52,12 +59,15 @@ TrackerConfig papers_config() {
   return config;
 }
 
-BENCHMARK_CAPTURE(track_frames, papers_reference, papers_config(), std::string("reference"))
+constexpr double kAny = 1e9;
+BENCHMARK_CAPTURE(track_frames, papers_reference, papers_config(), std::string("reference"), kAny)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(track_frames, papers_auto, papers_config(), std::string("auto"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(track_frames, defaults_reference, TrackerConfig{}, std::string("reference"))
+BENCHMARK_CAPTURE(track_frames, papers_auto, papers_config(), std::string("auto"), kAny)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(track_frames, defaults_auto, TrackerConfig{}, std::string("auto"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(track_frames, defaults_reference, TrackerConfig{}, std::string("reference"), 10.0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(track_frames, defaults_auto, TrackerConfig{}, std::string("auto"), 10.0)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace dualeye
