@@ -11,11 +11,8 @@
 
 #include "engine/fitness/simd/simd_backend.hpp"
 #include "engine/ga/wide_rmga.hpp"
-#include "engine/segmentation/segmented_image.hpp"
 #include "engine/vulkan/device_evolution.hpp"
-#include "host/io/image_view.hpp"
-#include "host/sim/renderer.hpp"
-#include "host/sim/scene.hpp"
+#include "host/perf/bench_frame.hpp"
 
 namespace dualeye {
 namespace {
@@ -24,18 +21,12 @@ constexpr int kPopulation = 65536;
 constexpr int kGenerations = 10;
 const Gene kAnalyticTarget{{1234, 3001, 77, 2048, 4000, 513}};
 
+// The bench frame (host/perf/bench_frame.hpp) and the default gene codec.
 struct Fixture {
-  sim::Scene scene = sim::default_scene();
+  const sim::Scene& scene = perf::bench_frame().scene;
+  const SegmentedImage& left = perf::bench_frame().left;
+  const SegmentedImage& right = perf::bench_frame().right;
   GeneCodec codec{SearchBox{}, 12};
-  SegmentedImage left, right;
-  Fixture() {
-    Transform truth;
-    truth.translation_mm = {10, 15, 650};
-    truth.rotation = from_rpy_deg({3, -4, 5});
-    const sim::StereoFrame frame = sim::StereoRenderer(scene).render(truth, 1);
-    left = segment(view_of(frame.left), scene.marker.classes);
-    right = segment(view_of(frame.right), scene.marker.classes);
-  }
 };
 
 const Fixture& fixture() {

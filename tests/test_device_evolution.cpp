@@ -12,6 +12,7 @@
 #include "engine/segmentation/segmented_image.hpp"
 #include "engine/vulkan/device_evolution.hpp"
 #include "host/io/image_view.hpp"
+#include "host/perf/bench_frame.hpp"
 #include "host/sim/renderer.hpp"
 #include "host/sim/scene.hpp"
 
@@ -90,15 +91,11 @@ TEST_F(DeviceEvolutionTest, BitIdenticalWhenEachGenerationIsItsOwnSubmission) {
 }
 
 TEST_F(DeviceEvolutionTest, FindsTheRenderedMarkerWithTheImageFitnessKernel) {
-  const sim::Scene scene = sim::default_scene();
-  Transform truth;
-  truth.translation_mm = {10, 15, 650};
-  truth.rotation = from_rpy_deg({3, -4, 5});
-  const sim::StereoFrame frame = sim::StereoRenderer(scene).render(truth, 1);
-  const SegmentedImage left = segment(view_of(frame.left), scene.marker.classes);
-  const SegmentedImage right = segment(view_of(frame.right), scene.marker.classes);
+  const perf::BenchFrame& f = perf::bench_frame();
+  const sim::Scene& scene = f.scene;
+  const Transform& truth = f.T_cam_marker_truth;
   vk::FitnessKernel kernel(*context_, scene.rig, scene.marker, FitnessParams{});
-  kernel.set_frame(left, right);
+  kernel.set_frame(f.left, f.right);
   const GeneCodec codec(SearchBox{}, 12);
   // 16384 genes, 10 frames of 10 generations: every seed of 1..4 ended within 0.7 mm and 0.35 degrees
   // (4096 genes left one of four on a false peak, 15 mm and 39 degrees off).

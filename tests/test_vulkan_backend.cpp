@@ -31,8 +31,7 @@
 #include "engine/fitness/fallback_backend.hpp"
 #include "engine/fitness/reference_backend.hpp"
 #include "engine/vulkan/vulkan_backend.hpp"
-#include "host/io/image_view.hpp"
-#include "host/sim/renderer.hpp"
+#include "host/perf/bench_frame.hpp"
 #include "host/sim/scene.hpp"
 
 namespace dualeye {
@@ -50,31 +49,6 @@ std::unique_ptr<VulkanBackend> make_vulkan(const StereoRig& rig, const Marker& m
     ADD_FAILURE() << "no usable Vulkan device (CI installs lavapipe: mesa-vulkan-drivers): " << e.what();
     return nullptr;
   }
-}
-
-// As bench/bench_reference.cpp: poses spread around the truth as a tracking population is.
-std::vector<Transform> population_near(const Transform& truth, std::size_t n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> mm(0, 10), deg(0, 3);
-  std::vector<Transform> poses(n);
-  for (Transform& T : poses) {
-    T.translation_mm = truth.translation_mm + Eigen::Vector3d(mm(rng), mm(rng), mm(rng));
-    T.rotation = truth.rotation * from_rpy_deg({deg(rng), deg(rng), deg(rng)});
-  }
-  return poses;
-}
-
-// Uniform over the search box, widened in z past the cameras (partly and wholly behind them) and in x, y (out of
-// the image), any rotation.
-std::vector<Transform> population_uniform(std::size_t n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> x(-600, 600), y(-400, 400), z(-300, 1200), g(-1, 1);
-  std::vector<Transform> poses(n);
-  for (Transform& T : poses) {
-    T.translation_mm = {x(rng), y(rng), z(rng)};
-    T.rotation = canonical(Eigen::Quaterniond(g(rng), g(rng), g(rng), g(rng)));
-  }
-  return poses;
 }
 
 // How close the reference's visibility decision of one sphere was, relative to its thresholds.
@@ -104,13 +78,6 @@ struct Agreement {
 
 class VulkanAgainstReference : public ::testing::Test {
  protected:
-  void SetUp() override {
-    truth_.translation_mm = {10, 15, 650};
-    truth_.rotation = from_rpy_deg({3, -4, 5});
-    const sim::StereoFrame frame = sim::StereoRenderer(scene_).render(truth_, 1);
-    left_ = segment(view_of(frame.left), scene_.marker.classes);
-    right_ = segment(view_of(frame.right), scene_.marker.classes);
-  }
 
   // Runs the comparison for one population on `rig` (the rendered frames serve any rig of their size).
   Agreement compare(const StereoRig& rig, const std::vector<Transform>& poses) {
@@ -194,15 +161,16 @@ class VulkanAgainstReference : public ::testing::Test {
     EXPECT_GE(static_cast<double>(total.signature_matches), kMinSignatureAgreement * static_cast<double>(total.visible));
   }
 
-  sim::Scene scene_ = sim::default_scene();
-  Transform truth_;
-  SegmentedImage left_, right_;
+  const sim::Scene& scene_ = perf::bench_frame().scene;
+  const Transform& truth_ = perf::bench_frame().T_cam_marker_truth;
+  const SegmentedImage& left_ = perf::bench_frame().left;
+  const SegmentedImage& right_ = perf::bench_frame().right;
 };
 
 TEST_F(VulkanAgainstReference, PopulationsNearTheTruth) {
   Agreement total;
   for (std::size_t n : {1, 7, 64, 1000, 20000}) {
-    std::vector<Transform> poses = population_near(truth_, n, static_cast<unsigned>(n));
+    std::vector<Transform> poses = perf::population_near(truth_, n, static_cast<unsigned>(n));
     poses.front() = truth_;
     const Agreement a = compare(scene_.rig, poses);
     print("near, " + std::to_string(n), a);
@@ -215,7 +183,7 @@ TEST_F(VulkanAgainstReference, PopulationsNearTheTruth) {
 TEST_F(VulkanAgainstReference, PopulationsUniformOverTheSearchBox) {
   Agreement total;
   for (std::size_t n : {1, 7, 64, 1000, 20000}) {
-    const Agreement a = compare(scene_.rig, population_uniform(n, 100 + static_cast<unsigned>(n)));
+    const Agreement a = compare(scene_.rig, perf::population_anywhere(n, 100 + static_cast<unsigned>(n)));
     print("uniform, " + std::to_string(n), a);
     total += a;
   }
@@ -227,9 +195,9 @@ TEST_F(VulkanAgainstReference, FullLensModel) {
   StereoRig rig = scene_.rig;
   rig.left.distortion = {-0.12, 0.05, 4e-4, -3e-4, -0.01, 0.02, 0.004, 0.001, 2e-4, -1e-4, 1.5e-4, 5e-5, 0.01, -0.008};
   rig.right.distortion = {-0.1, 0.03, -2e-4, 1e-4, 0.004, 0.01, 0.002, 0.0005, -1e-4, 2e-4, -5e-5, 1e-4, -0.006, 0.01};
-  const Agreement near = compare(rig, population_near(truth_, 5000, 3));
+  const Agreement near = compare(rig, perf::population_near(truth_, 5000, 3));
   print("full lens model, near", near);
-  const Agreement uniform = compare(rig, population_uniform(5000, 4));
+  const Agreement uniform = compare(rig, perf::population_anywhere(5000, 4));
   print("full lens model, uniform", uniform);
   Agreement total = near;
   expect_agreement(total += uniform);
@@ -298,7 +266,7 @@ TEST_F(VulkanAgainstReference, DeviceLossFallsBackToSimdWithOneNotice) {
   ReferenceBackend reference(scene_.rig, scene_.marker, FitnessParams{});
   reference.set_frame(left_, right_);
 
-  const std::vector<Transform> poses = population_near(truth_, 64, 9);
+  const std::vector<Transform> poses = perf::population_near(truth_, 64, 9);
   std::vector<double> expected(poses.size()), fitness(poses.size());
   reference.evaluate(poses, expected);
   auto* vulkan = dynamic_cast<VulkanBackend*>(&fallback->active());

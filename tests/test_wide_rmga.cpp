@@ -10,10 +10,7 @@
 #include "engine/fitness/reference_backend.hpp"
 #include "engine/ga/counter_rng.hpp"
 #include "engine/ga/wide_rmga.hpp"
-#include "engine/segmentation/segmented_image.hpp"
-#include "host/io/image_view.hpp"
-#include "host/sim/renderer.hpp"
-#include "host/sim/scene.hpp"
+#include "host/perf/bench_frame.hpp"
 
 namespace dualeye {
 namespace {
@@ -217,15 +214,11 @@ TEST(WideRmGa, RejectsUnusableParameters) {
 }
 
 TEST(WideRmGa, FindsTheRenderedMarkerThroughTheReferenceBackend) {
-  const sim::Scene scene = sim::default_scene();
-  Transform truth;
-  truth.translation_mm = {10, 15, 650};
-  truth.rotation = from_rpy_deg({3, -4, 5});
-  const sim::StereoFrame frame = sim::StereoRenderer(scene).render(truth, 1);
-  const SegmentedImage left = segment(view_of(frame.left), scene.marker.classes);
-  const SegmentedImage right = segment(view_of(frame.right), scene.marker.classes);
+  const perf::BenchFrame& f = perf::bench_frame();
+  const sim::Scene& scene = f.scene;
+  const Transform& truth = f.T_cam_marker_truth;
   ReferenceBackend backend(scene.rig, scene.marker, FitnessParams{});
-  backend.set_frame(left, right);
+  backend.set_frame(f.left, f.right);
   const GeneCodec codec(SearchBox{}, 12);
   WideRmGa ga(params_for(4096));
   const GeneFitness fitness = backend_fitness(backend, codec);

@@ -8,7 +8,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "engine/model/shown.hpp"
+#include "engine/ga/elite_count.hpp"
+
 
 namespace dualeye {
 namespace {
@@ -17,18 +18,6 @@ using Clock = std::chrono::steady_clock;
 
 double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-int elite_count_for(const GaParams& params) {
-  if (params.population < 4)
-    throw std::invalid_argument("ga.population: must be >= 4, got " + std::to_string(params.population));
-  if (!(params.selection_rate > 0 && params.selection_rate < 1))
-    throw std::invalid_argument("ga.selection_rate: must be in (0, 1), got " + shown(params.selection_rate));
-  if (!(params.mutation_rate >= 0 && params.mutation_rate <= 1))
-    throw std::invalid_argument("ga.mutation_rate: must be in [0, 1], got " + shown(params.mutation_rate));
-  // At least two parents and at least one child, whatever the rounding.
-  const int elites = static_cast<int>(std::lround(params.selection_rate * params.population));
-  return std::clamp(elites, 2, params.population - 1);
 }
 
 std::uint16_t to_gray(std::uint16_t v) { return static_cast<std::uint16_t>(v ^ (v >> 1)); }
@@ -44,7 +33,7 @@ std::uint16_t from_gray(std::uint16_t g) {
 RmGa::RmGa(const GeneCodec& codec, const GaParams& params, std::vector<Eigen::Vector3d> pivots_marker_mm)
     : codec_(codec),
       params_(params),
-      elites_(elite_count_for(params)),
+      elites_(dualeye::elite_count(params)),
       rng_(params.seed),
       pivots_marker_mm_(std::move(pivots_marker_mm)) {}
 

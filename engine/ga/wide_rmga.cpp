@@ -7,18 +7,14 @@
 #include <string>
 
 #include "engine/ga/counter_rng.hpp"
+#include "engine/ga/elite_count.hpp"
 #include "engine/model/shown.hpp"
 
 namespace dualeye {
 namespace wide {
 
 Layout layout(const GaParams& params) {
-  if (params.population < 4)
-    throw std::invalid_argument("ga.population: must be >= 4, got " + std::to_string(params.population));
-  if (!(params.selection_rate > 0 && params.selection_rate < 1))
-    throw std::invalid_argument("ga.selection_rate: must be in (0, 1), got " + shown(params.selection_rate));
-  if (!(params.mutation_rate >= 0 && params.mutation_rate <= 1))
-    throw std::invalid_argument("ga.mutation_rate: must be in [0, 1], got " + shown(params.mutation_rate));
+  const int elites = elite_count(params);
   if (!(params.reseed_fraction >= 0 && params.reseed_fraction <= 1))
     throw std::invalid_argument("ga.reseed_fraction: must be in [0, 1], got " + shown(params.reseed_fraction));
   if (params.bits < 2 || params.bits > 16)
@@ -26,7 +22,7 @@ Layout layout(const GaParams& params) {
   const long n = params.population;
   Layout l;
   l.population = static_cast<std::uint32_t>(n);
-  l.elites = static_cast<std::uint32_t>(std::clamp(std::lround(params.selection_rate * n), 2L, n - 1));
+  l.elites = static_cast<std::uint32_t>(elites);
   l.reseed = static_cast<std::uint32_t>(std::lround(params.reseed_fraction * (n - l.elites)));
   l.bits = static_cast<std::uint32_t>(params.bits);
   l.mutation_threshold =

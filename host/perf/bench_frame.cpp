@@ -32,4 +32,15 @@ std::vector<Transform> population_near(const Transform& T_cam_marker_truth, std:
   return poses;
 }
 
+std::vector<Transform> population_anywhere(std::size_t n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> x(-600, 600), y(-400, 400), z(-300, 3000), unit(-1, 1);
+  std::vector<Transform> poses(n);
+  for (Transform& T : poses) {
+    T.translation_mm = {x(rng), y(rng), z(rng)};
+    T.rotation = canonical(Eigen::Quaterniond(unit(rng), unit(rng), unit(rng), unit(rng)));
+  }
+  return poses;
+}
+
 }  // namespace dualeye::perf

@@ -25,5 +25,8 @@ const BenchFrame& bench_frame();
 
 // n poses within about 10 mm and 3 degrees (one sigma) of the truth, the first one the truth itself.
 std::vector<Transform> population_near(const Transform& T_cam_marker_truth, std::size_t n, unsigned seed = 5);
+// n poses anywhere a search or a test can put one: partly or wholly out of the image, behind the camera, too close
+// (huge disks) or far (tiny ones), any rotation.
+std::vector<Transform> population_anywhere(std::size_t n, unsigned seed);
 
 }  // namespace dualeye::perf
