@@ -322,9 +322,12 @@ DiskCounts CountCircle(const KernelCamera& cam, int class_index, double cx, doub
   // Class pixel counts never exceed the image's pixel count, so 32 bits hold them.
   std::uint32_t disk_sum = 0, outer_sum = 0;
   const auto look_up = [&] {
+    // Unrolled: the loop's own compare and branch are a third of a lookup pair's instructions.
+#pragma GCC unroll 4
     for (std::size_t j = 0; j < queued; ++j) outer_sum += table[idx[3][j]] - table[idx[2][j]];
     const auto from = static_cast<std::size_t>(std::clamp<std::int64_t>(disk_first - run_first, 0, queued));
     const auto to = static_cast<std::size_t>(std::clamp<std::int64_t>(disk_last - run_first + 1, from, queued));
+#pragma GCC unroll 4
     for (std::size_t j = from; j < to; ++j) disk_sum += table[idx[1][j]] - table[idx[0][j]];
     run_first += static_cast<std::int64_t>(queued);
     queued = 0;
