@@ -5,3 +5,7 @@ foreach(program IN ITEMS bench_fitness bench_pipeline bench_evolution)
   add_executable(${program} ${program}.cpp)
   target_link_libraries(${program} PRIVATE dualeye_host benchmark::benchmark)
 endforeach()
+
+# The feature-based baseline (blob centroids, triangulation, rigid fit) the tracker is compared against.
+add_library(dualeye_baseline STATIC baseline/blob_triangulation.cpp)
+target_link_libraries(dualeye_baseline PUBLIC dualeye_host)
