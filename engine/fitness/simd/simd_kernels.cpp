@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string_view>
+#include <type_traits>
 
 #include "engine/fitness/simd/simd_kernels.hpp"
 
@@ -335,45 +336,55 @@ DiskCounts CountCircle(const KernelCamera& cam, int class_index, double cx, doub
 
   V proven_area = zero;
   VF certified_area = zero_f;
-  for (std::int64_t row0 = first; row0 <= last; row0 += static_cast<std::int64_t>(N)) {
-    const V rows = hn::Add(hn::Set(d, static_cast<double>(row0)), hn::Iota(d, 0));
-    const V dy = hn::Sub(rows, cyv), dy2 = hn::Mul(dy, dy);
-    VF disk_lo, disk_end, outer_lo, outer_end;
-    if (HWY_LIKELY(
-            CertifiedRowSpans(df, dy2, r2v, R2_outer_v, cx_f, tol_f, disk_lo, disk_end, outer_lo, outer_end))) {
-      certified_area = hn::Add(certified_area, hn::Sub(disk_end, disk_lo));
-    } else {
-      V lo, hi;
-      const auto to_column = [&](V col) { return hn::DemoteTo(df, hn::Min(hn::Max(col, zero), width)); };
-      RowSpans(cc, dy2, r2, lo, hi);
-      proven_area = hn::Add(proven_area, hn::Add(hn::Sub(hi, lo), one));
-      disk_lo = to_column(lo), disk_end = to_column(hn::Add(hi, one));
-      RowSpans(cc, dy2, R2_outer, lo, hi);
-      outer_lo = to_column(lo), outer_end = to_column(hn::Add(hi, one));
+  // A circle whose rows and columns all lie inside the image (with a column's slack for the float ends) needs no
+  // clamping: a fifth of a row vector's instructions.
+  const auto count_rows = [&](auto clip) {
+    for (std::int64_t row0 = first; row0 <= last; row0 += static_cast<std::int64_t>(N)) {
+      const V rows = hn::Add(hn::Set(d, static_cast<double>(row0)), hn::Iota(d, 0));
+      const V dy = hn::Sub(rows, cyv), dy2 = hn::Mul(dy, dy);
+      VF disk_lo, disk_end, outer_lo, outer_end;
+      if (HWY_LIKELY(
+              CertifiedRowSpans(df, dy2, r2v, R2_outer_v, cx_f, tol_f, disk_lo, disk_end, outer_lo, outer_end))) {
+        certified_area = hn::Add(certified_area, hn::Sub(disk_end, disk_lo));
+      } else {
+        V lo, hi;
+        const auto to_column = [&](V col) { return hn::DemoteTo(df, hn::Min(hn::Max(col, zero), width)); };
+        RowSpans(cc, dy2, r2, lo, hi);
+        proven_area = hn::Add(proven_area, hn::Add(hn::Sub(hi, lo), one));
+        disk_lo = to_column(lo), disk_end = to_column(hn::Add(hi, one));
+        RowSpans(cc, dy2, R2_outer, lo, hi);
+        outer_lo = to_column(lo), outer_end = to_column(hn::Add(hi, one));
+      }
+      VU base;
+      VF col_max = width_f;
+      if (HWY_LIKELY(row0 >= 0 && row0 + static_cast<std::int64_t>(N) <= cam.height)) {
+        base = hn::Add(hn::Set(du, static_cast<std::uint32_t>(class_base + row0 * stride)), row_offsets);
+      } else {  // rows outside the image clamp both ends of a span to column 0, so their lookups cancel
+        if constexpr (decltype(clip)::value) {
+          col_max = hn::DemoteTo(df, hn::IfThenElseZero(hn::And(hn::Ge(rows, zero), hn::Lt(rows, height)), width));
+        }
+        const V base_d = hn::Add(hn::Mul(hn::Min(hn::Max(rows, zero), last_row), stride_v), class_base_v);
+        base = hn::BitCast(du, hn::DemoteTo(hn::Rebind<std::int32_t, D>(), base_d));
+      }
+      base = hn::Sub(base, magic_bits);
+      const auto index = [&](VF col, std::uint32_t* out) {
+        if constexpr (decltype(clip)::value) col = hn::Min(hn::Max(col, zero_f), col_max);
+        const VU bits = hn::BitCast(du, hn::Add(col, magic));
+        hn::Store(hn::Add(base, bits), du, out + queued);
+      };
+      index(disk_lo, idx[0]);
+      index(disk_end, idx[1]);
+      index(outer_lo, idx[2]);
+      index(outer_end, idx[3]);
+      // Lanes past `last` hold empty spans: they are left out of the run, and overwritten by nothing else.
+      queued += static_cast<std::size_t>(std::min<std::int64_t>(static_cast<std::int64_t>(N), last - row0 + 1));
+      if (queued + N > kRunRows) look_up();
     }
-    VU base;
-    VF col_max;
-    if (HWY_LIKELY(row0 >= 0 && row0 + static_cast<std::int64_t>(N) <= cam.height)) {
-      base = hn::Add(hn::Set(du, static_cast<std::uint32_t>(class_base + row0 * stride)), row_offsets);
-      col_max = width_f;
-    } else {  // rows outside the image clamp both ends of a span to column 0, so their lookups cancel
-      const M in_image = hn::And(hn::Ge(rows, zero), hn::Lt(rows, height));
-      col_max = hn::DemoteTo(df, hn::IfThenElseZero(in_image, width));
-      const V base_d = hn::Add(hn::Mul(hn::Min(hn::Max(rows, zero), last_row), stride_v), class_base_v);
-      base = hn::BitCast(du, hn::DemoteTo(hn::Rebind<std::int32_t, D>(), base_d));
-    }
-    base = hn::Sub(base, magic_bits);
-    const auto index = [&](VF col, std::uint32_t* out) {
-      const VU bits = hn::BitCast(du, hn::Add(hn::Min(hn::Max(col, zero_f), col_max), magic));
-      hn::Store(hn::Add(base, bits), du, out + queued);
-    };
-    index(disk_lo, idx[0]);
-    index(disk_end, idx[1]);
-    index(outer_lo, idx[2]);
-    index(outer_end, idx[3]);
-    // Lanes past `last` hold empty spans: they are left out of the run, and overwritten by nothing else.
-    queued += static_cast<std::size_t>(std::min<std::int64_t>(static_cast<std::int64_t>(N), last - row0 + 1));
-    if (queued + N > kRunRows) look_up();
+  };
+  if (first >= 0 && last < cam.height && cx - reach >= 1 && cx + reach + 2 <= cam.width) {
+    count_rows(std::false_type{});
+  } else {
+    count_rows(std::true_type{});
   }
   look_up();
   DiskCounts counts;
