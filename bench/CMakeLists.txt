@@ -9,3 +9,5 @@ endforeach()
 # The feature-based baseline (blob centroids, triangulation, rigid fit) the tracker is compared against.
 add_library(dualeye_baseline STATIC baseline/blob_triangulation.cpp)
 target_link_libraries(dualeye_baseline PUBLIC dualeye_host)
+add_executable(bench_robustness bench_robustness.cpp)
+target_link_libraries(bench_robustness PRIVATE dualeye_baseline)

@@ -7,6 +7,7 @@
 #include "bench/baseline/blob_triangulation.hpp"
 #include "host/io/image_view.hpp"
 #include "host/sim/renderer.hpp"
+#include "host/sim/scenarios.hpp"
 #include "host/sim/scene.hpp"
 #include "support/test_support.hpp"
 
@@ -34,6 +35,19 @@ TEST(BlobBaseline, CleanFramesWithinTwoMillimetres) {
   for (double e : errors) std::printf("baseline position error %.2f mm\n", e);
   for (double e : errors) EXPECT_LT(e, 4.0);
   EXPECT_LT(test::median(errors), 2.0);
+}
+
+// Two green spheres: the blobs' assignment is found by the smallest rigid-fit residual.
+TEST(BlobBaseline, SpheresSharingAColour) {
+  const sim::RenderScenario& big = sim::find_render_scenario("big-marker");
+  ASSERT_EQ(big.scene.marker.spheres.size(), 4u);
+  const Transform truth = big.T_cam_marker(0.5);
+  const sim::StereoFrame frame = sim::StereoRenderer(big.scene).render(truth, 3);
+  const baseline::BlobPose pose = baseline::BlobTriangulation(big.scene.rig, big.scene.marker)
+                                      .estimate(view_of(frame.left), view_of(frame.right));
+  ASSERT_TRUE(pose.T_cam_marker.has_value()) << pose.failure;
+  EXPECT_LT((pose.T_cam_marker->translation_mm - truth.translation_mm).norm(), 3.0);
+  EXPECT_LT(rotation_angle_deg(pose.T_cam_marker->rotation, truth.rotation), 2.0);
 }
 
 TEST(BlobBaseline, AHiddenSphereIsAFailureNamingIt) {

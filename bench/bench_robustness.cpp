@@ -1,0 +1,106 @@
+// The tracker against the feature-based baseline (bench/baseline/) on rendered sequences under the conditions of
+// issue 5: other cameras and markers (the render scenarios), a sphere hidden for a second, 60 bubbles per frame,
+// a light sweep. Per condition: the share of frames each method reports a pose for, and its median position
+// error against the rendered truth over those frames. `bench_robustness [frames]` prints a Markdown table.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "bench/baseline/blob_triangulation.hpp"
+#include "dualeye/tracker.hpp"
+#include "host/io/image_view.hpp"
+#include "host/sim/bubbles.hpp"
+#include "host/sim/renderer.hpp"
+#include "host/sim/scenarios.hpp"
+
+namespace dualeye {
+namespace {
+
+struct Condition {
+  std::string name;
+  const sim::RenderScenario* scenario;
+  std::function<std::vector<int>(int frame)> hidden = [](int) { return std::vector<int>{}; };
+  int bubbles = 0;
+  std::function<sim::Lighting(double t, const sim::Lighting& base)> lighting = {};
+};
+
+struct Score {
+  int frames = 0, detected = 0;
+  std::vector<double> errors_mm;
+  std::string row() const {
+    std::vector<double> e = errors_mm;
+    std::sort(e.begin(), e.end());
+    char text[64];
+    if (e.empty()) std::snprintf(text, sizeof text, "%5.1f %% | – ", 100.0 * detected / frames);
+    else std::snprintf(text, sizeof text, "%5.1f %% | %.2f", 100.0 * detected / frames, e[e.size() / 2]);
+    return text;
+  }
+};
+
+void run(const Condition& c, int frames) {
+  const sim::RenderScenario& s = *c.scenario;
+  sim::StereoRenderer renderer(s.scene);
+  const sim::BubbleField bubbles(c.bubbles, 7);
+  Tracker tracker(s.scene.rig, s.scene.marker, TrackerConfig{});
+  const baseline::BlobTriangulation blobs(s.scene.rig, s.scene.marker);
+  Score ours, theirs;
+  for (int i = 0; i < frames; ++i) {
+    const double t = i / s.fps;
+    const Transform truth = s.T_cam_marker(t);
+    if (c.lighting) renderer.set_lighting(c.lighting(t, s.scene.lighting));
+    sim::StereoFrame frame = renderer.render(truth, 1000 + i, c.hidden(i));
+    if (c.bubbles > 0) bubbles.draw(s.scene.rig, truth, t, frame);
+    const TrackResult r = tracker.track(view_of(frame.left), view_of(frame.right));
+    // The first second is acquisition for the GA (the baseline needs none); both are scored after it.
+    if (t < 1.0) continue;
+    ++ours.frames, ++theirs.frames;
+    if (r.detected) ++ours.detected, ours.errors_mm.push_back((r.T_cam_marker.translation_mm - truth.translation_mm).norm());
+    const baseline::BlobPose b = blobs.estimate(view_of(frame.left), view_of(frame.right));
+    if (b.T_cam_marker)
+      ++theirs.detected, theirs.errors_mm.push_back((b.T_cam_marker->translation_mm - truth.translation_mm).norm());
+  }
+  std::printf("| %s | %s | %s |\n", c.name.c_str(), ours.row().c_str(), theirs.row().c_str());
+  std::fflush(stdout);
+}
+
+}  // namespace
+}  // namespace dualeye
+
+int main(int argc, char** argv) {
+  using namespace dualeye;
+  const int frames = argc > 1 ? std::atoi(argv[1]) : 90;
+  const sim::RenderScenario& pool = sim::find_render_scenario("pool");
+  std::vector<Condition> conditions;
+  for (const char* name : {"pool", "turbid", "wide-lens", "big-marker", "dim"})
+    conditions.push_back({name, &sim::find_render_scenario(name)});
+  const char* colours[] = {"red", "green", "blue"};
+  for (int sphere = 0; sphere < 3; ++sphere) {
+    // Hidden for one second in the middle of the scored frames.
+    conditions.push_back({std::string("pool, ") + colours[sphere] + " hidden 1 s", &pool, [=](int i) {
+                            return i >= 45 && i < 75 ? std::vector<int>{sphere} : std::vector<int>{};
+                          }});
+  }
+  Condition bubbles{"pool, 60 bubbles", &pool};
+  bubbles.bubbles = 60;
+  conditions.push_back(bubbles);
+  Condition sweep{"pool, light sweep (lamp 0.15-1.6, ambient 0.05-0.5)", &pool};
+  sweep.lighting = [](double t, const sim::Lighting& base) {
+    sim::Lighting l = base;
+    const double phase = 0.5 + 0.5 * std::sin(2 * 3.14159265358979 * t / 3.0);
+    l.lamp_intensity = 0.15 + 1.45 * phase;
+    l.ambient = 0.05 + 0.45 * (1 - phase);
+    return l;
+  };
+  conditions.push_back(sweep);
+
+  std::printf("%d frames per condition at 30 fps, scored from 1 s on; detection %% | median position error (mm)\n\n",
+              frames);
+  std::printf("| condition | dualeye: detected | dualeye: median mm | baseline: detected | baseline: median mm |\n");
+  std::printf("|---|---|---|---|---|\n");
+  for (const Condition& c : conditions) run(c, frames);
+  return 0;
+}
