@@ -237,6 +237,51 @@ void check_grazing_circles() {
 
 TEST(SimdBackend, CountsIdenticalWhenSpanEndsGrazeTheLattice) { check_grazing_circles(); }
 
+// Circles whose reach ends a fraction or an ulp either side of where the kernel stops clamping columns (a
+// column of slack inside the image on the left, two on the right, rows from 0 to height - 1).
+// The rendered frames have no class pixels at their borders, so the image here is random pixels of two classes.
+void check_image_edge_circles() {
+  SegmentedImage image(97, 71, 2);
+  std::mt19937 rng(5);
+  for (int k = 0; k < image.num_classes(); ++k) {
+    for (int row = 0; row < image.height(); ++row) {
+      std::int32_t* prefix = image.prefix_row(k, row);
+      for (int col = 0; col < image.width(); ++col) prefix[col + 1] = prefix[col] + static_cast<std::int32_t>(rng() % 2);
+    }
+  }
+  std::vector<std::uint16_t> table;
+  simd::narrow_prefix(image, table);
+  simd::KernelCamera camera;
+  camera.width = image.width(), camera.height = image.height(), camera.table = table.data();
+  const double width = camera.width, height = camera.height;
+  int checked = 0;
+  for (double ring_scale : {1.5, 1.0}) {
+    for (double r : {3.25, 10.5, 21.5}) {
+      const double reach = std::max(r, ring_scale * r);
+      std::vector<double> xs = {width / 2}, ys = {height / 2};
+      for (double e : {-3.0, -1.5, -0.5, -1e-9, 0.0, 1e-9, 0.5}) {
+        xs.push_back(reach + 1 + e), xs.push_back(width - reach - 2 + e);
+        ys.push_back(reach + 1 + e), ys.push_back(height - 2 - reach + e);
+      }
+      for (double cx : xs) {
+        for (double cy : ys) {
+          for (int c = 0; c < image.num_classes(); ++c) {
+            const Circle circle{cx, cy, r};
+            char where[160];
+            std::snprintf(where, sizeof where, "circle %.17g %.17g %.17g ring %g class %d", cx, cy, r, ring_scale, c);
+            expect_same_counts(simd::count_circle(camera, c, circle, ring_scale),
+                               count_disk(image, c, circle, ring_scale), where);
+            ++checked;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 500);
+}
+
+TEST(SimdBackend, CountsIdenticalAtTheImageEdges) { check_image_edge_circles(); }
+
 // The kernels differ per instruction set (lane counts; the scalar target certifies spans one by one): every
 // target this machine runs must give the reference's counts and fitness. Highway 1.0.3's test mock does not
 // reach every target (here AVX2 and SSSE3 stay on the best one); those that it reaches, the scalar one among
@@ -254,6 +299,7 @@ TEST(SimdBackend, EveryTargetIdenticalToReference) {
     EXPECT_GT(visible, 0u);
     check_lattice_circles();
     check_grazing_circles();
+    check_image_edge_circles();
   }
   simd::dispatch_to_for_test(nullptr);
   EXPECT_NE(std::find(covered.begin(), covered.end(), "SCALAR"), covered.end());
