@@ -22,6 +22,10 @@ class IslandSearch final : public PoseSearch {
 
   const Gene& best() const override { return islands_[leader_].best(); }
   double best_fitness() const override { return islands_[leader_].best_fitness(); }
+  std::vector<Gene> population() const override {
+    const std::span<const Gene> genes = islands_[leader_].population();
+    return {genes.begin(), genes.end()};
+  }
   int leader() const { return leader_; }
   const RmGa& island(int i) const { return islands_[i]; }
   int island_count() const { return static_cast<int>(islands_.size()); }

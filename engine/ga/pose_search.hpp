@@ -20,6 +20,8 @@ class PoseSearch {
   virtual void reset() = 0;  // the next frame starts cold, uniformly over the search box
   virtual const Gene& best() const = 0;
   virtual double best_fitness() const = 0;
+  // The genes of the population best() came from (islands: the leader's), as evolved on the last frame.
+  virtual std::vector<Gene> population() const = 0;
 };
 
 // islands: IslandSearch. wide: WideSearch, on the device when `backend` scores on Vulkan; the backend must

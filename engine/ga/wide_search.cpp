@@ -59,6 +59,11 @@ EvolveStats WideSearch::evolve_frame(FitnessBackend& backend, double detect_thre
   return as_evolve_stats(stats);
 }
 
+std::vector<Gene> WideSearch::population() const {
+  if (device_) return device_->evolution.population();
+  return {cpu_.population().begin(), cpu_.population().end()};
+}
+
 void WideSearch::reset() {
   cpu_.reset();
   if (device_) device_->evolution.reset();

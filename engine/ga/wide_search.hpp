@@ -25,6 +25,7 @@ class WideSearch final : public PoseSearch {
   void reset() override;
   const Gene& best() const override { return best_; }
   double best_fitness() const override { return best_fitness_; }
+  std::vector<Gene> population() const override;  // read back from the device when it runs there
   bool on_device() const { return device_ != nullptr; }
 
  private:

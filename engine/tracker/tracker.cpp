@@ -110,6 +110,24 @@ TrackResult Tracker::track(const ImageViewBGR& left, const ImageViewBGR& right) 
 
 void Tracker::reset() { impl_->ga->reset(); }
 
+std::vector<Transform> Tracker::population() const {
+  std::vector<Transform> poses;
+  for (const Gene& gene : impl_->ga->population()) {
+    Transform pose = impl_->codec.decode(gene);
+    pose.rotation = canonical(pose.rotation);
+    poses.push_back(pose);
+  }
+  return poses;
+}
+
+void Tracker::evaluate(std::span<const Transform> T_cam_marker, std::span<double> fitness) {
+  if (T_cam_marker.size() != fitness.size())
+    throw std::invalid_argument("Tracker::evaluate: " + std::to_string(T_cam_marker.size()) + " poses but " +
+                                std::to_string(fitness.size()) + " fitness slots");
+  if (T_cam_marker.empty()) return;
+  impl_->backend->evaluate(T_cam_marker, fitness);
+}
+
 std::vector<ProjectedSphere> Tracker::project(const Transform& T_cam_marker) const {
   const MarkerSilhouettes silhouettes = project_marker(impl_->stereo, impl_->marker, T_cam_marker);
   std::vector<ProjectedSphere> out;

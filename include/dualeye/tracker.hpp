@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "dualeye/camera.hpp"
@@ -42,6 +43,14 @@ class Tracker {
   TrackResult track(const ImageViewBGR& left, const ImageViewBGR& right);
   // Forget the population: the next frame starts cold, uniformly over the search box.
   void reset();
+
+  // After track(): T_cam_marker of every gene of the population the last pose came from (with islands, the
+  // leading island's, ranked best first; the explorers roam the whole box; wide: the whole population). For
+  // analysis (`dualeye fullsearch` draws them), not the per-frame path: a device population is read back.
+  std::vector<Transform> population() const;
+  // fitness[i] of T_cam_marker[i] on the last frame tracked, with the backend the GA scored it on, so a check
+  // of the GA (a full search around its best) sees exactly the fitness the GA saw. Both spans have one size.
+  void evaluate(std::span<const Transform> T_cam_marker, std::span<double> fitness);
 
   std::vector<ProjectedSphere> project(const Transform& T_cam_marker) const;
   const StereoRig& rig() const;
