@@ -55,7 +55,7 @@ add_dependencies(dualeye_engine dualeye_shaders)
 target_include_directories(dualeye_engine PRIVATE ${CMAKE_BINARY_DIR}/generated)
 
 file(GLOB_RECURSE DUALEYE_HOST_SOURCES CONFIGURE_DEPENDS host/io/*.cpp host/sim/*.cpp host/dock/*.cpp
-                                                      host/perf/*.cpp)
+                                                      host/perf/*.cpp host/analysis/*.cpp)
 add_library(dualeye_host STATIC ${DUALEYE_HOST_SOURCES})
 target_link_libraries(dualeye_host PUBLIC dualeye_engine dualeye_opencv yaml-cpp)
 

@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   add(dualeye::cli::add_dock_command);
   add(dualeye::cli::add_scenarios_command);
   add(dualeye::cli::add_bench_command);
+  add(dualeye::cli::add_fullsearch_command);
 
   try {
     app.parse(argc, argv);
