@@ -14,53 +14,13 @@
 #include "engine/fitness/simd/simd_backend.hpp"
 #include "engine/fitness/simd/simd_kernels.hpp"
 #include "engine/segmentation/segmented_image.hpp"
-#include "host/io/image_view.hpp"
-#include "host/sim/renderer.hpp"
-#include "host/sim/scene.hpp"
+#include "host/perf/bench_frame.hpp"
 
 namespace dualeye {
 namespace {
 
-struct Frame {
-  sim::Scene scene = sim::default_scene();
-  Transform truth;
-  SegmentedImage left, right;
-  Frame() {
-    truth.translation_mm = {10, 15, 650};
-    truth.rotation = from_rpy_deg({3, -4, 5});
-    const sim::StereoFrame frame = sim::StereoRenderer(scene).render(truth, 1);
-    left = segment(view_of(frame.left), scene.marker.classes);
-    right = segment(view_of(frame.right), scene.marker.classes);
-  }
-};
-
-const Frame& frame() {
-  static const Frame f;
-  return f;
-}
-
-// Around the truth, as a tracking population is.
 std::vector<Transform> near_truth(std::size_t n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> mm(0, 10), deg(0, 3);
-  std::vector<Transform> poses(n);
-  for (Transform& T : poses) {
-    T.translation_mm = frame().truth.translation_mm + Eigen::Vector3d(mm(rng), mm(rng), mm(rng));
-    T.rotation = frame().truth.rotation * from_rpy_deg({deg(rng), deg(rng), deg(rng)});
-  }
-  return poses;
-}
-
-// Anywhere: partly or wholly out of the image, behind the camera, too close (huge disks) or far (tiny ones).
-std::vector<Transform> anywhere(std::size_t n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> x(-600, 600), y(-400, 400), z(-300, 3000), unit(-1, 1);
-  std::vector<Transform> poses(n);
-  for (Transform& T : poses) {
-    T.translation_mm = {x(rng), y(rng), z(rng)};
-    T.rotation = canonical(Eigen::Quaterniond(unit(rng), unit(rng), unit(rng), unit(rng)));
-  }
-  return poses;
+  return perf::population_near(perf::bench_frame().T_cam_marker_truth, n, seed);
 }
 
 void expect_same_circle(const Circle& a, const Circle& b, const std::string& where) {
@@ -78,7 +38,7 @@ void expect_same_counts(const DiskCounts& a, const DiskCounts& b, const std::str
 // Every trace, and fitness from evaluate, equal to the reference's; visible counts the visible spheres.
 void expect_identical(const std::vector<Transform>& poses, int threads, std::size_t& visible,
                       const FitnessParams& params = {}) {
-  const Frame& f = frame();
+  const perf::BenchFrame& f = perf::bench_frame();
   ReferenceBackend reference(f.scene.rig, f.scene.marker, params);
   reference.set_frame(f.left, f.right);
   SimdBackend simd(f.scene.rig, f.scene.marker, params, threads);
@@ -110,7 +70,7 @@ void expect_identical(const std::vector<Transform>& poses, int threads, std::siz
 }
 
 TEST(SimdBackend, DispatchesToAnInstructionSet) {
-  const Frame& f = frame();
+  const perf::BenchFrame& f = perf::bench_frame();
   SimdBackend simd(f.scene.rig, f.scene.marker, FitnessParams{}, 1);
   EXPECT_STRNE(simd.target(), "");
   EXPECT_STREQ(simd.name(), "simd");
@@ -132,7 +92,7 @@ TEST(SimdBackend, IdenticalToReferenceAnywhereInTheSearchSpace) {
   for (int threads : {1, 2}) {
     for (std::size_t n : {1u, 7u, 60u, 1000u, 5000u}) {
       SCOPED_TRACE("threads " + std::to_string(threads) + " population " + std::to_string(n));
-      expect_identical(anywhere(n, static_cast<unsigned>(100 + n + threads)), threads, visible);
+      expect_identical(perf::population_anywhere(n, static_cast<unsigned>(100 + n + threads)), threads, visible);
     }
   }
   EXPECT_GT(visible, 100u);
@@ -152,7 +112,7 @@ TEST(SimdBackend, IdenticalToReferenceWithOtherRings) {
 // Circles whose centres and radii sit on or 1 ulp off lattice points, where rows' spans end exactly on the
 // circle and the sqrt guess must be settled by the predicate.
 void check_lattice_circles() {
-  const Frame& f = frame();
+  const perf::BenchFrame& f = perf::bench_frame();
   std::vector<std::uint16_t> table;
   simd::narrow_prefix(f.left, table);
   simd::KernelCamera camera;
@@ -194,7 +154,7 @@ TEST(SimdBackend, CountsIdenticalOnLatticeCircles) { check_lattice_circles(); }
 // a column offset dx: r = hypot(dx + eps, dy)), and whose top and bottom rows sit a few ulps either side of
 // dy^2 = r^2: spans the certified fast path must hand to the exact proof, or certify correctly.
 void check_grazing_circles() {
-  const Frame& f = frame();
+  const perf::BenchFrame& f = perf::bench_frame();
   std::vector<std::uint16_t> table;
   simd::narrow_prefix(f.left, table);
   simd::KernelCamera camera;
@@ -295,7 +255,7 @@ TEST(SimdBackend, EveryTargetIdenticalToReference) {
     covered.push_back(target);
     std::size_t visible = 0;
     expect_identical(near_truth(200, 11), 1, visible);
-    expect_identical(anywhere(200, 12), 1, visible);
+    expect_identical(perf::population_anywhere(200, 12), 1, visible);
     EXPECT_GT(visible, 0u);
     check_lattice_circles();
     check_grazing_circles();
@@ -307,7 +267,7 @@ TEST(SimdBackend, EveryTargetIdenticalToReference) {
 }
 
 TEST(SimdBackend, RejectsFramesAsTheReferenceDoes) {
-  const Frame& f = frame();
+  const perf::BenchFrame& f = perf::bench_frame();
   ReferenceBackend reference(f.scene.rig, f.scene.marker, FitnessParams{});
   SimdBackend simd(f.scene.rig, f.scene.marker, FitnessParams{});
   const SegmentedImage small(320, 240, static_cast<int>(f.scene.marker.classes.size()));
@@ -329,7 +289,7 @@ TEST(SimdBackend, RejectsFramesAsTheReferenceDoes) {
 }
 
 TEST(SimdBackend, EvaluateChecksSizesAndFrame) {
-  const Frame& f = frame();
+  const perf::BenchFrame& f = perf::bench_frame();
   SimdBackend simd(f.scene.rig, f.scene.marker, FitnessParams{});
   const std::vector<Transform> poses(3);
   std::vector<double> fitness(3);
