@@ -156,7 +156,8 @@ void write_full_search_png(const FullSearchFigure& figure, const std::string& pa
   const cv::Mat image = render_full_search(figure);
   bool ok = false;
   try {
-    ok = cv::imwrite(path, image);
+    // The figures go into docs/: the smallest PNG costs a few ms more here.
+    ok = cv::imwrite(path, image, {cv::IMWRITE_PNG_COMPRESSION, 9});
   } catch (const cv::Exception&) {
     ok = false;  // an extension OpenCV has no encoder for
   }
