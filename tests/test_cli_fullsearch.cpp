@@ -121,6 +121,15 @@ void expect_failure(const test::CommandResult& r, int code, const std::string& n
   EXPECT_NE(errors[0].find(named), std::string::npos) << "message: " << errors[0];
 }
 
+TEST_F(FullSearchCli, TheGasRotationIsAtTheGridsPeakWithinADegree) {
+  const auto r = run_dualeye(command() + " --axes rx,ry --out '" + (tmp_ / "r.png") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto ga = fields(r.out, "ga_best"), grid = fields(r.out, "grid_best");
+  EXPECT_EQ(ga.at("rx_deg"), 0) << "rotation axes count from the GA's rotation";
+  EXPECT_LE(fields(r.out, "distance_deg").at("distance_deg"), 1.0) << r.out;
+  EXPECT_GE(grid.at("fitness"), ga.at("fitness") - 1e-9);
+}
+
 TEST_F(FullSearchCli, BadAxesAreExit2NamingTheOption) {
   const std::string out = " --out '" + (tmp_ / "h.png") + "'";
   expect_failure(run_dualeye(command() + out + " --axes x,x"), 2, "--axes 'x,x': the two axes must differ");
@@ -133,6 +142,7 @@ TEST_F(FullSearchCli, NonPositiveStepOrRangeAndHugeGridsAreExit2) {
   expect_failure(run_dualeye(command() + out + " --step 0"), 2, "--step 0");
   expect_failure(run_dualeye(command() + out + " --range -5"), 2, "--range -5");
   expect_failure(run_dualeye(command() + out + " --range 5000"), 2, "more than 4000000");
+  expect_failure(run_dualeye(command() + out + " --step-deg 0"), 2, "--step-deg 0");
   EXPECT_FALSE(fs::exists(tmp_ / "h.png"));
 }
 

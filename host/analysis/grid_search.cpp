@@ -2,20 +2,38 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace dualeye::analysis {
 namespace {
 
-constexpr std::array<const char*, 3> kAxisNames = {"x", "y", "z"};
+constexpr std::array<const char*, 6> kAxisNames = {"x", "y", "z", "rx", "ry", "rz"};
+constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
 
 int axis_index(const std::string& name) {
-  for (int i = 0; i < 3; ++i)
+  for (int i = 0; i < 6; ++i)
     if (name == kAxisNames[i]) return i;
-  throw std::invalid_argument("unknown axis '" + name + "' (x, y or z: translations in the left camera frame)");
+  throw std::invalid_argument("unknown axis '" + name +
+                              "' (x, y, z: mm along, rx, ry, rz: degrees about the left camera's axes)");
+}
+
+// The centre's own value on an axis: its translation, or 0 for a turn.
+double origin(const Transform& centre, int axis) { return is_rotation(axis) ? 0.0 : centre.translation_mm[axis]; }
+
+void move(Transform& pose, int axis, double value) {
+  if (!is_rotation(axis)) {
+    pose.translation_mm[axis] = value;
+    return;
+  }
+  const Eigen::Quaterniond turn(Eigen::AngleAxisd(value * kRadPerDeg, Eigen::Vector3d::Unit(axis - 3)));
+  pose.rotation = canonical(turn * pose.rotation);
 }
 
 }  // namespace
+
+const char* axis_name(int axis) { return kAxisNames.at(static_cast<std::size_t>(axis)); }
+const char* axis_unit(int axis) { return is_rotation(axis) ? "deg" : "mm"; }
 
 std::array<int, 2> parse_axes(const std::string& text) {
   const std::size_t comma = text.find(',');
@@ -25,49 +43,69 @@ std::array<int, 2> parse_axes(const std::string& text) {
   return axes;
 }
 
-const char* axis_name(int axis) { return kAxisNames.at(static_cast<std::size_t>(axis)); }
-
-long points_per_axis(const GridSpec& spec) {
-  if (!(spec.step_mm > 0) || !std::isfinite(spec.step_mm)) throw std::invalid_argument("step must be > 0");
-  if (!(spec.range_mm > 0) || !std::isfinite(spec.range_mm)) throw std::invalid_argument("range must be > 0");
-  const double half = std::floor(spec.range_mm / spec.step_mm * (1 + 1e-12));
+long points_per_axis(const GridSpec& spec, int slot) {
+  const double step = spec.step(slot), range = spec.range(slot);
+  if (!(step > 0) || !std::isfinite(step)) throw std::invalid_argument("step must be > 0");
+  if (!(range > 0) || !std::isfinite(range)) throw std::invalid_argument("range must be > 0");
+  const double half = std::floor(range / step * (1 + 1e-12));
   // Compared before the cast: a huge ratio would overflow long.
   if (half > static_cast<double>(kMaxGridPoints)) return kMaxGridPoints + 1;
   return 2 * static_cast<long>(half) + 1;
 }
 
+double GridResult::value(int slot, long k) const {
+  return origin(centre, spec.axes[slot]) + (k - n[slot] / 2) * spec.step(slot);
+}
+
 GridResult full_search(const PoseFitness& fitness, const Transform& centre, const GridSpec& spec,
                        const std::function<void(long, long)>& progress) {
-  GridResult grid{spec, centre, points_per_axis(spec), {}, {}};
-  const long n = grid.n;
-  if (n > kMaxGridPoints / n)
-    throw std::invalid_argument("the grid has " + std::to_string(n) + " x " + std::to_string(n) +
+  GridResult grid{spec, centre, {points_per_axis(spec, 0), points_per_axis(spec, 1)}, {}, {}};
+  const long n0 = grid.n[0];
+  if (grid.n[1] > kMaxGridPoints / n0)
+    throw std::invalid_argument("the grid has " + std::to_string(n0) + " x " + std::to_string(grid.n[1]) +
                                 " points, more than " + std::to_string(kMaxGridPoints));
-  const long total = n * n;
+  const long total = n0 * grid.n[1];
   grid.fitness.resize(static_cast<std::size_t>(total));
   std::vector<Transform> poses;
   for (long first = 0; first < total; first += kGridBatch) {
     const long count = std::min(kGridBatch, total - first);
     poses.assign(static_cast<std::size_t>(count), centre);
     for (long p = 0; p < count; ++p) {
-      const long index = first + p;
-      Eigen::Vector3d& t = poses[static_cast<std::size_t>(p)].translation_mm;
-      t[spec.axes[0]] = grid.value_mm(0, index % n);
-      t[spec.axes[1]] = grid.value_mm(1, index / n);
+      Transform& pose = poses[static_cast<std::size_t>(p)];
+      move(pose, spec.axes[0], grid.value(0, (first + p) % n0));
+      move(pose, spec.axes[1], grid.value(1, (first + p) / n0));
     }
     fitness(poses, std::span<double>(grid.fitness).subspan(static_cast<std::size_t>(first),
                                                              static_cast<std::size_t>(count)));
     if (progress) progress(first + count, total);
   }
   const long best = std::max_element(grid.fitness.begin(), grid.fitness.end()) - grid.fitness.begin();
-  grid.best = {{grid.value_mm(0, best % n), grid.value_mm(1, best / n)}, grid.fitness[static_cast<std::size_t>(best)]};
+  grid.best = {{grid.value(0, best % n0), grid.value(1, best / n0)}, grid.fitness[static_cast<std::size_t>(best)]};
   return grid;
 }
 
-GridPoint on_axes(const GridSpec& spec, const Transform& T_cam_marker, double fitness) {
-  return {{T_cam_marker.translation_mm[spec.axes[0]], T_cam_marker.translation_mm[spec.axes[1]]}, fitness};
+GridPoint on_axes(const GridSpec& spec, const Transform& centre, const Transform& T_cam_marker, double fitness) {
+  GridPoint point{{}, fitness};
+  // The turn from the centre's rotation as a rotation vector; its component along an axis is the turn about it.
+  const Eigen::AngleAxisd turn(canonical(T_cam_marker.rotation * centre.rotation.conjugate()));
+  const Eigen::Vector3d turn_deg = turn.axis() * turn.angle() / kRadPerDeg;
+  for (int slot = 0; slot < 2; ++slot) {
+    const int axis = spec.axes[slot];
+    point.value[slot] = is_rotation(axis) ? turn_deg[axis - 3] : T_cam_marker.translation_mm[axis];
+  }
+  return point;
 }
 
-double distance_mm(const GridPoint& a, const GridPoint& b) { return std::hypot(a.mm[0] - b.mm[0], a.mm[1] - b.mm[1]); }
+std::string gap_text(const GridSpec& spec, const GridPoint& a, const GridPoint& b) {
+  char text[96];
+  const int u = spec.axes[0], v = spec.axes[1];
+  if (is_rotation(u) == is_rotation(v))
+    std::snprintf(text, sizeof text, "%.3f %s", std::hypot(a.value[0] - b.value[0], a.value[1] - b.value[1]),
+                  axis_unit(u));
+  else
+    std::snprintf(text, sizeof text, "%s %.3f %s, %s %.3f %s", axis_name(u), std::abs(a.value[0] - b.value[0]),
+                  axis_unit(u), axis_name(v), std::abs(a.value[1] - b.value[1]), axis_unit(v));
+  return text;
+}
 
 }  // namespace dualeye::analysis

@@ -40,11 +40,11 @@ std::uint8_t level(const FitnessScale& scale, double f) {
 }
 
 void draw_map(cv::Mat& canvas, const GridResult& grid, const FitnessScale& scale) {
-  const int n = static_cast<int>(grid.n);
-  cv::Mat levels(n, n, CV_8U);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i)
-      levels.at<std::uint8_t>(n - 1 - j, i) = level(scale, grid.fitness[static_cast<std::size_t>(j) * n + i]);
+  const int n0 = static_cast<int>(grid.n[0]), n1 = static_cast<int>(grid.n[1]);
+  cv::Mat levels(n1, n0, CV_8U);
+  for (int j = 0; j < n1; ++j)
+    for (int i = 0; i < n0; ++i)
+      levels.at<std::uint8_t>(n1 - 1 - j, i) = level(scale, grid.fitness[static_cast<std::size_t>(j) * n0 + i]);
   cv::Mat big, colour;
   cv::resize(levels, big, {kMapSizePx, kMapSizePx}, 0, 0, cv::INTER_NEAREST);
   cv::applyColorMap(big, colour, cv::COLORMAP_VIRIDIS);
@@ -52,9 +52,14 @@ void draw_map(cv::Mat& canvas, const GridResult& grid, const FitnessScale& scale
   cv::rectangle(canvas, cv::Rect(kMapLeftPx - 1, kMapTopPx - 1, kMapSizePx + 2, kMapSizePx + 2), kInk);
 }
 
+std::string axis_title(const GridResult& grid, int slot) {
+  const int axis = grid.spec.axes[slot];
+  return std::string(axis_name(axis)) + (is_rotation(axis) ? " (deg from the GA's rotation)" : " (mm)");
+}
+
 void draw_axes(cv::Mat& canvas, const GridResult& grid, const HeatmapAxes& axes) {
   const int bottom = kMapTopPx + kMapSizePx;
-  const double lo0 = grid.value_mm(0, 0), hi0 = grid.value_mm(0, grid.n - 1);
+  const double lo0 = grid.value(0, 0), hi0 = grid.value(0, grid.n[0] - 1);
   const double step0 = plot::nice_step(hi0 - lo0, 6);
   for (const double v : plot::nice_ticks(lo0, hi0, 6)) {
     const int x = cvRound(axes.across.to_px(v));
@@ -62,7 +67,7 @@ void draw_axes(cv::Mat& canvas, const GridResult& grid, const HeatmapAxes& axes)
     const std::string label = plot::tick_label(v, step0);
     text(canvas, label, {x - text_width(label) / 2, bottom + kTickPx + 16});
   }
-  const double lo1 = grid.value_mm(1, 0), hi1 = grid.value_mm(1, grid.n - 1);
+  const double lo1 = grid.value(1, 0), hi1 = grid.value(1, grid.n[1] - 1);
   const double step1 = plot::nice_step(hi1 - lo1, 6);
   for (const double v : plot::nice_ticks(lo1, hi1, 6)) {
     const int y = cvRound(axes.up.to_px(v));
@@ -70,9 +75,9 @@ void draw_axes(cv::Mat& canvas, const GridResult& grid, const HeatmapAxes& axes)
     const std::string label = plot::tick_label(v, step1);
     text(canvas, label, {kMapLeftPx - kTickPx - 4 - text_width(label), y + 5});
   }
-  const std::string across = std::string(axis_name(grid.spec.axes[0])) + " (mm, left camera)";
+  const std::string across = axis_title(grid, 0) + ", left camera frame";
   text(canvas, across, {kMapLeftPx + (kMapSizePx - text_width(across, 0.5)) / 2, bottom + 46}, 0.5);
-  text(canvas, std::string(axis_name(grid.spec.axes[1])) + " (mm)", {8, kMapTopPx - 8}, 0.5);
+  text(canvas, axis_title(grid, 1), {8, kMapTopPx - 8}, 0.5);
 }
 
 void draw_colour_bar(cv::Mat& canvas, const FitnessScale& scale) {
@@ -97,7 +102,7 @@ void draw_colour_bar(cv::Mat& canvas, const FitnessScale& scale) {
 void draw_points(cv::Mat& canvas, const FullSearchFigure& figure, const HeatmapAxes& axes) {
   const cv::Rect map(kMapLeftPx, kMapTopPx, kMapSizePx, kMapSizePx);
   const auto at = [&](const GridPoint& p) {
-    return cv::Point(cvRound(axes.across.to_px(p.mm[0])), cvRound(axes.up.to_px(p.mm[1])));
+    return cv::Point(cvRound(axes.across.to_px(p.value[0])), cvRound(axes.up.to_px(p.value[1])));
   };
   // The map only: a gene far off the grid would otherwise be drawn over the ticks.
   cv::Mat inside = canvas(map);
@@ -114,28 +119,29 @@ void draw_points(cv::Mat& canvas, const FullSearchFigure& figure, const HeatmapA
 
 std::string point_text(const GridResult& grid, const GridPoint& p) {
   char s[128];
-  std::snprintf(s, sizeof s, "%s %.2f, %s %.2f mm, fitness %.4f", axis_name(grid.spec.axes[0]), p.mm[0],
-                axis_name(grid.spec.axes[1]), p.mm[1], p.fitness);
+  const int u = grid.spec.axes[0], v = grid.spec.axes[1];
+  std::snprintf(s, sizeof s, "%s %.2f %s, %s %.2f %s, fitness %.4f", axis_name(u), p.value[0], axis_unit(u),
+                axis_name(v), p.value[1], axis_unit(v), p.fitness);
   return s;
 }
 
 void draw_title(cv::Mat& canvas, const FullSearchFigure& figure) {
   const GridResult& grid = figure.grid;
-  char line[256];
-  std::snprintf(line, sizeof line, "full search, frame %ld: %.0f mm steps; GA best to grid best %.2f mm",
-                figure.frame, grid.spec.step_mm, distance_mm(figure.ga_best, grid.best));
+  const std::string line = "full search, frame " + std::to_string(figure.frame) +
+                           ": GA best to grid best " + gap_text(grid.spec, figure.ga_best, grid.best) +
+                           "; dots: GA genes";
   text(canvas, line, {kMapLeftPx, 22}, 0.6);
   const std::string numbers = "GA (cross) " + point_text(grid, figure.ga_best) + "   grid (circle) " +
-                              point_text(grid, grid.best) + "   dots: GA genes";
+                              point_text(grid, grid.best);
   text(canvas, numbers, {8, 46}, 0.4);
 }
 
 }  // namespace
 
 HeatmapAxes heatmap_axes(const GridResult& grid) {
-  const double half = grid.spec.step_mm / 2;
-  const double lo0 = grid.value_mm(0, 0) - half, hi0 = grid.value_mm(0, grid.n - 1) + half;
-  const double lo1 = grid.value_mm(1, 0) - half, hi1 = grid.value_mm(1, grid.n - 1) + half;
+  const double half0 = grid.spec.step(0) / 2, half1 = grid.spec.step(1) / 2;
+  const double lo0 = grid.value(0, 0) - half0, hi0 = grid.value(0, grid.n[0] - 1) + half0;
+  const double lo1 = grid.value(1, 0) - half1, hi1 = grid.value(1, grid.n[1] - 1) + half1;
   return {{lo0, hi0, double(kMapLeftPx), double(kMapLeftPx + kMapSizePx)},
           {lo1, hi1, double(kMapTopPx + kMapSizePx), double(kMapTopPx)}};
 }

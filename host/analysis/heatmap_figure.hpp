@@ -4,7 +4,7 @@
 //
 // Layout (px): kFigureWidthPx x kFigureHeightPx. The map is the kMapSizePx square at (kMapLeftPx, kMapTopPx);
 // cell (i, j) of the grid covers 1/n of it each way, axes[0] increasing to the right, axes[1] upward. Tick
-// labels in mm under and left of the map, the colour bar right of it.
+// labels (mm, or degrees from the GA's rotation) under and left of the map, the colour bar right of it.
 #pragma once
 
 #include <string>

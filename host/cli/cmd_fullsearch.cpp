@@ -1,6 +1,6 @@
 // `dualeye fullsearch`: the papers' check of the GA. Track up to frame N so the GA has converged as it would
-// while tracking, then score a grid over two translation axes around its best on that frame, with the same
-// backend, and report how far the GA's best is from the grid's.
+// while tracking, then score a grid over two pose axes around its best on that frame, with the same backend,
+// and report how far the GA's best is from the grid's.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -27,7 +27,7 @@ struct FullSearchOptions {
   StereoInputOptions in;
   long frame = -1;
   std::string axes = "x,y", out = "fullsearch.png", csv;
-  double range_mm = 20, step_mm = 1;
+  double range_mm = 20, step_mm = 1, range_deg = 10, step_deg = 0.5;
 };
 
 std::string number(double value) {
@@ -36,9 +36,9 @@ std::string number(double value) {
   return text;
 }
 
-void require_positive(const char* option, double value) {
+void require_positive(const char* option, double value, const char* unit) {
   if (!(value > 0) || !std::isfinite(value))
-    throw UsageError(std::string(option) + " " + number(value) + ": must be a positive number of mm");
+    throw UsageError(std::string(option) + " " + number(value) + ": must be a positive number of " + unit);
 }
 
 // Checked before anything is loaded, so a typo costs no tracking.
@@ -49,14 +49,19 @@ analysis::GridSpec grid_spec(const FullSearchOptions& o) {
   } catch (const std::invalid_argument& e) {
     throw UsageError("--axes '" + o.axes + "': " + e.what());
   }
-  require_positive("--range", o.range_mm);
-  require_positive("--step", o.step_mm);
+  require_positive("--range", o.range_mm, "mm");
+  require_positive("--step", o.step_mm, "mm");
+  require_positive("--range-deg", o.range_deg, "degrees");
+  require_positive("--step-deg", o.step_deg, "degrees");
   spec.range_mm = o.range_mm;
   spec.step_mm = o.step_mm;
-  const long n = analysis::points_per_axis(spec);
-  if (n > analysis::kMaxGridPoints / n)
-    throw UsageError("--range " + number(o.range_mm) + " / --step " + number(o.step_mm) + ": " +
-                     std::to_string(n) + " x " + std::to_string(n) + " grid points, more than " +
+  spec.range_deg = o.range_deg;
+  spec.step_deg = o.step_deg;
+  const long n0 = analysis::points_per_axis(spec, 0), n1 = analysis::points_per_axis(spec, 1);
+  if (n1 > analysis::kMaxGridPoints / n0)
+    throw UsageError("--range " + number(o.range_mm) + " / --step " + number(o.step_mm) + ", --range-deg " +
+                     number(o.range_deg) + " / --step-deg " + number(o.step_deg) + ": " + std::to_string(n0) +
+                     " x " + std::to_string(n1) + " grid points, more than " +
                      std::to_string(analysis::kMaxGridPoints));
   return spec;
 }
@@ -86,21 +91,35 @@ long track_to_frame(const FullSearchOptions& o, StereoInputs& in, Tracker& track
   return target;
 }
 
+// "x_mm", "rz_deg": the column and key names of an axis.
+std::string key(const analysis::GridResult& grid, int slot) {
+  return std::string(analysis::axis_name(grid.spec.axes[slot])) + "_" + analysis::axis_unit(grid.spec.axes[slot]);
+}
+
 void write_csv(const analysis::GridResult& grid, const std::string& path) {
   std::ofstream out(path);
-  out << analysis::axis_name(grid.spec.axes[0]) << "_mm," << analysis::axis_name(grid.spec.axes[1])
-      << "_mm,fitness\n";
-  for (long j = 0; j < grid.n; ++j)
-    for (long i = 0; i < grid.n; ++i)
-      out << fixed(grid.value_mm(0, i), 3) << ',' << fixed(grid.value_mm(1, j), 3) << ','
-          << fixed(grid.fitness[static_cast<std::size_t>(j * grid.n + i)], 6) << '\n';
+  out << key(grid, 0) << ',' << key(grid, 1) << ",fitness\n";
+  for (long j = 0; j < grid.n[1]; ++j)
+    for (long i = 0; i < grid.n[0]; ++i)
+      out << fixed(grid.value(0, i), 3) << ',' << fixed(grid.value(1, j), 3) << ','
+          << fixed(grid.fitness[static_cast<std::size_t>(j * grid.n[0] + i)], 6) << '\n';
   out.close();
   if (!out) throw InputError(path + ": cannot write CSV");
 }
 
 void print_point(const char* label, const analysis::GridResult& grid, const analysis::GridPoint& p) {
-  std::printf("%-9s %s_mm=%.3f %s_mm=%.3f fitness=%.6f\n", label, analysis::axis_name(grid.spec.axes[0]), p.mm[0],
-              analysis::axis_name(grid.spec.axes[1]), p.mm[1], p.fitness);
+  std::printf("%-9s %s=%.3f %s=%.3f fitness=%.6f\n", label, key(grid, 0).c_str(), p.value[0], key(grid, 1).c_str(),
+              p.value[1], p.fitness);
+}
+
+// distance_mm=… (or distance_deg=…) when both axes have one unit, else each axis's difference.
+void print_gap(const analysis::GridResult& grid, const analysis::GridPoint& a, const analysis::GridPoint& b) {
+  const int u = grid.spec.axes[0], v = grid.spec.axes[1];
+  if (analysis::is_rotation(u) == analysis::is_rotation(v))
+    std::printf("distance_%s=%.3f", analysis::axis_unit(u), std::hypot(a.value[0] - b.value[0], a.value[1] - b.value[1]));
+  else
+    std::printf("difference_%s=%.3f difference_%s=%.3f", key(grid, 0).c_str(), std::abs(a.value[0] - b.value[0]),
+                key(grid, 1).c_str(), std::abs(a.value[1] - b.value[1]));
 }
 
 int run_fullsearch(const FullSearchOptions& o) {
@@ -111,8 +130,8 @@ int run_fullsearch(const FullSearchOptions& o) {
   const long frame = track_to_frame(o, in, tracker, result);
 
   // Progress counts batches (Progress knows frames and runs, not points); one batch needs no progress line.
-  const long n = analysis::points_per_axis(spec);
-  const long batches = (n * n + analysis::kGridBatch - 1) / analysis::kGridBatch;
+  const long points = analysis::points_per_axis(spec, 0) * analysis::points_per_axis(spec, 1);
+  const long batches = (points + analysis::kGridBatch - 1) / analysis::kGridBatch;
   std::optional<Progress> progress;
   if (batches > 1) progress.emplace("fullsearch: grid batches", batches, Progress::Unit::runs);
   const auto evaluate = [&](std::span<const Transform> poses, std::span<double> fitness) {
@@ -124,15 +143,16 @@ int run_fullsearch(const FullSearchOptions& o) {
   const analysis::GridResult grid = analysis::full_search(evaluate, result.T_cam_marker, spec, report);
   if (progress) progress->finish(batches);
 
-  analysis::FullSearchFigure figure{grid, analysis::on_axes(spec, result.T_cam_marker, result.fitness), {}, frame};
-  for (const Transform& gene : tracker.population()) figure.genes.push_back(analysis::on_axes(spec, gene, 0));
+  const Transform& best = result.T_cam_marker;
+  analysis::FullSearchFigure figure{grid, analysis::on_axes(spec, best, best, result.fitness), {}, frame};
+  for (const Transform& gene : tracker.population()) figure.genes.push_back(analysis::on_axes(spec, best, gene, 0));
   analysis::write_full_search_png(figure, o.out);
   if (!o.csv.empty()) write_csv(grid, o.csv);
 
   print_point("ga_best", grid, figure.ga_best);
   print_point("grid_best", grid, grid.best);
-  std::printf("distance_mm=%.3f frame=%ld backend=%s\n", analysis::distance_mm(figure.ga_best, grid.best), frame,
-              tracker.backend_name());
+  print_gap(grid, figure.ga_best, grid.best);
+  std::printf(" frame=%ld backend=%s\n", frame, tracker.backend_name());
   return 0;
 }
 
@@ -145,10 +165,14 @@ Runner add_fullsearch_command(CLI::App& app) {
   add_stereo_input_options(*cmd, o->in);
   cmd->add_option("--frame", o->frame, "frame to search (tracked from 0 up to it; default 30, or the last if fewer)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--axes", o->axes, "two translation axes of the left camera frame: x,y | x,z | y,z | ...")
+  cmd->add_option("--axes", o->axes,
+                  "two axes of the left camera frame: x, y, z (mm along them), rx, ry, rz (degrees about them)")
       ->capture_default_str();
-  cmd->add_option("--range", o->range_mm, "half width of the grid around the GA's best, mm")->capture_default_str();
-  cmd->add_option("--step", o->step_mm, "grid step, mm")->capture_default_str();
+  cmd->add_option("--range", o->range_mm, "half width of the grid around the GA's best on x, y, z, mm")
+      ->capture_default_str();
+  cmd->add_option("--step", o->step_mm, "grid step on x, y, z, mm")->capture_default_str();
+  cmd->add_option("--range-deg", o->range_deg, "half width on rx, ry, rz, degrees")->capture_default_str();
+  cmd->add_option("--step-deg", o->step_deg, "grid step on rx, ry, rz, degrees")->capture_default_str();
   cmd->add_option("--out", o->out, "heat map image (PNG)")->capture_default_str();
   cmd->add_option("--csv", o->csv, "also write the grid: <a>_mm,<b>_mm,fitness per point");
   return [o] { return run_fullsearch(*o); };
