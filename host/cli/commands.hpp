@@ -17,5 +17,6 @@ Runner add_dock_command(CLI::App& app);
 Runner add_scenarios_command(CLI::App& app);
 Runner add_bench_command(CLI::App& app);
 Runner add_fullsearch_command(CLI::App& app);
+Runner add_gasweep_command(CLI::App& app);
 
 }  // namespace dualeye::cli

@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   add(dualeye::cli::add_scenarios_command);
   add(dualeye::cli::add_bench_command);
   add(dualeye::cli::add_fullsearch_command);
+  add(dualeye::cli::add_gasweep_command);
 
   try {
     app.parse(argc, argv);

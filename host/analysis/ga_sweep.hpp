@@ -1,0 +1,82 @@
+// The optimisation paper's parameter study: the papers' single-population RM-GA run from a cold start over a
+// sequence with known truth, for every population x selection rate x mutation rate and several seeds, and
+// how soon each reaches the detection fitness and how accurate it is after.
+//
+// Convergence: the first frame from which the best fitness stays >= the threshold (0.6) on every later frame
+// of the sequence; a run whose fitness drops below it again before the end converges later, or never.
+// Steady error: the median position error (mm, against the truth) over the frames from convergence on.
+#pragma once
+
+#include <cmath>
+#include <functional>
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "dualeye/camera.hpp"
+#include "dualeye/config.hpp"
+#include "dualeye/marker.hpp"
+
+namespace dualeye::analysis {
+
+struct SweepFrame {
+  cv::Mat left, right;  // 8-bit BGR
+  double time_s = 0;
+  Eigen::Vector3d truth_mm;  // the marker's origin in the left camera frame
+};
+
+struct SweepSequence {
+  StereoRig rig;
+  Marker marker;
+  std::vector<SweepFrame> frames;
+};
+
+struct SweepGrid {
+  std::vector<int> populations;
+  std::vector<double> selection_rates, mutation_rates;
+  int seeds = 3;
+};
+
+// One seed's run: per frame, the best fitness and the position error.
+struct SweepRun {
+  std::vector<double> fitness, error_mm;
+  long convergence_frame = -1;  // -1: never converged
+  double convergence_s = NAN, steady_error_mm = NAN;
+  double evaluations_per_frame = 0;
+};
+
+struct SweepRow {
+  int population = 0;
+  double selection_rate = 0, mutation_rate = 0;
+  std::vector<SweepRun> runs;  // one per seed
+  int seeds_converged = 0;
+  double convergence_s = NAN;    // median over the converged seeds
+  double steady_error_mm = NAN;  // median over the converged seeds
+  double evaluations_per_frame = 0;  // mean over all seeds
+};
+
+// base with the papers' GA: one island, no leader generations, no polish, no pivot moves, and the given
+// population, rates and seed. Every other key (search box, generations, fitness, backend) is base's.
+TrackerConfig papers_ga(TrackerConfig base, int population, double selection_rate, double mutation_rate,
+                        unsigned seed);
+
+// The first frame index from which fitness[i] >= threshold for every later i; -1 when there is none.
+long convergence_frame(const std::vector<double>& fitness, double threshold);
+
+// One fresh tracker over the whole sequence. Throws std::invalid_argument (naming the key) for a bad config.
+SweepRun run_sweep_once(const SweepSequence& sequence, const TrackerConfig& config);
+
+// Called after each run with (runs done, runs in all).
+using SweepProgress = std::function<void(long done, long total)>;
+
+// Every combination, in populations-major order.
+std::vector<SweepRow> ga_sweep(const SweepSequence& sequence, const TrackerConfig& base, const SweepGrid& grid,
+                               const SweepProgress& progress = {});
+
+// Only combinations that converged in every seed within this time compete for the best.
+inline constexpr double kBestWithinS = 1.0;
+// The row with the smallest steady error of those; nullptr when none qualifies.
+const SweepRow* best_row(const std::vector<SweepRow>& rows, double within_s = kBestWithinS);
+
+}  // namespace dualeye::analysis

@@ -1,0 +1,137 @@
+// `dualeye gasweep` end to end against rendered truth: a small sweep of the papers' GA on the pool scenario
+// (rendered in memory) converges, the larger population no later than the smaller, to a few millimetres; the
+// files are written with their columns; the same run on rendered files works; every bad input is exit 2 or 3
+// with one line naming the option or file.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "host/io/csv_table.hpp"
+#include "support/test_support.hpp"
+
+namespace dualeye {
+namespace {
+
+using test::run_dualeye;
+using test::ScratchDir;
+
+// The papers' GA at 20 genes stays on a false peak (docs/tracking.md); 400 genes with these rates converge.
+const char* const kSmallSweep = " --populations 20,400 --selection 0.4 --mutation 0.03 --seeds 2 --frames 40";
+
+class GaSweepCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    tmp_ = new ScratchDir("gasweep-cli");
+    run_ = new test::CommandResult(run_dualeye(std::string("gasweep") + kSmallSweep + " --out '" +
+                                               (*tmp_ / "sweep") + "'"));
+  }
+  static void TearDownTestSuite() {
+    delete run_;
+    delete tmp_;
+  }
+  static ScratchDir* tmp_;
+  static test::CommandResult* run_;
+};
+ScratchDir* GaSweepCli::tmp_ = nullptr;
+test::CommandResult* GaSweepCli::run_ = nullptr;
+
+// Unconverged (NaN) counts as never.
+double or_never(double seconds) { return std::isnan(seconds) ? INFINITY : seconds; }
+
+TEST_F(GaSweepCli, TheLargerPopulationConvergesNoLaterToAFewMillimetres) {
+  ASSERT_EQ(run_->exit_code, 0) << run_->err;
+  const CsvTable table(*tmp_ / "sweep/table.csv");
+  ASSERT_EQ(table.rows(), 2u);
+  const std::size_t pop = table.column("population"), conv = table.column("convergence_s"),
+                    err = table.column("steady_error_mm"), done = table.column("seeds_converged");
+  EXPECT_EQ(table.at(0, pop), 20);
+  EXPECT_EQ(table.at(1, pop), 400);
+  EXPECT_EQ(table.at(1, done), 2) << "population 400 converges in both seeds";
+  EXPECT_LE(or_never(table.at(1, conv)), or_never(table.at(0, conv)));
+  EXPECT_LE(table.at(1, err), 3.0) << "steady error against the rendered truth, mm";
+}
+
+TEST_F(GaSweepCli, WritesTheDocumentedColumnsTheTableAndThePlot) {
+  ASSERT_EQ(run_->exit_code, 0) << run_->err;
+  const CsvTable table(*tmp_ / "sweep/table.csv");
+  for (const char* name : {"population", "selection_rate", "mutation_rate", "seeds", "seeds_converged",
+                           "convergence_s", "steady_error_mm", "evaluations_per_frame"})
+    EXPECT_NO_THROW(table.column(name)) << name;
+  EXPECT_EQ(table.at(0, table.column("seeds")), 2);
+  EXPECT_GT(table.at(0, table.column("evaluations_per_frame")), 0);
+  const std::string md = test::read_text(*tmp_ / "sweep/table.md");
+  EXPECT_NE(md.find("| population | selection | mutation |"), std::string::npos) << md;
+  EXPECT_NE(run_->out.find("| population |"), std::string::npos) << "the table on stdout";
+  EXPECT_NE(run_->out.find("best: "), std::string::npos) << run_->out;
+  EXPECT_FALSE(cv::imread(*tmp_ / "sweep/plot.png").empty());
+  EXPECT_NE(run_->err.find("gasweep"), std::string::npos) << "progress on stderr";
+}
+
+TEST_F(GaSweepCli, RunsOnRenderedFilesWithTheirTruth) {
+  const std::string seq = *tmp_ / "seq";
+  ASSERT_EQ(run_dualeye("render --scenario pool --frames 20 --out '" + seq + "'").exit_code, 0);
+  const auto r = run_dualeye("gasweep --calib '" + seq + "/calib.yml' --marker '" + seq + "/marker.yml' --left '" +
+                             seq + "/left/%04d.png' --right '" + seq + "/right/%04d.png' --truth '" + seq +
+                             "/truth.csv' --populations 400 --selection 0.4 --mutation 0.03 --seeds 1 --frames 20"
+                             " --out '" + (*tmp_ / "files") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("20 frames"), std::string::npos) << r.out;
+  const CsvTable table(*tmp_ / "files/table.csv");
+  ASSERT_EQ(table.rows(), 1u);
+  EXPECT_LE(table.at(0, table.column("steady_error_mm")), 3.0);
+}
+
+// One error line starting "dualeye: " (progress lines may precede it).
+void expect_failure(const test::CommandResult& r, int code, const std::string& named) {
+  EXPECT_EQ(r.exit_code, code) << r.err;
+  std::istringstream lines(r.err);
+  std::vector<std::string> errors;
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("dualeye: ", 0) == 0) errors.push_back(line);
+  ASSERT_EQ(errors.size(), 1u) << "one error line in: " << r.err;
+  EXPECT_NE(errors[0].find(named), std::string::npos) << "message: " << errors[0];
+}
+
+TEST_F(GaSweepCli, BadListsAreExit2NamingTheOptionAndValue) {
+  const std::string out = " --out '" + (*tmp_ / "bad") + "'";
+  expect_failure(run_dualeye("gasweep --populations ''" + out), 2, "--populations '': empty list");
+  expect_failure(run_dualeye("gasweep --populations 20,x" + out), 2, "--populations '20,x': 'x' is not a number");
+  expect_failure(run_dualeye("gasweep --populations 20,2" + out), 2, "--populations '20,2': 2 is under 4");
+  expect_failure(run_dualeye("gasweep --selection 0.6,1" + out), 2, "--selection '0.6,1'");
+  expect_failure(run_dualeye("gasweep --selection 0" + out), 2, "--selection '0'");
+  expect_failure(run_dualeye("gasweep --mutation 1.5" + out), 2, "--mutation '1.5'");
+  expect_failure(run_dualeye("gasweep --mutation -0.1" + out), 2, "--mutation '-0.1'");
+  expect_failure(run_dualeye("gasweep --seeds 0" + out), 2, "--seeds 0");
+  expect_failure(run_dualeye("gasweep --frames 1" + out), 2, "--frames 1");
+  expect_failure(run_dualeye("gasweep --scenario nope" + out), 2, "nope");
+}
+
+TEST_F(GaSweepCli, MixedOrMissingInputsAreExit2AndUnreadableOnesExit3) {
+  const std::string out = " --out '" + (*tmp_ / "bad") + "'";
+  expect_failure(run_dualeye("gasweep --scenario pool --calib c.yml" + out), 2, "--scenario 'pool' excludes");
+  expect_failure(run_dualeye("gasweep --calib c.yml" + out), 2, "--truth");
+  const std::string seq = *tmp_ / "seq3";
+  ASSERT_EQ(run_dualeye("render --scenario pool --frames 3 --out '" + seq + "'").exit_code, 0);
+  const std::string files = " --calib '" + seq + "/calib.yml' --marker '" + seq + "/marker.yml' --left '" + seq +
+                            "/left/%04d.png' --right '" + seq + "/right/%04d.png'";
+  expect_failure(run_dualeye("gasweep" + files + " --truth '" + seq + "/none.csv'" + out), 3, "none.csv");
+  expect_failure(run_dualeye("gasweep --calib '" + seq + "/none.yml' --marker '" + seq + "/marker.yml' --left '" +
+                             seq + "/left/%04d.png' --right '" + seq + "/right/%04d.png' --truth '" + seq +
+                             "/truth.csv'" + out),
+                 2, "none.yml");  // the contract: a calibration is config, exit 2
+  expect_failure(run_dualeye("gasweep --calib '" + seq + "/calib.yml' --marker '" + seq + "/marker.yml' --left '" +
+                             seq + "/none/%04d.png' --right '" + seq + "/right/%04d.png' --truth '" + seq +
+                             "/truth.csv'" + out),
+                 3, "none");
+  const std::string short_truth = *tmp_ / "short.csv";
+  test::write_text(short_truth, "frame,time_s,x_mm,y_mm,z_mm,qw,qx,qy,qz\n0,0,0,0,650,1,0,0,0\n");
+  expect_failure(run_dualeye("gasweep" + files + " --truth '" + short_truth + "'" + out), 3,
+                 "short.csv: no row for frame 1");
+}
+
+}  // namespace
+}  // namespace dualeye
