@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One executable per test file, so a failing area is visible by name in ctest's summary.
+set(DUALEYE_SHARED_FIXTURE_TESTS test_cli_fullsearch test_cli_gasweep test_cli_track test_renderer)
 file(GLOB DUALEYE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source IN LISTS DUALEYE_TEST_SOURCES)
   get_filename_component(name ${source} NAME_WE)
@@ -19,7 +20,14 @@ foreach(source IN LISTS DUALEYE_TEST_SOURCES)
     endif()
     target_link_libraries(${name} PRIVATE dualeye_baseline)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # ctest runs each discovered test in its own process, so a suite fixture that renders a sequence once
+  # (SetUpTestSuite) would render it again for every test: such executables run as one ctest test.
+  if(name IN_LIST DUALEYE_SHARED_FIXTURE_TESTS)
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES TIMEOUT 600)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
 endforeach()
 
 # ---- Plug-ins for test_plugin and test_dock: small C shared libraries loaded at run time
