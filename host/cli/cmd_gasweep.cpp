@@ -27,7 +27,7 @@ struct GaSweepOptions {
   StereoInputOptions in;
   std::string scenario, truth, out = "gasweep-out";
   std::string populations = "20,40,60,100", selection = "0.4,0.6,0.8", mutation = "0.005,0.01,0.03";
-  int seeds = 3, frames = 60;
+  int seeds = 3, frames = 150;  // pool's whole 5 s: the papers' GA takes seconds, if it converges at all
 };
 
 // "20,40" -> {20, 40}; UsageError naming the option and the item that is not a number.
