@@ -702,7 +702,7 @@ TEST_F(FrameSource, VideoThatEndsBeforeTheOtherIsNamed) {
 
 const char* const kHeader =
     "frame,time_s,fitness,detected,x_mm,y_mm,z_mm,qw,qx,qy,qz,hx_mm,hy_mm,hz_mm,yaw_deg,pitch_deg,roll_deg,"
-    "generations,evaluations,frame_ms";
+    "generations,evaluations,frame_ms,sigma_x_mm,sigma_y_mm,sigma_z_mm,sigma_deg";
 
 std::vector<std::string> split(const std::string& text, char separator) {
   std::vector<std::string> parts;
@@ -726,6 +726,8 @@ PoseRow sample_row() {
   r.generations = 9;
   r.evaluations = 540;
   r.frame_ms = 12.345;
+  r.uncertainty.sigma_mm = {0.25, 0.5, 1.75};
+  r.uncertainty.sigma_deg = 0.125;
   return row;
 }
 
@@ -753,7 +755,11 @@ std::map<std::string, double> expected_values(const PoseRow& row) {
           {"roll_deg", rpy.roll_deg},
           {"generations", 9},
           {"evaluations", 540},
-          {"frame_ms", 12.345}};
+          {"frame_ms", 12.345},
+          {"sigma_x_mm", 0.25},
+          {"sigma_y_mm", 0.5},
+          {"sigma_z_mm", 1.75},
+          {"sigma_deg", 0.125}};
 }
 
 void expect_values(const std::map<std::string, double>& got) {

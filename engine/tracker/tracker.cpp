@@ -2,14 +2,18 @@
 // Step 1 segment both images -> Step 2 evolve the population on them -> Step 3 report the best pose.
 #include "dualeye/tracker.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
 #include "engine/fitness/backend.hpp"
+#include "engine/ga/elite_count.hpp"
 #include "engine/ga/pose_search.hpp"
 #include "engine/geometry/sphere_projection.hpp"
 #include "engine/segmentation/segmented_image.hpp"
+#include "engine/tracker/pose_uncertainty.hpp"
 
 namespace dualeye {
 namespace {
@@ -68,6 +72,17 @@ struct Tracker::Impl {
   std::unique_ptr<FitnessBackend> backend;
   std::unique_ptr<PoseSearch> ga;  // after the backend: a device search must go before the device it runs on
   SegmentedImage segmented[2];
+
+  // The first `count` genes of the population the pose came from (best first; wide: its elites' slots).
+  std::vector<Transform> decoded_population(std::size_t count) const {
+    const std::vector<Gene> genes = ga->population();
+    std::vector<Transform> poses;
+    for (std::size_t i = 0; i < std::min(count, genes.size()); ++i) {
+      poses.push_back(codec.decode(genes[i]));
+      poses.back().rotation = canonical(poses.back().rotation);
+    }
+    return poses;
+  }
 };
 
 Tracker::Tracker(const StereoRig& rig, const Marker& marker, const TrackerConfig& config)
@@ -100,6 +115,8 @@ TrackResult Tracker::track(const ImageViewBGR& left, const ImageViewBGR& right) 
   result.T_H_marker.rotation = canonical(result.T_H_marker.rotation);
   result.fitness = s.ga->best_fitness();
   result.detected = result.fitness >= s.config.fitness.detect_threshold;
+  result.uncertainty =
+      elite_spread(s.decoded_population(static_cast<std::size_t>(elite_count(s.config.ga))), result.T_cam_marker);
   result.generations = stats.generations;
   result.evaluations = stats.evaluations;
   result.segment_ms = ms_between(t0, t1);
@@ -111,13 +128,7 @@ TrackResult Tracker::track(const ImageViewBGR& left, const ImageViewBGR& right) 
 void Tracker::reset() { impl_->ga->reset(); }
 
 std::vector<Transform> Tracker::population() const {
-  std::vector<Transform> poses;
-  for (const Gene& gene : impl_->ga->population()) {
-    Transform pose = impl_->codec.decode(gene);
-    pose.rotation = canonical(pose.rotation);
-    poses.push_back(pose);
-  }
-  return poses;
+  return impl_->decoded_population(std::numeric_limits<std::size_t>::max());
 }
 
 void Tracker::evaluate(std::span<const Transform> T_cam_marker, std::span<double> fitness) {

@@ -14,7 +14,8 @@ struct Field {
   std::string value;
 };
 
-// The one list of columns, in the contract's order; the CSV header and the JSON keys both come from it.
+// The one list of columns, in the contract's order, then the extensions (INTERFACE.md: new columns after the
+// contract's); the CSV header and the JSON keys both come from it.
 std::vector<Field> fields(const PoseRow& row) {
   const TrackResult& r = row.result;
   const Eigen::Vector3d& t = r.T_cam_marker.translation_mm;
@@ -40,7 +41,11 @@ std::vector<Field> fields(const PoseRow& row) {
           {"roll_deg", fixed(rpy.roll_deg, 4)},
           {"generations", std::to_string(r.generations)},
           {"evaluations", std::to_string(r.evaluations)},
-          {"frame_ms", fixed(r.frame_ms, 3)}};
+          {"frame_ms", fixed(r.frame_ms, 3)},
+          {"sigma_x_mm", fixed(r.uncertainty.sigma_mm.x(), 4)},
+          {"sigma_y_mm", fixed(r.uncertainty.sigma_mm.y(), 4)},
+          {"sigma_z_mm", fixed(r.uncertainty.sigma_mm.z(), 4)},
+          {"sigma_deg", fixed(r.uncertainty.sigma_deg, 4)}};
 }
 
 bool ends_with(const std::string& text, const std::string& end) {

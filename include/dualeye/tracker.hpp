@@ -13,6 +13,15 @@
 
 namespace dualeye {
 
+// How well the frame's pose is pinned down, from the spread of the GA's elites (the top ga.selection_rate
+// share of the population the pose came from). Not a calibrated covariance: docs/tracking.md measures how it
+// compares with the real error on rendered truth.
+struct PoseUncertainty {
+  // Standard deviation of the elites' positions per axis x, y, z of the left camera frame, mm.
+  Eigen::Vector3d sigma_mm = Eigen::Vector3d::Zero();
+  double sigma_deg = 0;  // RMS rotation angle of the elites from the reported pose, degrees
+};
+
 struct TrackResult {
   Transform T_cam_marker;  // best gene's pose of the marker in the left camera frame, mm
   Transform T_H_marker;    // the same pose in the vehicle frame H, mm
@@ -21,6 +30,7 @@ struct TrackResult {
   int generations = 0;     // generations evolved this frame
   long evaluations = 0;    // fitness evaluations this frame
   double segment_ms = 0, evolve_ms = 0, frame_ms = 0;  // wall time per stage and in all
+  PoseUncertainty uncertainty;  // of T_cam_marker, in the left camera frame
 };
 
 // Where one sphere of a pose lands in one image: the circle the fitness uses.
