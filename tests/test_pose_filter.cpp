@@ -1,0 +1,91 @@
+// The pose filter against analytic inputs: a constant-velocity track, white noise of known sigma, a jump.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+#include "engine/filter/pose_filter.hpp"
+
+namespace dualeye {
+namespace {
+
+constexpr double kDt = 1.0 / 30;
+
+Transform at(const Eigen::Vector3d& t_mm, double angle_deg = 0) {
+  Transform T;
+  T.translation_mm = t_mm;
+  T.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(angle_deg * M_PI / 180, Eigen::Vector3d::UnitZ()));
+  return T;
+}
+
+TEST(PoseFilter, FollowsAConstantVelocityTrackWithZeroSteadyError) {
+  PoseFilter filter(PoseFilterParams{});
+  const Eigen::Vector3d v_mm_s(30, -15, 60);  // within the gate per frame
+  Transform out;
+  for (int f = 0; f < 300; ++f) out = filter.update(at(Eigen::Vector3d(0, 0, 650) + v_mm_s * f * kDt), true, kDt);
+  EXPECT_LT((out.translation_mm - (Eigen::Vector3d(0, 0, 650) + v_mm_s * 299 * kDt)).norm(), 1e-6);
+}
+
+TEST(PoseFilter, ReducesWhiteNoiseByTheAlphaBetaFactor) {
+  const PoseFilterParams params;
+  PoseFilter filter(params);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0, 1.0);  // mm, well inside the gate
+  double sum_sq = 0;
+  const int warm = 200, frames = 40000;
+  for (int f = 0; f < warm + frames; ++f) {
+    const Transform out = filter.update(at({noise(rng), 0, 650}), true, kDt);
+    if (f >= warm) sum_sq += out.translation_mm.x() * out.translation_mm.x();
+  }
+  const double ratio = std::sqrt(sum_sq / frames);
+  std::printf("[ noise ] filtered/raw std %.3f, analytic %.3f\n", ratio, alpha_beta_noise_ratio(params.alpha, params.beta));
+  EXPECT_NEAR(ratio, alpha_beta_noise_ratio(params.alpha, params.beta), 0.03);
+}
+
+TEST(PoseFilter, AJumpOrALossRestartsItAtTheMeasurement) {
+  PoseFilter filter(PoseFilterParams{});
+  for (int f = 0; f < 30; ++f) filter.update(at({0, 0, 650}), true, kDt);
+  EXPECT_EQ(filter.update(at({100, 0, 650}), true, kDt).translation_mm, Eigen::Vector3d(100, 0, 650));
+  EXPECT_EQ(filter.update(at({100, 0, 650}, 40), true, kDt).rotation.coeffs(), at({}, 40).rotation.coeffs());
+  const Transform lost = at({-50, 0, 900});
+  EXPECT_EQ(filter.update(lost, false, kDt).translation_mm, lost.translation_mm);
+  // After a loss the next detection starts it afresh rather than blending with the lost pose.
+  EXPECT_EQ(filter.update(at({0, 0, 650}), true, kDt).translation_mm, Eigen::Vector3d(0, 0, 650));
+}
+
+TEST(PoseFilter, SmoothsRotationTowardsTheMeasurementBySlerp) {
+  PoseFilter filter(PoseFilterParams{});
+  filter.update(at({0, 0, 650}, 0), true, kDt);
+  const Transform out = filter.update(at({0, 0, 650}, 10), true, kDt);
+  EXPECT_NEAR(rotation_angle_deg(out.rotation, at({}, 0).rotation), 5.0, 1e-9);  // rotation_alpha 0.5
+}
+
+TEST(PoseFilter, OutOfRangeParametersAreErrorsNamingTheKey) {
+  auto error_of = [](PoseFilterParams p) {
+    try {
+      PoseFilter filter(p);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  PoseFilterParams p;
+  p.alpha = 0;
+  EXPECT_NE(error_of(p).find("filter.alpha"), std::string::npos);
+  p = {};
+  p.beta = 3.5;
+  EXPECT_NE(error_of(p).find("filter.beta"), std::string::npos);
+  p = {};
+  p.rotation_alpha = 1.5;
+  EXPECT_NE(error_of(p).find("filter.rotation_alpha"), std::string::npos);
+  p = {};
+  p.gate_mm = -1;
+  EXPECT_NE(error_of(p).find("filter.gate_mm"), std::string::npos);
+  p = {};
+  p.gate_deg = 0;
+  EXPECT_NE(error_of(p).find("filter.gate_deg"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace dualeye
