@@ -1,11 +1,18 @@
 // The pose filter against analytic inputs: a constant-velocity track, white noise of known sigma, a jump.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
+#include <vector>
 #include <stdexcept>
 
+#include "dualeye/tracker.hpp"
 #include "engine/filter/pose_filter.hpp"
+#include "host/io/image_view.hpp"
+#include "host/sim/renderer.hpp"
+#include "host/sim/scenarios.hpp"
 
 namespace dualeye {
 namespace {
@@ -85,6 +92,44 @@ TEST(PoseFilter, OutOfRangeParametersAreErrorsNamingTheKey) {
   p = {};
   p.gate_deg = 0;
   EXPECT_NE(error_of(p).find("filter.gate_deg"), std::string::npos);
+}
+
+// The tracker's pose on the rendered pool sequence (moving slowly), raw and filtered: the frame-to-frame jitter
+// of the error (std of its consecutive differences) and its median, from frame 10 on. Measured, not tuned:
+// docs/tracking.md quotes the printed line.
+TEST(PoseFilter, OnTheRenderedPoolSequenceCutsTheJitter) {
+  const sim::RenderScenario& scenario = sim::find_render_scenario("pool");
+  const sim::StereoRenderer renderer(scenario.scene);
+  Tracker tracker(scenario.scene.rig, scenario.scene.marker, TrackerConfig{});
+  PoseFilter filter(PoseFilterParams{});
+  std::vector<Eigen::Vector3d> raw, filtered;
+  for (int f = 0; f < scenario.frames; ++f) {
+    const Transform truth = scenario.T_cam_marker(f / scenario.fps);
+    const sim::StereoFrame frame = renderer.render(truth, 1000 + f);
+    const TrackResult r = tracker.track(view_of(frame.left), view_of(frame.right));
+    const Transform smooth = filter.update(r.T_cam_marker, r.detected, 1 / scenario.fps);
+    if (f < 10) continue;
+    raw.push_back(r.T_cam_marker.translation_mm - truth.translation_mm);
+    filtered.push_back(smooth.translation_mm - truth.translation_mm);
+  }
+  auto jitter = [](const std::vector<Eigen::Vector3d>& e) {
+    Eigen::Vector3d sum_sq = Eigen::Vector3d::Zero();
+    for (std::size_t i = 1; i < e.size(); ++i) sum_sq += (e[i] - e[i - 1]).cwiseAbs2();
+    return Eigen::Vector3d((sum_sq / static_cast<double>(e.size() - 1)).cwiseSqrt());
+  };
+  auto median_norm = [](const std::vector<Eigen::Vector3d>& e) {
+    std::vector<double> n;
+    for (const Eigen::Vector3d& v : e) n.push_back(v.norm());
+    std::nth_element(n.begin(), n.begin() + n.size() / 2, n.end());
+    return n[n.size() / 2];
+  };
+  const Eigen::Vector3d j_raw = jitter(raw), j_filt = jitter(filtered);
+  std::printf("[ pool ] jitter raw x %.3f y %.3f z %.3f mm, filtered x %.3f y %.3f z %.3f mm; median |error| raw "
+              "%.2f filtered %.2f mm\n",
+              j_raw.x(), j_raw.y(), j_raw.z(), j_filt.x(), j_filt.y(), j_filt.z(), median_norm(raw),
+              median_norm(filtered));
+  EXPECT_LT(j_filt.z(), j_raw.z());
+  EXPECT_LT(median_norm(filtered), median_norm(raw) + 0.5);  // smoothing, not lagging off the track
 }
 
 }  // namespace
