@@ -21,6 +21,7 @@ namespace dualeye {
 namespace {
 
 namespace fs = std::filesystem;
+using test::expect_failure;
 using test::run_dualeye;
 using test::ScratchDir;
 
@@ -108,17 +109,6 @@ TEST_F(FullSearchCli, WritesTheHeatMapWithTheGenesAndTheGrid) {
   EXPECT_EQ(grid.rows(), 41u * 41u);
   EXPECT_NO_THROW(grid.column("x_mm"));
   EXPECT_NO_THROW(grid.column("fitness"));
-}
-
-// One error line starting "dualeye: " (progress lines of the frames tracked before it may precede it).
-void expect_failure(const test::CommandResult& r, int code, const std::string& named) {
-  EXPECT_EQ(r.exit_code, code) << r.err;
-  std::istringstream lines(r.err);
-  std::vector<std::string> errors;
-  for (std::string line; std::getline(lines, line);)
-    if (line.rfind("dualeye: ", 0) == 0) errors.push_back(line);
-  ASSERT_EQ(errors.size(), 1u) << "one error line in: " << r.err;
-  EXPECT_NE(errors[0].find(named), std::string::npos) << "message: " << errors[0];
 }
 
 TEST_F(FullSearchCli, TheGasRotationIsAtTheGridsPeakWithinADegree) {

@@ -16,6 +16,7 @@
 namespace dualeye {
 namespace {
 
+using test::expect_failure;
 using test::run_dualeye;
 using test::ScratchDir;
 
@@ -83,17 +84,6 @@ TEST_F(GaSweepCli, RunsOnRenderedFilesWithTheirTruth) {
   const CsvTable table(*tmp_ / "files/table.csv");
   ASSERT_EQ(table.rows(), 1u);
   EXPECT_LE(table.at(0, table.column("steady_error_mm")), 3.0);
-}
-
-// One error line starting "dualeye: " (progress lines may precede it).
-void expect_failure(const test::CommandResult& r, int code, const std::string& named) {
-  EXPECT_EQ(r.exit_code, code) << r.err;
-  std::istringstream lines(r.err);
-  std::vector<std::string> errors;
-  for (std::string line; std::getline(lines, line);)
-    if (line.rfind("dualeye: ", 0) == 0) errors.push_back(line);
-  ASSERT_EQ(errors.size(), 1u) << "one error line in: " << r.err;
-  EXPECT_NE(errors[0].find(named), std::string::npos) << "message: " << errors[0];
 }
 
 TEST_F(GaSweepCli, BadListsAreExit2NamingTheOptionAndValue) {

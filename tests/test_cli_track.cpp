@@ -105,15 +105,8 @@ struct BadCase {
   std::string names;  // what the message must mention
 };
 
-// The error is one line starting "dualeye: " (progress lines of the frames done before it may precede it).
 void expect_failure(const test::CommandResult& r, const BadCase& expected) {
-  EXPECT_EQ(r.exit_code, expected.exit_code) << r.err;
-  std::istringstream lines(r.err);
-  std::vector<std::string> errors;
-  for (std::string line; std::getline(lines, line);)
-    if (line.rfind("dualeye: ", 0) == 0) errors.push_back(line);
-  ASSERT_EQ(errors.size(), 1u) << "one error line in: " << r.err;
-  EXPECT_NE(errors[0].find(expected.names), std::string::npos) << "message: " << errors[0];
+  test::expect_failure(r, expected.exit_code, expected.names);
 }
 
 // Writes a calibration with OpenCV's own FileStorage, leaving out `skip` and overriding image_width.

@@ -1,5 +1,7 @@
 #include "support/test_support.hpp"
 
+#include <gtest/gtest.h>
+
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -23,6 +25,16 @@ ScratchDir::ScratchDir(const std::string& tag) {
 ScratchDir::~ScratchDir() {
   std::error_code ec;
   std::filesystem::remove_all(path_, ec);
+}
+
+void expect_failure(const CommandResult& r, int code, const std::string& named) {
+  EXPECT_EQ(r.exit_code, code) << r.err;
+  std::istringstream lines(r.err);
+  std::vector<std::string> errors;
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("dualeye: ", 0) == 0) errors.push_back(line);
+  ASSERT_EQ(errors.size(), 1u) << "one error line in: " << r.err;
+  EXPECT_NE(errors[0].find(named), std::string::npos) << "message: " << errors[0];
 }
 
 double median(std::vector<double> v) {

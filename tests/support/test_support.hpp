@@ -30,6 +30,10 @@ struct CommandResult {
 // Runs the built `dualeye` binary with the given argument string (shell-quoted by the caller).
 CommandResult run_dualeye(const std::string& args);
 
+// A failed run through the binary: exit code `code` and exactly one "dualeye: " line on stderr (progress lines
+// may precede it), which contains `named` (the option, key, file or frame it must name).
+void expect_failure(const CommandResult& r, int code, const std::string& named);
+
 // The upper median (the element at size/2 once sorted); v must not be empty.
 double median(std::vector<double> v);
 
