@@ -8,6 +8,7 @@
 #include <string>
 
 #include "dualeye/tracker.hpp"
+#include "host/analysis/ga_sweep.hpp"
 #include "host/io/image_view.hpp"
 #include "host/perf/bench_frame.hpp"
 
@@ -50,13 +51,11 @@ void track_frames(benchmark::State& state, TrackerConfig config, const std::stri
   state.SetLabel(tracker.backend_name());
 }
 
+// The papers' GA at dualeye's default population, rates and seed (60 genes, 0.6, 0.01, seed 1).
 TrackerConfig papers_config() {
-  TrackerConfig config;
-  config.ga.islands = 1;
-  config.ga.leader_generations = 0;
-  config.ga.polish_rounds = 0;
-  config.ga.pivot_rate = 0;
-  return config;
+  const GaParams defaults;
+  return analysis::papers_ga(TrackerConfig{}, defaults.population, defaults.selection_rate, defaults.mutation_rate,
+                             defaults.seed);
 }
 
 constexpr double kAny = 1e9;
