@@ -1,0 +1,132 @@
+#include "engine/refine/refine_pose.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Geometry>
+
+#include "engine/refine/smooth_fitness.hpp"
+
+namespace dualeye {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+// A dof's step grows after a success (the optimum is farther than one step) and halves after a failure both
+// ways; the search ends when every step is this fraction of its initial one: 1/32 mm, far under the error left.
+constexpr double kGrow = 1.5, kShrink = 0.5, kMinStepFraction = 1.0 / 32;
+constexpr double kMaxStepFactor = 4;  // a grown step stays within this many initial steps
+
+// Moves of the pose: X' = R(omega) (X - pivot) + pivot + t, all in the camera frame. Rotating about the marker
+// (not the camera origin) keeps the rotation dofs from dragging the marker sideways, so the dofs are nearly
+// independent and a coordinate-wise search does not zig-zag.
+struct MoveBasis {
+  Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
+  std::array<Eigen::Vector3d, 3> rotation_axes{Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                               Eigen::Vector3d::UnitZ()};
+  int rotations = 3;  // 2 when the rotation about the visible spheres' axis is frozen
+  int dofs() const { return 3 + rotations; }
+};
+
+Transform moved(const Transform& base, const MoveBasis& basis, const std::array<double, 6>& x) {
+  Eigen::Vector3d omega = Eigen::Vector3d::Zero();
+  for (int j = 0; j < basis.rotations; ++j) omega += x[3 + j] * basis.rotation_axes[j];
+  const double angle = omega.norm();
+  const Eigen::Quaterniond q = angle > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, omega / angle))
+                                         : Eigen::Quaterniond::Identity();
+  const Transform delta{q, basis.pivot + Eigen::Vector3d(x[0], x[1], x[2]) - q * basis.pivot};
+  Transform out = delta * base;
+  out.rotation = canonical(out.rotation);
+  return out;
+}
+
+// Rotates `start` about the line through its spheres a and b so that the hidden sphere h lies, seen along that
+// line, in the direction it had in `previous` (both in the camera frame).
+Transform hold_angle(const Transform& start, const Transform& previous, const Marker& marker, int a, int b, int h) {
+  const Eigen::Vector3d A = start.apply(marker.spheres[a].center_marker_mm);
+  const Eigen::Vector3d u = (start.apply(marker.spheres[b].center_marker_mm) - A).normalized();
+  const auto across = [&](const Eigen::Vector3d& v) { return Eigen::Vector3d(v - v.dot(u) * u); };
+  const Eigen::Vector3d now = across(start.apply(marker.spheres[h].center_marker_mm) - A);
+  const Eigen::Vector3d then =
+      across(previous.apply(marker.spheres[h].center_marker_mm) - previous.apply(marker.spheres[a].center_marker_mm));
+  if (now.norm() < 1e-9 || then.norm() < 1e-9) return start;
+  const double angle = std::atan2(now.cross(then).dot(u), now.dot(then));
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(angle, u));
+  Transform out = Transform{q, A - q * A} * start;
+  out.rotation = canonical(out.rotation);
+  return out;
+}
+
+}  // namespace
+
+RefineResult refine_pose(const StereoModel& stereo, const Marker& marker, const SegmentedImage& left,
+                         const SegmentedImage& right, double ring_scale, const Transform& start_T_cam_marker,
+                         const RefineParams& params, const Transform* previous_T_cam_marker) {
+  const SmoothFitness fitness(stereo, marker, left, right, ring_scale);
+  RefineResult result;
+  result.T_cam_marker = start_T_cam_marker;
+  SphereScores scores;
+  result.smooth_fitness = fitness.evaluate(start_T_cam_marker, &scores);
+  result.evaluations = 1;
+  const int n = static_cast<int>(marker.spheres.size());
+  for (int i = 0; i < n; ++i) {
+    if (scores[0][i] < params.hidden_score && scores[1][i] < params.hidden_score) {
+      ++result.hidden_count;
+      result.hidden_sphere = i;
+    }
+  }
+  if (result.hidden_count != 1) result.hidden_sphere = -1;
+  if (!params.enabled || n == 0) return result;
+
+  MoveBasis basis;
+  Transform base = start_T_cam_marker;
+  for (const Sphere& s : marker.spheres) basis.pivot += base.apply(s.center_marker_mm);
+  basis.pivot /= n;
+  // The hold needs exactly two visible spheres to define the line; a marker of more spheres keeps its angle
+  // observable with one hidden.
+  if (params.hold_hidden_rotation && previous_T_cam_marker && result.hidden_sphere >= 0 && n == 3) {
+    const int h = result.hidden_sphere, a = (h + 1) % 3, b = (h + 2) % 3;
+    base = hold_angle(base, *previous_T_cam_marker, marker, a, b, h);
+    const Eigen::Vector3d A = base.apply(marker.spheres[a].center_marker_mm);
+    const Eigen::Vector3d B = base.apply(marker.spheres[b].center_marker_mm);
+    const Eigen::Vector3d u = (B - A).normalized();
+    basis.pivot = 0.5 * (A + B);  // on the frozen axis, so the two free rotations leave it in place
+    basis.rotation_axes[0] = u.unitOrthogonal();
+    basis.rotation_axes[1] = u.cross(basis.rotation_axes[0]);
+    basis.rotations = 2;
+    result.held_rotation = true;
+    result.T_cam_marker = base;
+    result.smooth_fitness = fitness(base);
+    ++result.evaluations;
+  }
+
+  std::array<double, 6> x{}, initial{}, step{};
+  for (int i = 0; i < basis.dofs(); ++i) initial[i] = i < 3 ? params.step_mm : params.step_deg * kDegToRad;
+  step = initial;
+  double best = result.smooth_fitness;
+  for (int iteration = 0; iteration < params.max_iterations; ++iteration) {
+    for (int i = 0; i < basis.dofs(); ++i) {
+      bool improved = false;
+      for (double sign : {1.0, -1.0}) {
+        std::array<double, 6> trial = x;
+        trial[i] += sign * step[i];
+        const double value = fitness(moved(base, basis, trial));
+        ++result.evaluations;
+        if (value > best) {
+          best = value, x = trial, improved = true;
+          break;
+        }
+      }
+      step[i] = improved ? std::min(step[i] * kGrow, initial[i] * kMaxStepFactor) : step[i] * kShrink;
+    }
+    bool converged = true;
+    for (int i = 0; i < basis.dofs(); ++i) converged = converged && step[i] < initial[i] * kMinStepFraction;
+    if (converged) break;
+  }
+  result.T_cam_marker = moved(base, basis, x);
+  result.smooth_fitness = best;
+  return result;
+}
+
+}  // namespace dualeye
