@@ -24,7 +24,7 @@ namespace dualeye {
 namespace {
 
 constexpr int kAcquireFrames = 30;  // the first second: the GA's acquisition, never scored
-constexpr int kScoredFrames = 30;
+constexpr int kScoredFrames = 60;
 constexpr int kHideFrames = 15, kGapFrames = 10;
 
 struct FrameRecord {
@@ -49,6 +49,7 @@ struct Sequence {
 };
 
 double error_mm(const Transform& a, const Transform& b) { return (a.translation_mm - b.translation_mm).norm(); }
+double error_deg(const Transform& a, const Transform& b) { return rotation_angle_deg(a.rotation, b.rotation); }
 
 double median(std::vector<double> v) {
   if (v.empty()) return NAN;
@@ -100,7 +101,7 @@ Sequence run(const std::string& name, int frames, int (*hidden)(int)) {
   return seq;
 }
 
-// pool: a second to acquire, a second all seen (scored), then each sphere hidden in turn for half a second with
+// pool: a second to acquire, two all seen (scored), then each sphere hidden in turn for half a second with
 // a third of a second seen between, so the hold has a fully seen pose to keep the angle from.
 int pool_hidden(int f) {
   const int first = kAcquireFrames + kScoredFrames;
@@ -200,16 +201,33 @@ TEST_F(Refine, NeverLowersTheSmoothFitness) {
   EXPECT_EQ(r.smooth_fitness, SmoothFitness(*pool_->stereo, scene.marker, k.left, k.right, 1.5)(r.T_cam_marker));
 }
 
+TEST_F(Refine, DisabledReturnsTheStartPose) {
+  const KeptFrame& k = pool_->kept.front();
+  const sim::Scene& scene = pool_->scenario->scene;
+  RefineParams params;
+  params.enabled = false;
+  const Transform start = pool_->frames[kAcquireFrames].ga;
+  const RefineResult r = refine_pose(*pool_->stereo, scene.marker, k.left, k.right, 1.5, start, params, &start);
+  EXPECT_EQ(r.T_cam_marker.translation_mm, start.translation_mm);
+  EXPECT_EQ(r.T_cam_marker.rotation.coeffs(), start.rotation.coeffs());
+  EXPECT_EQ(r.hidden_count, 0);
+  EXPECT_FALSE(r.held_rotation);
+  EXPECT_EQ(r.evaluations, 1);
+}
+
 TEST_F(Refine, LowersTheMedianPositionError) {
   for (Sequence* seq : {pool_, wide_}) {
-    std::vector<double> raw, refined;
+    std::vector<double> raw, refined, raw_deg, refined_deg;
     for (int f = kAcquireFrames; f < kAcquireFrames + kScoredFrames; ++f) {
       const FrameRecord& r = seq->frames[f];
       raw.push_back(error_mm(r.ga, r.truth));
       refined.push_back(error_mm(r.unheld, r.truth));
+      raw_deg.push_back(error_deg(r.ga, r.truth));
+      refined_deg.push_back(error_deg(r.unheld, r.truth));
     }
-    std::printf("[ %s ] median position error over %zu frames: GA %.2f mm, refined %.2f mm\n",
-                seq->scenario->name.c_str(), raw.size(), median(raw), median(refined));
+    std::printf("[ %s ] median error over %zu frames: GA %.2f mm %.2f deg, refined %.2f mm %.2f deg\n",
+                seq->scenario->name.c_str(), raw.size(), median(raw), median(raw_deg), median(refined),
+                median(refined_deg));
     EXPECT_LT(median(refined), median(raw));
   }
 }
@@ -224,13 +242,16 @@ TEST_F(Refine, HoldsTheHiddenSpheresAngle) {
       held.push_back(error_mm(r.held, r.truth));
       unheld.push_back(error_mm(r.unheld, r.truth));
       held_frames += r.held_result.held_rotation && r.held_result.hidden_sphere == sphere;
+      EXPECT_FALSE(r.unheld_result.held_rotation);
     }
     std::printf("[ pool, sphere %d hidden ] %zu frames, held in %d; median position error GA %.2f, refined "
                 "unheld %.2f, held %.2f mm\n",
                 sphere, held.size(), held_frames, median(ga), median(unheld), median(held));
     EXPECT_GE(held_frames, static_cast<int>(held.size()) * 8 / 10);
     EXPECT_LE(median(held), 3.0);
-    EXPECT_LE(median(held), median(unheld) + 0.1);
+    // Hiding green, the line through red and blue passes through the marker origin: the angle about it moves no
+    // reported position, held and unheld agree within the noise of 15 frames.
+    EXPECT_LE(median(held), median(unheld) + 0.25);
   }
 }
 
