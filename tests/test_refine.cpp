@@ -111,6 +111,37 @@ int pool_hidden(int f) {
 }
 int none_hidden(int) { return -1; }
 
+// A class-0 disk of lattice points (col - 30.3)^2 + (row - 25.6)^2 <= 12^2 in a 64x48 image.
+SegmentedImage synthetic_disk() {
+  SegmentedImage image(64, 48, 1);
+  for (int row = 0; row < 48; ++row) {
+    std::int32_t* prefix = image.prefix_row(0, row);
+    prefix[0] = 0;
+    for (int col = 0; col < 64; ++col) {
+      const double dx = col - 30.3, dy = row - 25.6;
+      prefix[col + 1] = prefix[col] + (dx * dx + dy * dy <= 144 ? 1 : 0);
+    }
+  }
+  return image;
+}
+
+TEST(SmoothSphereScore, ScoresTheMatchingCircleNearOneAndFarOffCirclesZero) {
+  const SegmentedImage image = synthetic_disk();
+  // A lattice disk scores a little under 1: an edge cell is in only when its centre is, and then counts with the
+  // fraction of it the chord covers (the score's level, not where its peak is: the loss is the same either way).
+  EXPECT_NEAR(smooth_sphere_score(image, 0, {30.3, 25.6, 12}, 1.5), 1.0, 0.04);
+  EXPECT_NEAR(smooth_sphere_score(image, 0, {30.3, 25.6, 12}, 1.0), 1.0, 0.04);  // no ring
+  // Twice the radius: the disk's pixels over four times the area.
+  EXPECT_NEAR(smooth_sphere_score(image, 0, {30.3, 25.6, 24}, 1.0), 0.25, 0.01);
+  EXPECT_EQ(smooth_sphere_score(image, 0, {1e12, 25.6, 12}, 1.5), 0.0);
+  EXPECT_EQ(smooth_sphere_score(image, 0, {30.3, -1e12, 12}, 1.5), 0.0);
+  EXPECT_EQ(smooth_sphere_score(image, 0, {30.3, 25.6, 0}, 1.5), 0.0);
+  EXPECT_EQ(smooth_sphere_score(image, 0, {NAN, 25.6, 12}, 1.5), 0.0);
+  // Half a pixel off, the score drops by about the uncovered strip: 2 * (2r * 0.5) / (pi r^2).
+  const double shifted = smooth_sphere_score(image, 0, {30.8, 25.6, 12}, 1.5);
+  EXPECT_NEAR(1.0 - shifted, 2 * 12.0 / (M_PI * 144), 0.03);
+}
+
 class Refine : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -190,8 +221,9 @@ TEST_F(Refine, NeverLowersTheSmoothFitness) {
       us += r.unheld_us, evaluations += r.unheld_result.evaluations, ++calls;
       max_evaluations = std::max(max_evaluations, r.unheld_result.evaluations);
     }
-    std::printf("[ %s ] refine: %.0f evaluations (max %d), %.0f us per call\n", seq->scenario->name.c_str(),
-                evaluations / calls, max_evaluations, us / calls);
+    std::printf("[ %s ] refine: %.0f evaluations (max %d), %.0f us per call, %.1f us per evaluation\n",
+                seq->scenario->name.c_str(),
+                evaluations / calls, max_evaluations, us / calls, us / evaluations);
   }
   // The reported value is the returned pose's.
   const KeptFrame& k = pool_->kept.front();
