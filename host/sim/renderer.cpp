@@ -16,11 +16,19 @@ constexpr int kTilePx = 8;
 constexpr double kSpecular = 0.12, kShininess = 60;
 // Brightness of the empty water from the top row to the bottom row: light comes from the surface.
 constexpr double kBackgroundTop = 1.1, kBackgroundBottom = 0.75;
+// An LED sphere's limb is seen through a slanted, longer path in the diffusing shell: it is this much of the
+// centre's radiance.
+constexpr double kLimbEmission = 0.75;
+// The halo falls by e every this many sphere radii (angular) past the rim, and is drawn out to where it is under
+// 1/512 of its rim value (2.2 radii): below half a grey level.
+constexpr double kHaloDecay = 0.35;
+const double kHaloReach = kHaloDecay * std::log(512.0);
 
 struct Ball {  // a sphere in one camera's frame
   Eigen::Vector3d center_mm;
   double radius_mm;
   Eigen::Vector3d albedo_bgr;
+  Eigen::Vector3d emission_bgr;  // at the centre, before the water; zero for a passive marker
 };
 
 // What one camera sees this frame: the spheres and the lamp in its frame.
@@ -149,8 +157,14 @@ Eigen::Vector3d shade(const Scene& scene, const View& view, const Eigen::Vector3
   // Ambient light is already in the water around the sphere: only the way back to the camera dims it.
   const Eigen::Vector3d view_path = beer_lambert(scene.water, view_m);
   const Eigen::Vector3d lamp_light = (albedo * irradiance).array() + highlight;
-  return lamp_light.cwiseProduct(lamp_path) + scene.lighting.ambient * albedo.cwiseProduct(view_path) +
-         scene.water.veil_bgr.cwiseProduct(Eigen::Vector3d::Ones() - view_path);
+  Eigen::Vector3d radiance = lamp_light.cwiseProduct(lamp_path) +
+                             scene.lighting.ambient * albedo.cwiseProduct(view_path) +
+                             scene.water.veil_bgr.cwiseProduct(Eigen::Vector3d::Ones() - view_path);
+  if (scene.active_marker) {
+    const double facing = std::max(0.0, -normal.dot(ray));
+    radiance += hit.ball->emission_bgr.cwiseProduct(view_path) * (kLimbEmission + (1 - kLimbEmission) * facing);
+  }
+  return radiance;
 }
 
 // Mean radiance over the pixel's S x S sub-samples: a sphere edge gets its fractional coverage. Inside a disk
@@ -200,6 +214,36 @@ cv::Mat radiance_image(const Scene& scene, const View& view, const cv::Mat& rays
         }
     }
   return image;
+}
+
+// The LED light the water scatters towards the camera near an emitting sphere, added over the image: its rim value
+// falls off with the angle past the rim (in angular radii); over the disk the glow stays at its rim value, as the
+// water in front of the sphere scatters it too.
+void add_halos(const Scene& scene, const View& view, const cv::Mat& rays, const cv::Mat& cones, cv::Mat& image) {
+  const int S = scene.supersampling, middle = S / 2;
+  for (const Ball& ball : view.balls) {
+    const double distance = ball.center_mm.norm();
+    if (distance <= ball.radius_mm) continue;
+    const double angular_radius = std::asin(ball.radius_mm / distance), view_m = (distance - ball.radius_mm) / 1000;
+    const double scattered = 1 - std::exp(-scene.water.attenuation_per_m.mean() * view_m);
+    const Eigen::Vector3d rim =
+        scene.halo * scattered * ball.emission_bgr.cwiseProduct(beer_lambert(scene.water, view_m));
+    const double reach = angular_radius * (1 + kHaloReach);
+    for (int tr = 0; tr < cones.rows; ++tr)
+      for (int tc = 0; tc < cones.cols; ++tc) {
+        const cv::Vec4d& cone = cones.at<cv::Vec4d>(tr, tc);
+        if (angle_between(Eigen::Vector3d(cone[0], cone[1], cone[2]), ball.center_mm) > cone[3] + reach) continue;
+        const TileSpan span = tile_span(rays, S, tr, tc);
+        for (int r = span.row0 / S; r < span.row1 / S; ++r)
+          for (int c = span.col0 / S; c < span.col1 / S; ++c) {
+            const double angle = angle_between(ray_at(rays, r * S + middle, c * S + middle), ball.center_mm);
+            const double past_rim = std::max(0.0, angle - angular_radius) / angular_radius;
+            if (past_rim > kHaloReach) continue;
+            const Eigen::Vector3d glow = rim * std::exp(-past_rim / kHaloDecay);
+            image.at<cv::Vec3f>(r, c) += cv::Vec3f(glow.x(), glow.y(), glow.z());
+          }
+      }
+  }
 }
 
 // Equiprobable quantiles of the standard normal: one 64-bit draw gives four noise samples. A sensor quantises to
@@ -262,14 +306,19 @@ View make_view(const Scene& scene, const Transform& T_view_marker, const Eigen::
   const auto& spheres = scene.marker.spheres;
   for (int i = 0; i < static_cast<int>(spheres.size()); ++i) {
     if (std::find(hidden.begin(), hidden.end(), i) != hidden.end()) continue;
-    view.balls.push_back({T_view_marker.apply(spheres[i].center_marker_mm), spheres[i].diameter_mm / 2,
-                          scene.albedo_bgr[spheres[i].class_index]});
+    const Eigen::Vector3d& albedo = scene.albedo_bgr[spheres[i].class_index];
+    // The paint filters the LED light: the sphere glows in the paint's colour, its strongest channel at `emission`.
+    const Eigen::Vector3d emission =
+        scene.active_marker ? Eigen::Vector3d(scene.emission * albedo / albedo.maxCoeff()) : Eigen::Vector3d::Zero();
+    view.balls.push_back({T_view_marker.apply(spheres[i].center_marker_mm), spheres[i].diameter_mm / 2, albedo,
+                          emission});
   }
   return view;
 }
 
 void check_scene(const Scene& scene) {
   if (scene.supersampling < 1) throw std::invalid_argument("renderer: supersampling must be >= 1");
+  if (scene.emission < 0 || scene.halo < 0) throw std::invalid_argument("renderer: emission and halo must be >= 0");
   for (const CameraIntrinsics* cam : {&scene.rig.left, &scene.rig.right})
     if (cam->width_px <= 0 || cam->height_px <= 0) throw std::invalid_argument("renderer: camera without size");
   for (const Sphere& sphere : scene.marker.spheres)
@@ -295,8 +344,11 @@ StereoFrame StereoRenderer::render(const Transform& T_cam_marker, std::uint64_t 
       make_view(scene_, T_right_left * T_cam_marker, T_right_left.apply(scene_.lighting.lamp_cam_mm), hidden)};
   SensorNoise noise(scene_.water.noise_sigma, noise_seed);
   cv::Mat images[2];
-  for (int camera = 0; camera < 2; ++camera)
-    images[camera] = sensor_image(radiance_image(scene_, views[camera], rays_[camera], tile_cones_[camera]), noise);
+  for (int camera = 0; camera < 2; ++camera) {
+    cv::Mat radiance = radiance_image(scene_, views[camera], rays_[camera], tile_cones_[camera]);
+    if (scene_.active_marker) add_halos(scene_, views[camera], rays_[camera], tile_cones_[camera], radiance);
+    images[camera] = sensor_image(radiance, noise);
+  }
   return {images[0], images[1]};
 }
 

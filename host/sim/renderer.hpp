@@ -1,7 +1,8 @@
 // Analytic ray casting of the marker's spheres in both cameras: per pixel (supersampled) the distorted pixel is
 // undistorted into a ray (OpenCV's undistortPoints, independent of the engine's projection), intersected with
 // every sphere, shaded with lamp + ambient light, attenuated by the water along the path, veiled by
-// backscatter, and given sensor noise.
+// backscatter, and given sensor noise. An active marker (Scene::active_marker) adds each sphere's own light and
+// the glow the water scatters round it.
 #pragma once
 
 #include <cstdint>

@@ -88,6 +88,19 @@ RenderScenario dim() {
   return s;
 }
 
+RenderScenario active_dark() {
+  RenderScenario s{"active-dark", "LED-lit marker in dark turbid water: lamp nearly off, ambient 0.02, glowing spheres",
+                   default_scene(), 150, 30, Sway{{0, 20, 600}, {40, 20, 30}, {8, 6, 10}}};
+  s.scene.water = turbid_water();
+  // The veil is daylight scattered by the silt: it dims with the ambient light (0.25 in the other scenes).
+  s.scene.water.veil_bgr *= 0.08;
+  s.scene.lighting.lamp_intensity = 0.05;
+  s.scene.lighting.ambient = 0.02;
+  s.scene.active_marker = true;
+  s.scene.marker.classes = active_hue_classes();
+  return s;
+}
+
 std::string known_names() {
   std::string names;
   for (const RenderScenario& s : render_scenarios()) names += (names.empty() ? "" : ", ") + s.name;
@@ -123,7 +136,8 @@ void write_truth_row(std::FILE* csv, int frame, double time_s, const Transform& 
 }  // namespace
 
 const std::vector<RenderScenario>& render_scenarios() {
-  static const std::vector<RenderScenario> scenarios = {pool(), turbid(), wide_lens(), big_marker(), dim()};
+  static const std::vector<RenderScenario> scenarios = {pool(), turbid(), wide_lens(), big_marker(), dim(),
+                                                          active_dark()};
   return scenarios;
 }
 

@@ -30,6 +30,15 @@ struct Scene {
   Lighting lighting;
   // Colour of each class's paint, linear BGR 0..1, indexed like Marker::classes.
   std::vector<Eigen::Vector3d> albedo_bgr;
+  // The thesis' active marker for dark and turbid water: LEDs inside translucent spheres. Each sphere then emits
+  // its paint's colour (the paint filters the LED light), and the water scatters some of it into a glow round it.
+  bool active_marker = false;
+  // Radiance of an emitting sphere's centre in its brightest channel, before the water; above 1 that channel
+  // clips on the sensor while the others keep the hue.
+  double emission = 1.2;
+  // Halo radiance at the rim, as a fraction of the emission, per unit of the water's scattered share of the path
+  // (1 - exp(-c z), c averaged over the channels): clear water glows less than turbid.
+  double halo = 0.8;
   int supersampling = 3;  // samples per pixel side; edges get fractional coverage as a real sensor does
 };
 

@@ -32,6 +32,10 @@ struct Marker {
 // red [340, 20], green [80, 160], blue [190, 260]; sat_min 0.35, val_min 0.15.
 std::vector<HueClass> builtin_hue_classes();
 
+// The same colours for the active (LED-lit) marker: the built-in hue ranges, but only bright, strongly saturated
+// pixels (the glowing core), so that the dimmer glow the water scatters round a sphere is not counted as sphere.
+std::vector<HueClass> active_hue_classes();
+
 // The marker of the contract's example (red, green, blue; 40 mm), the default for render and tests.
 Marker default_marker();
 
