@@ -27,7 +27,7 @@ Transform at(const Eigen::Vector3d& t_mm, double angle_deg = 0) {
 }
 
 TEST(PoseFilter, FollowsAConstantVelocityTrackWithZeroSteadyError) {
-  PoseFilter filter(PoseFilterParams{});
+  PoseFilter filter(FilterParams{});
   const Eigen::Vector3d v_mm_s(30, -15, 60);  // within the gate per frame
   Transform out;
   for (int f = 0; f < 300; ++f) out = filter.update(at(Eigen::Vector3d(0, 0, 650) + v_mm_s * f * kDt), true, kDt);
@@ -35,7 +35,7 @@ TEST(PoseFilter, FollowsAConstantVelocityTrackWithZeroSteadyError) {
 }
 
 TEST(PoseFilter, ReducesWhiteNoiseByTheAlphaBetaFactor) {
-  const PoseFilterParams params;
+  const FilterParams params;
   PoseFilter filter(params);
   std::mt19937 rng(7);
   std::normal_distribution<double> noise(0, 1.0);  // mm, well inside the gate
@@ -51,7 +51,7 @@ TEST(PoseFilter, ReducesWhiteNoiseByTheAlphaBetaFactor) {
 }
 
 TEST(PoseFilter, AJumpOrALossRestartsItAtTheMeasurement) {
-  PoseFilter filter(PoseFilterParams{});
+  PoseFilter filter(FilterParams{});
   for (int f = 0; f < 30; ++f) filter.update(at({0, 0, 650}), true, kDt);
   EXPECT_EQ(filter.update(at({100, 0, 650}), true, kDt).translation_mm, Eigen::Vector3d(100, 0, 650));
   EXPECT_EQ(filter.update(at({100, 0, 650}, 40), true, kDt).rotation.coeffs(), at({}, 40).rotation.coeffs());
@@ -62,22 +62,24 @@ TEST(PoseFilter, AJumpOrALossRestartsItAtTheMeasurement) {
 }
 
 TEST(PoseFilter, SmoothsRotationTowardsTheMeasurementBySlerp) {
-  PoseFilter filter(PoseFilterParams{});
+  PoseFilter filter(FilterParams{});
   filter.update(at({0, 0, 650}, 0), true, kDt);
   const Transform out = filter.update(at({0, 0, 650}, 10), true, kDt);
   EXPECT_NEAR(rotation_angle_deg(out.rotation, at({}, 0).rotation), 5.0, 1e-9);  // rotation_alpha 0.5
 }
 
 TEST(PoseFilter, OutOfRangeParametersAreErrorsNamingTheKey) {
-  auto error_of = [](PoseFilterParams p) {
+  auto error_of = [](FilterParams p) {
     try {
-      PoseFilter filter(p);
+      TrackerConfig config;
+      config.filter = p;
+      validate(config);
     } catch (const std::invalid_argument& e) {
       return std::string(e.what());
     }
     return std::string();
   };
-  PoseFilterParams p;
+  FilterParams p;
   p.alpha = 0;
   EXPECT_NE(error_of(p).find("filter.alpha"), std::string::npos);
   p = {};
@@ -101,7 +103,7 @@ TEST(PoseFilter, OnTheRenderedPoolSequenceCutsTheJitter) {
   const sim::RenderScenario& scenario = sim::find_render_scenario("pool");
   const sim::StereoRenderer renderer(scenario.scene);
   Tracker tracker(scenario.scene.rig, scenario.scene.marker, TrackerConfig{});
-  PoseFilter filter(PoseFilterParams{});
+  PoseFilter filter(FilterParams{});
   std::vector<Eigen::Vector3d> raw, filtered;
   for (int f = 0; f < scenario.frames; ++f) {
     const Transform truth = scenario.T_cam_marker(f / scenario.fps);

@@ -1,30 +1,13 @@
 #include "engine/filter/pose_filter.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
 namespace dualeye {
-namespace {
-
-void check_range(const char* name, double value, double lo, double hi, bool lo_open) {
-  const bool ok = (lo_open ? value > lo : value >= lo) && value <= hi;
-  if (!ok) throw std::invalid_argument(std::string("filter.") + name + " out of range: " + std::to_string(value));
-}
-
-}  // namespace
 
 double alpha_beta_noise_ratio(double alpha, double beta) {
   return std::sqrt((2 * alpha * alpha + 2 * beta - 3 * alpha * beta) / (alpha * (4 - 2 * alpha - beta)));
-}
-
-PoseFilter::PoseFilter(const PoseFilterParams& params) : params_(params) {
-  check_range("alpha", params.alpha, 0, 1, true);
-  check_range("beta", params.beta, 0, std::min(2.0, 4 - 2 * params.alpha) - 1e-12, false);
-  check_range("rotation_alpha", params.rotation_alpha, 0, 1, true);
-  check_range("gate_mm", params.gate_mm, 0, INFINITY, true);
-  check_range("gate_deg", params.gate_deg, 0, INFINITY, true);
 }
 
 Transform PoseFilter::update(const Transform& measured, bool detected, double dt_s) {
