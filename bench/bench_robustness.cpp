@@ -14,6 +14,7 @@
 #include "dualeye/tracker.hpp"
 #include "host/io/image_view.hpp"
 #include "host/sim/bubbles.hpp"
+#include "host/sim/lighting_sweeps.hpp"
 #include "host/sim/renderer.hpp"
 #include "host/sim/scenarios.hpp"
 
@@ -88,14 +89,11 @@ int main(int argc, char** argv) {
   bubbles.bubbles = 60;
   conditions.push_back(bubbles);
   Condition sweep{"pool, light sweep (lamp 0.15-1.6, ambient 0.05-0.5)", &pool};
-  sweep.lighting = [](double t, const sim::Lighting& base) {
-    sim::Lighting l = base;
-    const double phase = 0.5 + 0.5 * std::sin(2 * 3.14159265358979 * t / 3.0);
-    l.lamp_intensity = 0.15 + 1.45 * phase;
-    l.ambient = 0.05 + 0.45 * (1 - phase);
-    return l;
-  };
+  sweep.lighting = sim::sine_sweep;
   conditions.push_back(sweep);
+  Condition dimming{"pool, lamp dimmed to 8 % over 1.5 s", &pool};
+  dimming.lighting = sim::dimming_sweep;
+  conditions.push_back(dimming);
 
   std::printf("%d frames per condition at 30 fps, scored from 1 s on; detection %% | median position error (mm)\n\n",
               frames);

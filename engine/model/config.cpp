@@ -1,5 +1,6 @@
 #include "dualeye/config.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <sstream>
@@ -56,6 +57,30 @@ void validate(const TrackerConfig& config) {
   require(fitness.detect_threshold >= 0 && fitness.detect_threshold <= 1, "fitness.detect_threshold", "in [0, 1]",
           fitness.detect_threshold);
   require(fitness.ring_scale > 1, "fitness.ring_scale", "> 1", fitness.ring_scale);
+  const AdaptationParams& a = config.adaptation;
+  require(a.smoothing > 0 && a.smoothing <= 1, "adaptation.smoothing", "in (0, 1]", a.smoothing);
+  require(a.hue_margin_deg >= 0 && a.hue_margin_deg <= 90, "adaptation.hue_margin_deg", "in [0, 90]",
+          a.hue_margin_deg);
+  require(a.max_hue_shift_deg >= 0 && a.max_hue_shift_deg <= 90, "adaptation.max_hue_shift_deg", "in [0, 90]",
+          a.max_hue_shift_deg);
+  require(a.sat_floor >= 0 && a.sat_floor <= 1, "adaptation.sat_floor", "in [0, 1]", a.sat_floor);
+  require(a.val_floor >= 0 && a.val_floor <= 1, "adaptation.val_floor", "in [0, 1]", a.val_floor);
+  require(a.min_fitness >= 0 && a.min_fitness <= 1, "adaptation.min_fitness", "in [0, 1]", a.min_fitness);
+  require(a.reset_frames >= 1, "adaptation.reset_frames", ">= 1", a.reset_frames);
+
+  const RefineParams& r = config.refine;
+  require(r.max_iterations >= 0, "refine.max_iterations", ">= 0", r.max_iterations);
+  require(r.step_mm > 0, "refine.step_mm", "> 0", r.step_mm);
+  require(r.step_deg > 0, "refine.step_deg", "> 0", r.step_deg);
+  require(r.hidden_score >= 0 && r.hidden_score <= 1, "refine.hidden_score", "in [0, 1]", r.hidden_score);
+
+  const FilterParams& f = config.filter;
+  require(f.alpha > 0 && f.alpha <= 1, "filter.alpha", "in (0, 1]", f.alpha);
+  const double beta_limit = std::min(2.0, 4 - 2 * f.alpha);
+  require(f.beta >= 0 && f.beta < beta_limit, "filter.beta", "in [0, " + shown(beta_limit) + ")", f.beta);
+  require(f.rotation_alpha > 0 && f.rotation_alpha <= 1, "filter.rotation_alpha", "in (0, 1]", f.rotation_alpha);
+  require(f.gate_mm > 0, "filter.gate_mm", "> 0", f.gate_mm);
+  require(f.gate_deg > 0, "filter.gate_deg", "> 0", f.gate_deg);
   require(config.cpu_threads >= 0, "cpu_threads", ">= 0", config.cpu_threads);
 }
 

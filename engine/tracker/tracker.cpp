@@ -1,5 +1,6 @@
 // The per-frame path, one stage after the other (AprilTag style), each stage timed:
-// Step 1 segment both images -> Step 2 evolve the population on them -> Step 3 report the best pose.
+// Step 1 segment both images -> Step 2 evolve the population on them -> Step 3 report the best pose -> Step 4 learn
+// the lighting from it and filter it.
 #include "dualeye/tracker.hpp"
 
 #include <algorithm>
@@ -8,6 +9,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/adaptation/hue_adaptation.hpp"
+#include "engine/filter/pose_filter.hpp"
 #include "engine/fitness/backend.hpp"
 #include "engine/ga/elite_count.hpp"
 #include "engine/ga/pose_search.hpp"
@@ -19,6 +22,7 @@ namespace dualeye {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr double kDefaultFrameInterval_s = 1.0 / 30;
 
 double ms_between(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
@@ -60,7 +64,9 @@ struct Tracker::Impl {
         stereo{CameraModel(rig.left), CameraModel(rig.right), rig.T_right_left},
         backend_options{config.device, config.cpu_threads, {}},
         backend(make_backend(config.backend, rig, marker, config.fitness, backend_options)),
-        ga(make_pose_search(codec, config.ga, sphere_centres(marker), *backend)) {}
+        ga(make_pose_search(codec, config.ga, sphere_centres(marker), *backend)),
+        adaptation(marker, config.adaptation, config.fitness.ring_scale),
+        filter(config.filter) {}
 
   StereoRig rig;
   Marker marker;
@@ -72,6 +78,21 @@ struct Tracker::Impl {
   std::unique_ptr<FitnessBackend> backend;
   std::unique_ptr<PoseSearch> ga;  // after the backend: a device search must go before the device it runs on
   SegmentedImage segmented[2];
+  HueAdaptation adaptation;
+  PoseFilter filter;
+  std::optional<double> last_time_s;
+
+  // Seconds since the last frame; a time that does not advance restarts the filter rather than dividing by it.
+  double frame_interval(std::optional<double> time_s) {
+    double dt = kDefaultFrameInterval_s;
+    if (time_s && last_time_s) dt = *time_s - *last_time_s;
+    last_time_s = time_s ? *time_s : last_time_s.value_or(0) + kDefaultFrameInterval_s;
+    if (!(dt > 0)) {
+      filter.reset();
+      dt = kDefaultFrameInterval_s;
+    }
+    return dt;
+  }
 
   // The first `count` genes of the population the pose came from (best first; wide: its elites' slots).
   std::vector<Transform> decoded_population(std::size_t count) const {
@@ -91,7 +112,7 @@ Tracker::~Tracker() = default;
 Tracker::Tracker(Tracker&&) noexcept = default;
 Tracker& Tracker::operator=(Tracker&&) noexcept = default;
 
-TrackResult Tracker::track(const ImageViewBGR& left, const ImageViewBGR& right) {
+TrackResult Tracker::track(const ImageViewBGR& left, const ImageViewBGR& right, std::optional<double> time_s) {
   Impl& s = *impl_;
   check_view(left, s.rig.left, "left");
   check_view(right, s.rig.right, "right");
@@ -99,8 +120,9 @@ TrackResult Tracker::track(const ImageViewBGR& left, const ImageViewBGR& right) 
   const auto t0 = Clock::now();
 
   // Step 1: segment both images into per-class row prefix sums.
-  segment_into(left, s.marker.classes, s.segmented[0]);
-  segment_into(right, s.marker.classes, s.segmented[1]);
+  result.hue_classes = {s.adaptation.classes(0), s.adaptation.classes(1)};
+  segment_into(left, result.hue_classes[0], s.segmented[0]);
+  segment_into(right, result.hue_classes[1], s.segmented[1]);
   const auto t1 = Clock::now();
 
   // Step 2: evolve the surviving population on this frame (ga.search picks the GA).
@@ -117,6 +139,14 @@ TrackResult Tracker::track(const ImageViewBGR& left, const ImageViewBGR& right) 
   result.detected = result.fitness >= s.config.fitness.detect_threshold;
   result.uncertainty =
       elite_spread(s.decoded_population(static_cast<std::size_t>(elite_count(s.config.ga))), result.T_cam_marker);
+
+  // Step 4: the best pose teaches the next frame's classes, and is filtered.
+  s.adaptation.update({left, right}, project_marker(s.stereo, s.marker, result.T_cam_marker), result.fitness,
+                      s.config.fitness.detect_threshold);
+  result.adaptation_reset = s.adaptation.reset_last_update();
+  const double dt_s = s.frame_interval(time_s);
+  result.T_cam_marker_filtered =
+      s.config.filter.enabled ? s.filter.update(result.T_cam_marker, result.detected, dt_s) : result.T_cam_marker;
   result.generations = stats.generations;
   result.evaluations = stats.evaluations;
   result.segment_ms = ms_between(t0, t1);
@@ -125,7 +155,13 @@ TrackResult Tracker::track(const ImageViewBGR& left, const ImageViewBGR& right) 
   return result;
 }
 
-void Tracker::reset() { impl_->ga->reset(); }
+void Tracker::reset() {
+  Impl& s = *impl_;
+  s.ga->reset();
+  s.filter.reset();
+  s.last_time_s.reset();
+  s.adaptation = HueAdaptation(s.marker, s.config.adaptation, s.config.fitness.ring_scale);
+}
 
 std::vector<Transform> Tracker::population() const {
   return impl_->decoded_population(std::numeric_limits<std::size_t>::max());

@@ -33,7 +33,8 @@ int run_track(const TrackOptions& o) {
   Progress progress("track", total);
   long frame = 0;
   do {
-    PoseRow row{frame, frame / fps, tracker.track(view_of(in.left), view_of(in.right))};
+    const double time_s = frame / fps;
+    PoseRow row{frame, time_s, tracker.track(view_of(in.left), view_of(in.right), time_s)};
     writer.write(row);
     if (overlay)
       overlay->write(in.left, in.right, in.marker, tracker.project(row.result.T_cam_marker), row.result.fitness);

@@ -50,6 +50,39 @@ void read_fitness(const YamlField& field, FitnessParams& fitness) {
   set(field["ring_scale"], fitness.ring_scale);
 }
 
+void read_adaptation(const YamlField& field, AdaptationParams& a) {
+  field.allow_only({"enabled", "smoothing", "hue_margin_deg", "max_hue_shift_deg", "sat_floor", "val_floor",
+                    "min_fitness", "reset_frames"});
+  set(field["enabled"], a.enabled);
+  set(field["smoothing"], a.smoothing);
+  set(field["hue_margin_deg"], a.hue_margin_deg);
+  set(field["max_hue_shift_deg"], a.max_hue_shift_deg);
+  set(field["sat_floor"], a.sat_floor);
+  set(field["val_floor"], a.val_floor);
+  set(field["min_fitness"], a.min_fitness);
+  set(field["reset_frames"], a.reset_frames);
+}
+
+void read_refine(const YamlField& field, RefineParams& r) {
+  field.allow_only({"enabled", "max_iterations", "step_mm", "step_deg", "hold_hidden_rotation", "hidden_score"});
+  set(field["enabled"], r.enabled);
+  set(field["max_iterations"], r.max_iterations);
+  set(field["step_mm"], r.step_mm);
+  set(field["step_deg"], r.step_deg);
+  set(field["hold_hidden_rotation"], r.hold_hidden_rotation);
+  set(field["hidden_score"], r.hidden_score);
+}
+
+void read_filter(const YamlField& field, FilterParams& f) {
+  field.allow_only({"enabled", "alpha", "beta", "rotation_alpha", "gate_mm", "gate_deg"});
+  set(field["enabled"], f.enabled);
+  set(field["alpha"], f.alpha);
+  set(field["beta"], f.beta);
+  set(field["rotation_alpha"], f.rotation_alpha);
+  set(field["gate_mm"], f.gate_mm);
+  set(field["gate_deg"], f.gate_deg);
+}
+
 // rpy_deg is the camera's attitude relative to the contract's default forward-looking mount (Z-Y-X in H), so
 // that the contract's example `rpy_deg: [0, 0, 0]` is the default rather than a camera looking straight down.
 std::optional<Transform> read_rig(const YamlField& rig) {
@@ -74,12 +107,15 @@ std::optional<Transform> read_rig(const YamlField& rig) {
 
 ConfigFile load_config(const std::string& path) {
   const YamlField root = YamlField::load_file(path);
-  root.allow_only({"search", "ga", "fitness", "backend", "device", "cpu_threads", "rig", "control", "docking",
+  root.allow_only({"search", "ga", "fitness", "adaptation", "refine", "filter", "backend", "device", "cpu_threads", "rig", "control", "docking",
                    "vehicle"});
   ConfigFile config;
   read_search(root["search"], config.tracker.search);
   read_ga(root["ga"], config.tracker.ga);
   read_fitness(root["fitness"], config.tracker.fitness);
+  read_adaptation(root["adaptation"], config.tracker.adaptation);
+  read_refine(root["refine"], config.tracker.refine);
+  read_filter(root["filter"], config.tracker.filter);
   set(root["backend"], config.tracker.backend);
   set(root["device"], config.tracker.device);
   set(root["cpu_threads"], config.tracker.cpu_threads);

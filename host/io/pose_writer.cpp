@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "host/io/errors.hpp"
+#include "host/io/json_text.hpp"
 #include "host/io/number_format.hpp"
 
 namespace dualeye {
@@ -22,6 +23,8 @@ std::vector<Field> fields(const PoseRow& row) {
   const Eigen::Quaterniond q = canonical(r.T_cam_marker.rotation);
   const Eigen::Vector3d& h = r.T_H_marker.translation_mm;
   const EulerDeg rpy = to_rpy_deg(r.T_H_marker.rotation);
+  const Eigen::Vector3d& f = r.T_cam_marker_filtered.translation_mm;
+  const Eigen::Quaterniond fq = canonical(r.T_cam_marker_filtered.rotation);
   return {{"frame", std::to_string(row.frame)},
           {"time_s", fixed(row.time_s, 6)},
           {"fitness", fixed(r.fitness, 5)},
@@ -45,7 +48,32 @@ std::vector<Field> fields(const PoseRow& row) {
           {"sigma_x_mm", fixed(r.uncertainty.sigma_mm.x(), 4)},
           {"sigma_y_mm", fixed(r.uncertainty.sigma_mm.y(), 4)},
           {"sigma_z_mm", fixed(r.uncertainty.sigma_mm.z(), 4)},
-          {"sigma_deg", fixed(r.uncertainty.sigma_deg, 4)}};
+          {"sigma_deg", fixed(r.uncertainty.sigma_deg, 4)},
+          {"filt_x_mm", fixed(f.x(), 4)},
+          {"filt_y_mm", fixed(f.y(), 4)},
+          {"filt_z_mm", fixed(f.z(), 4)},
+          {"filt_qw", fixed(fq.w(), 6)},
+          {"filt_qx", fixed(fq.x(), 6)},
+          {"filt_qy", fixed(fq.y(), 6)},
+          {"filt_qz", fixed(fq.z(), 6)}};
+}
+
+// JSONL only: the lighting adaptation's state, one object per camera keyed by class name. Too wide for CSV
+// columns (four numbers per class and camera), and a CSV user who wants it can take the JSONL.
+std::string adaptation_json(const TrackResult& r) {
+  std::string out = "{\"reset\":" + std::string(r.adaptation_reset ? "true" : "false");
+  const char* camera_names[] = {"left", "right"};
+  for (int cam = 0; cam < 2; ++cam) {
+    out.append(",\"").append(camera_names[cam]).append("\":{");
+    const char* separator = "";
+    for (const HueClass& c : r.hue_classes[cam])
+      out.append(std::exchange(separator, ","))
+          .append(json_string(c.name))
+          .append(":{\"hue_deg\":[" + fixed(c.hue_lo_deg, 2) + "," + fixed(c.hue_hi_deg, 2) +
+                  "],\"sat_min\":" + fixed(c.sat_min, 4) + ",\"val_min\":" + fixed(c.val_min, 4) + "}");
+    out += '}';
+  }
+  return out + '}';
 }
 
 bool ends_with(const std::string& text, const std::string& end) {
@@ -73,7 +101,7 @@ void PoseWriter::write(const PoseRow& row) {
     if (jsonl_) line.append("\"").append(field.name).append("\":");
     line += field.value;
   }
-  if (jsonl_) line += '}';
+  if (jsonl_) line.append(",\"adaptation\":").append(adaptation_json(row.result)).append("}");
   out_ << line << std::endl;  // flushed, so a run cut short leaves whole rows
   if (!out_) throw InputError(path_ + ": cannot write");
 }

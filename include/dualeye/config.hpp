@@ -40,10 +40,50 @@ struct FitnessParams {
   double ring_scale = 1.5;  // outer radius of the negative ring, as a multiple of the projected radius
 };
 
+// Lighting adaptation (docs/tracking.md, "Lighting adaptation"): each frame the pixels inside the projected best
+// model are sampled per camera and sphere, and that camera's class ranges for the next frame move towards what
+// the spheres look like, within bounds, smoothed; after a run of lost frames they go back to the marker's.
+struct AdaptationParams {
+  bool enabled = true;
+  double smoothing = 0.5;         // fraction of the way the ranges move towards the measured ones per frame, (0, 1]
+  double hue_margin_deg = 10;     // the measured hue spread (5th..95th percentile) is widened by this each side
+  double max_hue_shift_deg = 30;  // an adapted hue bound stays within this of the marker's own, degrees
+  double sat_floor = 0.12;        // an adapted sat_min never goes below this, 0..1
+  double val_floor = 0.04;        // an adapted val_min never goes below this, 0..1
+  double min_fitness = 0.35;      // adapt only from frames whose best fitness reaches this (the model is on it)
+  int reset_frames = 15;          // this many frames in a row under fitness.detect_threshold: back to the marker's
+};
+
+// Sub-pixel refinement of the GA's best gene on a smooth version of the fitness (fractional coverage of the
+// pixels at disk edges), and the occlusion hold: when a sphere is hidden the rotation about the line through the
+// visible ones is unobservable, so it is kept from the last frame with every sphere seen.
+struct RefineParams {
+  bool enabled = true;
+  int max_iterations = 60;     // local-search iterations on the smooth fitness per frame
+  double step_mm = 1.0;        // initial translation step, mm
+  double step_deg = 0.5;       // initial rotation step, degrees
+  bool hold_hidden_rotation = true;
+  double hidden_score = 0.3;   // a sphere scoring under this in both images counts as hidden
+};
+
+// Temporal filter on the reported pose (engine/filter/pose_filter.hpp has the equations). Off by default: the
+// docking loop wants the raw measurement; the filtered pose goes to the filt_* output columns.
+struct FilterParams {
+  bool enabled = false;
+  double alpha = 0.5;           // position gain on the innovation, (0, 1]
+  double beta = 0.1;            // velocity gain, (0, 2): beta < 4 - 2 alpha keeps the filter stable
+  double rotation_alpha = 0.5;  // slerp fraction towards each new rotation, (0, 1]
+  double gate_mm = 20;          // innovation beyond this restarts the filter at the measurement, mm
+  double gate_deg = 15;         // rotation jump beyond this restarts it, degrees
+};
+
 struct TrackerConfig {
   SearchBox search;
   GaParams ga;
   FitnessParams fitness;
+  AdaptationParams adaptation;
+  RefineParams refine;
+  FilterParams filter;
   std::string backend = "auto";  // auto | cpu | reference | simd | vulkan (docs/performance.md)
   // Vulkan device: an index ("1") or part of its name ("h100"); empty: the first discrete GPU, else the first.
   std::string device;

@@ -1,7 +1,9 @@
 // The per-frame tracker: segment both images, evolve the surviving RM-GA population, report the best pose.
 #pragma once
 
+#include <array>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -31,6 +33,12 @@ struct TrackResult {
   long evaluations = 0;    // fitness evaluations this frame
   double segment_ms = 0, evolve_ms = 0, frame_ms = 0;  // wall time per stage and in all
   PoseUncertainty uncertainty;  // of T_cam_marker, in the left camera frame
+  // filter.enabled: T_cam_marker through the temporal filter (left camera frame, mm); else T_cam_marker itself.
+  Transform T_cam_marker_filtered;
+  // The hue classes each camera (0 left, 1 right) was segmented with this frame: the marker's, or as the lighting
+  // adaptation left them after the last frame. Indexed like Marker::classes.
+  std::array<std::vector<HueClass>, 2> hue_classes;
+  bool adaptation_reset = false;  // this frame's update sent the classes back to the marker's (marker lost)
 };
 
 // Where one sphere of a pose lands in one image: the circle the fitness uses.
@@ -49,9 +57,11 @@ class Tracker {
   Tracker(Tracker&&) noexcept;
   Tracker& operator=(Tracker&&) noexcept;
 
-  // One stereo frame. Both views must have the rig's image sizes (std::invalid_argument otherwise).
-  TrackResult track(const ImageViewBGR& left, const ImageViewBGR& right);
-  // Forget the population: the next frame starts cold, uniformly over the search box.
+  // One stereo frame. Both views must have the rig's image sizes (std::invalid_argument otherwise). time_s, the
+  // frame's time in seconds, paces the temporal filter; without it frames are taken 1/30 s apart.
+  TrackResult track(const ImageViewBGR& left, const ImageViewBGR& right, std::optional<double> time_s = {});
+  // Forget the population, the filter and the adapted classes: the next frame starts cold, uniformly over the
+  // search box.
   void reset();
 
   // After track(): T_cam_marker of every gene of the population the last pose came from (with islands, the
