@@ -1,6 +1,6 @@
 // The per-frame path, one stage after the other (AprilTag style), each stage timed:
-// Step 1 segment both images -> Step 2 evolve the population on them -> Step 3 report the best pose -> Step 4 learn
-// the lighting from it and filter it.
+// Step 1 segment both images -> Step 2 evolve the population on them -> Step 3 refine the best gene below a pixel
+// -> Step 4 learn the lighting from the pose and filter it.
 #include "dualeye/tracker.hpp"
 
 #include <algorithm>
@@ -15,6 +15,7 @@
 #include "engine/ga/elite_count.hpp"
 #include "engine/ga/pose_search.hpp"
 #include "engine/geometry/sphere_projection.hpp"
+#include "engine/refine/refine_pose.hpp"
 #include "engine/segmentation/segmented_image.hpp"
 #include "engine/tracker/pose_uncertainty.hpp"
 
@@ -81,6 +82,7 @@ struct Tracker::Impl {
   HueAdaptation adaptation;
   PoseFilter filter;
   std::optional<double> last_time_s;
+  std::optional<Transform> last_fully_seen;  // the last refined pose with every sphere in view, for the hold
 
   // Seconds since the last frame; a time that does not advance restarts the filter rather than dividing by it.
   double frame_interval(std::optional<double> time_s) {
@@ -130,13 +132,22 @@ TrackResult Tracker::track(const ImageViewBGR& left, const ImageViewBGR& right, 
   const EvolveStats stats = s.ga->evolve_frame(*s.backend, s.config.fitness.detect_threshold);
   const auto t2 = Clock::now();
 
-  // Step 3: the best gene is the pose.
-  result.T_cam_marker = s.codec.decode(s.ga->best());
+  // Step 3: the best gene, refined on the smooth fitness (and held about a hidden sphere's axis), is the pose.
+  Transform ga_best = s.codec.decode(s.ga->best());
+  ga_best.rotation = canonical(ga_best.rotation);
+  const RefineResult refined =
+      refine_pose(s.stereo, s.marker, s.segmented[0], s.segmented[1], s.config.fitness.ring_scale, ga_best,
+                  s.config.refine, s.last_fully_seen ? &*s.last_fully_seen : nullptr);
+  result.T_cam_marker = refined.T_cam_marker;
   result.T_cam_marker.rotation = canonical(result.T_cam_marker.rotation);
+  result.hidden_sphere = refined.hidden_sphere;
+  result.rotation_held = refined.held_rotation;
   result.T_H_marker = s.rig.T_H_cam * result.T_cam_marker;
   result.T_H_marker.rotation = canonical(result.T_H_marker.rotation);
   result.fitness = s.ga->best_fitness();
   result.detected = result.fitness >= s.config.fitness.detect_threshold;
+  if (result.detected && refined.hidden_count == 0) s.last_fully_seen = result.T_cam_marker;
+  if (!result.detected) s.last_fully_seen.reset();
   result.uncertainty =
       elite_spread(s.decoded_population(static_cast<std::size_t>(elite_count(s.config.ga))), result.T_cam_marker);
 
@@ -160,6 +171,7 @@ void Tracker::reset() {
   s.ga->reset();
   s.filter.reset();
   s.last_time_s.reset();
+  s.last_fully_seen.reset();
   s.adaptation = HueAdaptation(s.marker, s.config.adaptation, s.config.fitness.ring_scale);
 }
 

@@ -55,7 +55,9 @@ std::vector<Field> fields(const PoseRow& row) {
           {"filt_qw", fixed(fq.w(), 6)},
           {"filt_qx", fixed(fq.x(), 6)},
           {"filt_qy", fixed(fq.y(), 6)},
-          {"filt_qz", fixed(fq.z(), 6)}};
+          {"filt_qz", fixed(fq.z(), 6)},
+          {"hidden_sphere", std::to_string(r.hidden_sphere)},
+          {"rotation_held", r.rotation_held ? "1" : "0"}};
 }
 
 // JSONL only: the lighting adaptation's state, one object per camera keyed by class name. Too wide for CSV

@@ -25,7 +25,9 @@ struct PoseUncertainty {
 };
 
 struct TrackResult {
-  Transform T_cam_marker;  // best gene's pose of the marker in the left camera frame, mm
+  // The pose of the marker in the left camera frame, mm: the best gene, refined on the smooth fitness when
+  // refine.enabled (include/dualeye/config.hpp).
+  Transform T_cam_marker;
   Transform T_H_marker;    // the same pose in the vehicle frame H, mm
   double fitness = 0;      // best gene's fitness: 1.0 a perfect match, 0 nothing seen
   bool detected = false;   // fitness >= fitness.detect_threshold
@@ -38,7 +40,9 @@ struct TrackResult {
   // The hue classes each camera (0 left, 1 right) was segmented with this frame: the marker's, or as the lighting
   // adaptation left them after the last frame. Indexed like Marker::classes.
   std::array<std::vector<HueClass>, 2> hue_classes;
-  bool adaptation_reset = false;  // this frame's update sent the classes back to the marker's (marker lost)
+  bool adaptation_reset = false;
+  int hidden_sphere = -1;      // index of the one sphere seen in neither image (occlusion), else -1
+  bool rotation_held = false;  // T_cam_marker's angle about the two visible spheres' axis is the last full view's  // this frame's update sent the classes back to the marker's (marker lost)
 };
 
 // Where one sphere of a pose lands in one image: the circle the fitness uses.
