@@ -11,3 +11,6 @@ add_library(dualeye_baseline STATIC baseline/blob_triangulation.cpp)
 target_link_libraries(dualeye_baseline PUBLIC dualeye_host)
 add_executable(bench_robustness bench_robustness.cpp)
 target_link_libraries(bench_robustness PRIVATE dualeye_baseline)
+# The figure of docs/tracking.md's lighting adaptation section (a plain program, like bench_robustness).
+add_executable(adaptation_figure adaptation_figure.cpp)
+target_link_libraries(adaptation_figure PRIVATE dualeye_host)

@@ -1,12 +1,14 @@
 // The tracker against the feature-based baseline (bench/baseline/) on rendered sequences under the conditions of
-// issue 5: other cameras and markers (the render scenarios), a sphere hidden for a second, 60 bubbles per frame,
-// a light sweep. Per condition: the share of frames each method reports a pose for, and its median position
-// error against the rendered truth over those frames. `bench_robustness [frames]` prints a Markdown table.
+// issue 5: other cameras and markers (the render scenarios, the active marker in dark turbid water), a sphere
+// hidden for a second, 60 bubbles per frame, glare, a light sweep and a dimming. Per condition: the share of
+// frames each method reports a pose for, and its median position error against the rendered truth over those
+// frames. `bench_robustness [frames]` prints a Markdown table.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,7 @@
 #include "dualeye/tracker.hpp"
 #include "host/io/image_view.hpp"
 #include "host/sim/bubbles.hpp"
+#include "host/sim/glare.hpp"
 #include "host/sim/lighting_sweeps.hpp"
 #include "host/sim/renderer.hpp"
 #include "host/sim/scenarios.hpp"
@@ -26,6 +29,7 @@ struct Condition {
   const sim::RenderScenario* scenario;
   std::function<std::vector<int>(int frame)> hidden = [](int) { return std::vector<int>{}; };
   int bubbles = 0;
+  int glare_spots = -1;  // -1: no glare; 0: highlights on the spheres only; n: and n glints in the water
   std::function<sim::Lighting(double t, const sim::Lighting& base)> lighting = {};
 };
 
@@ -46,6 +50,8 @@ void run(const Condition& c, int frames) {
   const sim::RenderScenario& s = *c.scenario;
   sim::StereoRenderer renderer(s.scene);
   const sim::BubbleField bubbles(c.bubbles, 7);
+  std::optional<sim::GlareField> glare;
+  if (c.glare_spots >= 0) glare.emplace(c.glare_spots, 7);
   Tracker tracker(s.scene.rig, s.scene.marker, TrackerConfig{});
   const baseline::BlobTriangulation blobs(s.scene.rig, s.scene.marker);
   Score ours, theirs;
@@ -55,6 +61,7 @@ void run(const Condition& c, int frames) {
     if (c.lighting) renderer.set_lighting(c.lighting(t, s.scene.lighting));
     sim::StereoFrame frame = renderer.render(truth, 1000 + i, c.hidden(i));
     if (c.bubbles > 0) bubbles.draw(s.scene.rig, truth, t, frame);
+    if (glare) glare->draw(renderer.scene(), truth, t, frame, c.hidden(i));
     const TrackResult r = tracker.track(view_of(frame.left), view_of(frame.right));
     // The first second is acquisition for the GA (the baseline needs none); both are scored after it.
     if (t < 1.0) continue;
@@ -76,7 +83,7 @@ int main(int argc, char** argv) {
   const int frames = argc > 1 ? std::atoi(argv[1]) : 90;
   const sim::RenderScenario& pool = sim::find_render_scenario("pool");
   std::vector<Condition> conditions;
-  for (const char* name : {"pool", "turbid", "wide-lens", "big-marker", "dim"})
+  for (const char* name : {"pool", "turbid", "wide-lens", "big-marker", "dim", "active-dark"})
     conditions.push_back({name, &sim::find_render_scenario(name)});
   const char* colours[] = {"red", "green", "blue"};
   for (int sphere = 0; sphere < 3; ++sphere) {
@@ -91,6 +98,9 @@ int main(int argc, char** argv) {
   Condition sweep{"pool, light sweep (lamp 0.15-1.6, ambient 0.05-0.5)", &pool};
   sweep.lighting = sim::sine_sweep;
   conditions.push_back(sweep);
+  Condition glare{"pool, glare (highlights on the spheres, 6 glints)", &pool};
+  glare.glare_spots = 6;
+  conditions.push_back(glare);
   Condition dimming{"pool, lamp dimmed to 8 % over 1.5 s", &pool};
   dimming.lighting = sim::dimming_sweep;
   conditions.push_back(dimming);
