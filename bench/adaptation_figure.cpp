@@ -9,7 +9,7 @@
 #include "dualeye/tracker.hpp"
 #include "host/io/image_view.hpp"
 #include "host/io/plot.hpp"
-#include "host/sim/lighting_sweeps.hpp"
+#include "host/sim/condition_sweeps.hpp"
 #include "host/sim/renderer.hpp"
 #include "host/sim/scenarios.hpp"
 

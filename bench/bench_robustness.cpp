@@ -1,6 +1,6 @@
 // The tracker against the feature-based baseline (bench/baseline/) on rendered sequences under the conditions of
 // issue 5: other cameras and markers (the render scenarios, the active marker in dark turbid water), a sphere
-// hidden for a second, 60 bubbles per frame, glare, a light sweep and a dimming. Per condition: the share of
+// hidden for a second, 60 bubbles per frame, glare, a light sweep, a dimming and a silt plume. Per condition: the share of
 // frames each method reports a pose for, and its median position error against the rendered truth over those
 // frames. `bench_robustness [frames]` prints a Markdown table.
 #include <algorithm>
@@ -17,7 +17,7 @@
 #include "host/io/image_view.hpp"
 #include "host/sim/bubbles.hpp"
 #include "host/sim/glare.hpp"
-#include "host/sim/lighting_sweeps.hpp"
+#include "host/sim/condition_sweeps.hpp"
 #include "host/sim/renderer.hpp"
 #include "host/sim/scenarios.hpp"
 
@@ -31,6 +31,7 @@ struct Condition {
   int bubbles = 0;
   int glare_spots = -1;  // -1: no glare; 0: highlights on the spheres only; n: and n glints in the water
   std::function<sim::Lighting(double t, const sim::Lighting& base)> lighting = {};
+  std::function<sim::Water(double t, const sim::Water& base)> water = {};
 };
 
 struct Score {
@@ -59,6 +60,7 @@ void run(const Condition& c, int frames) {
     const double t = i / s.fps;
     const Transform truth = s.T_cam_marker(t);
     if (c.lighting) renderer.set_lighting(c.lighting(t, s.scene.lighting));
+    if (c.water) renderer.set_water(c.water(t, s.scene.water));
     sim::StereoFrame frame = renderer.render(truth, 1000 + i, c.hidden(i));
     if (c.bubbles > 0) bubbles.draw(s.scene.rig, truth, t, frame);
     if (glare) glare->draw(renderer.scene(), truth, t, frame, c.hidden(i));
@@ -104,6 +106,9 @@ int main(int argc, char** argv) {
   Condition dimming{"pool, lamp dimmed to 8 % over 1.5 s", &pool};
   dimming.lighting = sim::dimming_sweep;
   conditions.push_back(dimming);
+  Condition plume{"pool, silt plume (water to 2.5x turbid over 1.5 s)", &pool};
+  plume.water = sim::silt_plume;
+  conditions.push_back(plume);
 
   std::printf("%d frames per condition at 30 fps, scored from 1 s on; detection %% | median position error (mm)\n\n",
               frames);

@@ -1,15 +1,17 @@
-// Lighting adaptation against rendered truth: a dimming that defeats the marker's fixed ranges, a sphere
-// painted outside its class, and the way back to the marker's classes when the marker is gone.
+// Lighting adaptation against rendered truth: a dimming and a silt plume that defeat the marker's fixed ranges,
+// the share of the true disks the adapted classes take in, and the way back to the marker's classes when the
+// marker is gone.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <vector>
 
 #include "dualeye/tracker.hpp"
 #include "engine/segmentation/hsv.hpp"
 #include "host/io/image_view.hpp"
-#include "host/sim/lighting_sweeps.hpp"
+#include "host/sim/condition_sweeps.hpp"
 #include "host/sim/renderer.hpp"
 #include "host/sim/scenarios.hpp"
 #include "support/test_support.hpp"
@@ -18,7 +20,7 @@ namespace dualeye {
 namespace {
 
 constexpr int kFrames = 105;
-constexpr double kDarkFrom_s = 2.5;  // past the end of the dimming (2.2 s), once the GA has settled there
+constexpr double kDarkFrom_s = 2.5;  // past the end of the sweeps (2.2 s), once the GA has settled there
 
 struct Rendered {
   std::vector<sim::StereoFrame> frames;
@@ -48,27 +50,42 @@ SweepRun track(const sim::RenderScenario& s, const Rendered& seq, bool adapt) {
   return run;
 }
 
-class DimmingSweep : public ::testing::Test {
+Rendered render(const std::function<void(double t_s, sim::StereoRenderer&)>& conditions) {
+  const sim::RenderScenario& pool = sim::find_render_scenario("pool");
+  sim::StereoRenderer renderer(pool.scene);
+  Rendered seq;
+  for (int i = 0; i < kFrames; ++i) {
+    const double t = i / pool.fps;
+    conditions(t, renderer);
+    seq.truth.push_back(pool.T_cam_marker(t));
+    seq.frames.push_back(renderer.render(seq.truth.back(), 1000 + i));
+  }
+  return seq;
+}
+
+// The pool sequence rendered once per suite under each sweep: the lamp dimmed to 8 %, and a silt plume.
+class ConditionSweeps : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     const sim::RenderScenario& pool = sim::find_render_scenario("pool");
-    sim::StereoRenderer renderer(pool.scene);
-    seq_ = new Rendered;
-    for (int i = 0; i < kFrames; ++i) {
-      const double t = i / pool.fps;
-      renderer.set_lighting(sim::dimming_sweep(t, pool.scene.lighting));
-      seq_->truth.push_back(pool.T_cam_marker(t));
-      seq_->frames.push_back(renderer.render(seq_->truth.back(), 1000 + i));
-    }
+    dimming_ = new Rendered(render([&](double t, sim::StereoRenderer& r) {
+      r.set_lighting(sim::dimming_sweep(t, pool.scene.lighting));
+    }));
+    plume_ = new Rendered(
+        render([&](double t, sim::StereoRenderer& r) { r.set_water(sim::silt_plume(t, pool.scene.water)); }));
   }
-  static void TearDownTestSuite() { delete seq_; }
-  static Rendered* seq_;
+  static void TearDownTestSuite() {
+    delete dimming_;
+    delete plume_;
+  }
+  static Rendered *dimming_, *plume_;
 };
-Rendered* DimmingSweep::seq_ = nullptr;
+Rendered* ConditionSweeps::dimming_ = nullptr;
+Rendered* ConditionSweeps::plume_ = nullptr;
 
-TEST_F(DimmingSweep, FixedRangesLoseTheMarkerAdaptedOnesKeepIt) {
+TEST_F(ConditionSweeps, FixedRangesLoseTheMarkerAdaptedOnesKeepIt) {
   const sim::RenderScenario& pool = sim::find_render_scenario("pool");
-  const SweepRun fixed = track(pool, *seq_, false), adapted = track(pool, *seq_, true);
+  const SweepRun fixed = track(pool, *dimming_, false), adapted = track(pool, *dimming_, true);
   const double adapted_median = test::median(adapted.dark_errors_mm);
   std::printf("[ dark ] fixed: %d/%d detected; adapted: %d/%d detected, median %.2f mm\n", fixed.dark_detected,
               fixed.dark_frames, adapted.dark_detected, adapted.dark_frames, adapted_median);
@@ -88,15 +105,28 @@ TEST_F(DimmingSweep, FixedRangesLoseTheMarkerAdaptedOnesKeepIt) {
     }
 }
 
+// Turbidity: the veil washes the spheres' saturation and hue out of the fixed classes; the adapted ones follow.
+TEST_F(ConditionSweeps, FixedRangesLoseTheMarkerInASiltPlumeAdaptedOnesKeepIt) {
+  const sim::RenderScenario& pool = sim::find_render_scenario("pool");
+  const SweepRun fixed = track(pool, *plume_, false), adapted = track(pool, *plume_, true);
+  const double adapted_median = test::median(adapted.dark_errors_mm);
+  std::printf("[ plume ] fixed: %d/%d detected; adapted: %d/%d detected, median %.2f mm\n", fixed.dark_detected,
+              fixed.dark_frames, adapted.dark_detected, adapted.dark_frames, adapted_median);
+  ASSERT_GT(fixed.dark_frames, 20);
+  EXPECT_LT(fixed.dark_detected, 0.5 * fixed.dark_frames);
+  EXPECT_GE(adapted.dark_detected, 0.9 * adapted.dark_frames);
+  EXPECT_LE(adapted_median, 5.0);
+}
+
 // The ranges the adaptation reaches let in the pixels of the dark spheres that the marker's ranges turn away:
 // counted on the last frame's true disks, independent of the tracker's pose.
-TEST_F(DimmingSweep, TheAdaptedClassesCoverMoreOfTheTrueDisks) {
+TEST_F(ConditionSweeps, TheAdaptedClassesCoverMoreOfTheTrueDisks) {
   const sim::RenderScenario& pool = sim::find_render_scenario("pool");
-  const SweepRun adapted = track(pool, *seq_, true);
+  const SweepRun adapted = track(pool, *dimming_, true);
   Tracker projector(pool.scene.rig, pool.scene.marker, TrackerConfig{});
-  const cv::Mat& left = seq_->frames.back().left;
+  const cv::Mat& left = dimming_->frames.back().left;
   long fixed_in = 0, adapted_in = 0, area = 0;
-  for (const ProjectedSphere& p : projector.project(seq_->truth.back())) {
+  for (const ProjectedSphere& p : projector.project(dimming_->truth.back())) {
     if (p.camera != 0 || !p.visible) continue;
     const int k = pool.scene.marker.spheres[p.sphere].class_index;
     for (int row = 0; row < left.rows; ++row)

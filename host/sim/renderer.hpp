@@ -28,6 +28,8 @@ class StereoRenderer {
   const Scene& scene() const { return scene_; }
   // The lamp and daylight change during a docking run (the lamp swings with the vehicle, daylight comes and goes).
   void set_lighting(const Lighting& lighting) { scene_.lighting = lighting; }
+  // The water clouds over or clears during a run (silt stirred up by the thrusters, a plume passing).
+  void set_water(const Water& water) { scene_.water = water; }
 
  private:
   Scene scene_;
