@@ -473,6 +473,39 @@ TEST_F(ConfigFileTest, BackendKeys) {
   EXPECT_EQ(error("cpu_threads: -1\n"), "cpu_threads: must be >= 0, got -1");
 }
 
+TEST_F(ConfigFileTest, AdaptationRefineAndFilterKeys) {
+  const TrackerConfig t = load_config(write(R"(
+adaptation: {enabled: false, smoothing: 0.25, hue_margin_deg: 6, max_hue_shift_deg: 20, sat_floor: 0.2,
+             val_floor: 0.05, min_fitness: 0.5, reset_frames: 9}
+refine:     {enabled: false, max_iterations: 12, step_mm: 0.5, step_deg: 0.25, hold_hidden_rotation: false,
+             hidden_score: 0.2}
+filter:     {enabled: true, alpha: 0.4, beta: 0.05, rotation_alpha: 0.3, gate_mm: 30, gate_deg: 10}
+)")).tracker;
+  EXPECT_FALSE(t.adaptation.enabled);
+  EXPECT_EQ(t.adaptation.smoothing, 0.25);
+  EXPECT_EQ(t.adaptation.hue_margin_deg, 6);
+  EXPECT_EQ(t.adaptation.max_hue_shift_deg, 20);
+  EXPECT_EQ(t.adaptation.sat_floor, 0.2);
+  EXPECT_EQ(t.adaptation.val_floor, 0.05);
+  EXPECT_EQ(t.adaptation.min_fitness, 0.5);
+  EXPECT_EQ(t.adaptation.reset_frames, 9);
+  EXPECT_FALSE(t.refine.enabled);
+  EXPECT_EQ(t.refine.max_iterations, 12);
+  EXPECT_EQ(t.refine.step_mm, 0.5);
+  EXPECT_EQ(t.refine.step_deg, 0.25);
+  EXPECT_FALSE(t.refine.hold_hidden_rotation);
+  EXPECT_EQ(t.refine.hidden_score, 0.2);
+  EXPECT_TRUE(t.filter.enabled);
+  EXPECT_EQ(t.filter.alpha, 0.4);
+  EXPECT_EQ(t.filter.beta, 0.05);
+  EXPECT_EQ(t.filter.rotation_alpha, 0.3);
+  EXPECT_EQ(t.filter.gate_mm, 30);
+  EXPECT_EQ(t.filter.gate_deg, 10);
+  EXPECT_EQ(error("filter: {alpah: 0.4}\n"), "filter.alpah: unknown key");
+  EXPECT_EQ(error("adaptation: {reset_frames: 0}\n"), "adaptation.reset_frames: must be >= 1, got 0");
+  EXPECT_EQ(error("refine: {step_mm: -1}\n"), "refine.step_mm: must be > 0, got -1");
+}
+
 TEST_F(ConfigFileTest, EmptyFileKeepsTheDefaults) {
   const ConfigFile config = load_config(write(""));
   const TrackerConfig defaults;
@@ -702,7 +735,8 @@ TEST_F(FrameSource, VideoThatEndsBeforeTheOtherIsNamed) {
 
 const char* const kHeader =
     "frame,time_s,fitness,detected,x_mm,y_mm,z_mm,qw,qx,qy,qz,hx_mm,hy_mm,hz_mm,yaw_deg,pitch_deg,roll_deg,"
-    "generations,evaluations,frame_ms,sigma_x_mm,sigma_y_mm,sigma_z_mm,sigma_deg";
+    "generations,evaluations,frame_ms,sigma_x_mm,sigma_y_mm,sigma_z_mm,sigma_deg,filt_x_mm,filt_y_mm,filt_z_mm,"
+    "filt_qw,filt_qx,filt_qy,filt_qz,hidden_sphere,rotation_held";
 
 std::vector<std::string> split(const std::string& text, char separator) {
   std::vector<std::string> parts;
@@ -728,6 +762,14 @@ PoseRow sample_row() {
   r.frame_ms = 12.345;
   r.uncertainty.sigma_mm = {0.25, 0.5, 1.75};
   r.uncertainty.sigma_deg = 0.125;
+  r.T_cam_marker_filtered.translation_mm = {12, -3, 499.5};
+  r.T_cam_marker_filtered.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 3, Eigen::Vector3d::UnitX()));
+  r.hidden_sphere = 2;
+  r.rotation_held = true;
+  r.hue_classes = {builtin_hue_classes(), builtin_hue_classes()};
+  r.hue_classes[1][0].hue_lo_deg = 345.5;
+  r.hue_classes[1][0].val_min = 0.0625;
+  r.adaptation_reset = false;
   return row;
 }
 
@@ -759,7 +801,16 @@ std::map<std::string, double> expected_values(const PoseRow& row) {
           {"sigma_x_mm", 0.25},
           {"sigma_y_mm", 0.5},
           {"sigma_z_mm", 1.75},
-          {"sigma_deg", 0.125}};
+          {"sigma_deg", 0.125},
+          {"filt_x_mm", 12},
+          {"filt_y_mm", -3},
+          {"filt_z_mm", 499.5},
+          {"filt_qw", std::cos(M_PI / 6)},
+          {"filt_qx", std::sin(M_PI / 6)},
+          {"filt_qy", 0},
+          {"filt_qz", 0},
+          {"hidden_sphere", 2},
+          {"rotation_held", 1}};
 }
 
 void expect_values(const std::map<std::string, double>& got) {
@@ -795,9 +846,22 @@ TEST(PoseWriter, JsonlCarriesTheSameKeys) {
   const std::string& line = lines[0];
   ASSERT_EQ(line.front(), '{');
   ASSERT_EQ(line.back(), '}');
+  // The flat keys, then the adaptation state as one nested object (JSONL only).
+  const std::string nested = ",\"adaptation\":";
+  const auto at = line.find(nested);
+  ASSERT_NE(at, std::string::npos);
+  const std::string adaptation = line.substr(at + nested.size(), line.size() - 1 - at - nested.size());
+  EXPECT_EQ(adaptation.substr(0, 15), "{\"reset\":false,");
+  EXPECT_NE(adaptation.find("\"left\":{\"red\":{\"hue_deg\":[340.00,20.00],\"sat_min\":0.3500,\"val_min\":0.1500}"),
+            std::string::npos)
+      << adaptation;
+  EXPECT_NE(adaptation.find("\"right\":{\"red\":{\"hue_deg\":[345.50,20.00],\"sat_min\":0.3500,\"val_min\":0.0625}"),
+            std::string::npos)
+      << adaptation;
+  EXPECT_NE(adaptation.find("\"blue\":{\"hue_deg\":[190.00,260.00]"), std::string::npos) << adaptation;
   std::map<std::string, double> got;
   std::vector<std::string> keys;
-  for (const std::string& pair : split(line.substr(1, line.size() - 2), ',')) {
+  for (const std::string& pair : split(line.substr(1, at - 1), ',')) {
     const auto colon = pair.find(':');
     ASSERT_NE(colon, std::string::npos) << pair;
     const std::string key = pair.substr(0, colon);

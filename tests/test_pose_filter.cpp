@@ -102,14 +102,16 @@ TEST(PoseFilter, OutOfRangeParametersAreErrorsNamingTheKey) {
 TEST(PoseFilter, OnTheRenderedPoolSequenceCutsTheJitter) {
   const sim::RenderScenario& scenario = sim::find_render_scenario("pool");
   const sim::StereoRenderer renderer(scenario.scene);
-  Tracker tracker(scenario.scene.rig, scenario.scene.marker, TrackerConfig{});
-  PoseFilter filter(FilterParams{});
+  // The tracker's own filter (filter.enabled), paced by each frame's time as `dualeye track` paces it.
+  TrackerConfig config;
+  config.filter.enabled = true;
+  Tracker tracker(scenario.scene.rig, scenario.scene.marker, config);
   std::vector<Eigen::Vector3d> raw, filtered;
   for (int f = 0; f < scenario.frames; ++f) {
     const Transform truth = scenario.T_cam_marker(f / scenario.fps);
     const sim::StereoFrame frame = renderer.render(truth, 1000 + f);
-    const TrackResult r = tracker.track(view_of(frame.left), view_of(frame.right));
-    const Transform smooth = filter.update(r.T_cam_marker, r.detected, 1 / scenario.fps);
+    const TrackResult r = tracker.track(view_of(frame.left), view_of(frame.right), f / scenario.fps);
+    const Transform& smooth = r.T_cam_marker_filtered;
     if (f < 10) continue;
     raw.push_back(r.T_cam_marker.translation_mm - truth.translation_mm);
     filtered.push_back(smooth.translation_mm - truth.translation_mm);
