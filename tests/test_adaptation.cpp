@@ -83,19 +83,26 @@ class ConditionSweeps : public ::testing::Test {
 Rendered* ConditionSweeps::dimming_ = nullptr;
 Rendered* ConditionSweeps::plume_ = nullptr;
 
-TEST_F(ConditionSweeps, FixedRangesLoseTheMarkerAdaptedOnesKeepIt) {
+// The sweep defeats the fixed ranges (under half the late frames detected) and the adapted ones hold the marker
+// (>= 90 %) within max_median_mm. Returns the adapted run.
+SweepRun expect_lost_fixed_held_adapted(const Rendered& seq, const char* label, double max_median_mm) {
   const sim::RenderScenario& pool = sim::find_render_scenario("pool");
-  const SweepRun fixed = track(pool, *dimming_, false), adapted = track(pool, *dimming_, true);
+  const SweepRun fixed = track(pool, seq, false), adapted = track(pool, seq, true);
   const double adapted_median = test::median(adapted.dark_errors_mm);
-  std::printf("[ dark ] fixed: %d/%d detected; adapted: %d/%d detected, median %.2f mm\n", fixed.dark_detected,
-              fixed.dark_frames, adapted.dark_detected, adapted.dark_frames, adapted_median);
-  ASSERT_GT(fixed.dark_frames, 20);
-  EXPECT_LT(fixed.dark_detected, 0.5 * fixed.dark_frames);  // the sweep does defeat the fixed ranges
+  std::printf("[ %s ] fixed: %d/%d detected; adapted: %d/%d detected, median %.2f mm\n", label,
+              fixed.dark_detected, fixed.dark_frames, adapted.dark_detected, adapted.dark_frames, adapted_median);
+  EXPECT_GT(fixed.dark_frames, 20);
+  EXPECT_LT(fixed.dark_detected, 0.5 * fixed.dark_frames);
   EXPECT_GE(adapted.dark_detected, 0.9 * adapted.dark_frames);
-  EXPECT_LE(adapted_median, 8.0);
+  EXPECT_LE(adapted_median, max_median_mm);
+  return adapted;
+}
+
+TEST_F(ConditionSweeps, FixedRangesLoseTheMarkerAdaptedOnesKeepIt) {
+  const SweepRun adapted = expect_lost_fixed_held_adapted(*dimming_, "dark", 8.0);
   // In the dark every class's value floor went down, and stayed within the configured bounds.
   const AdaptationParams bounds;
-  const Marker& marker = pool.scene.marker;
+  const Marker& marker = sim::find_render_scenario("pool").scene.marker;
   for (int cam = 0; cam < 2; ++cam)
     for (std::size_t k = 0; k < marker.classes.size(); ++k) {
       const HueClass& c = adapted.results.back().hue_classes[cam][k];
@@ -107,15 +114,7 @@ TEST_F(ConditionSweeps, FixedRangesLoseTheMarkerAdaptedOnesKeepIt) {
 
 // Turbidity: the veil washes the spheres' saturation and hue out of the fixed classes; the adapted ones follow.
 TEST_F(ConditionSweeps, FixedRangesLoseTheMarkerInASiltPlumeAdaptedOnesKeepIt) {
-  const sim::RenderScenario& pool = sim::find_render_scenario("pool");
-  const SweepRun fixed = track(pool, *plume_, false), adapted = track(pool, *plume_, true);
-  const double adapted_median = test::median(adapted.dark_errors_mm);
-  std::printf("[ plume ] fixed: %d/%d detected; adapted: %d/%d detected, median %.2f mm\n", fixed.dark_detected,
-              fixed.dark_frames, adapted.dark_detected, adapted.dark_frames, adapted_median);
-  ASSERT_GT(fixed.dark_frames, 20);
-  EXPECT_LT(fixed.dark_detected, 0.5 * fixed.dark_frames);
-  EXPECT_GE(adapted.dark_detected, 0.9 * adapted.dark_frames);
-  EXPECT_LE(adapted_median, 5.0);
+  expect_lost_fixed_held_adapted(*plume_, "plume", 5.0);
 }
 
 // The ranges the adaptation reaches let in the pixels of the dark spheres that the marker's ranges turn away:
