@@ -58,6 +58,15 @@ TrackerConfig papers_config() {
                              defaults.seed);
 }
 
+// The defaults without issue 5's per-frame additions (lighting adaptation, sub-pixel refinement), so one run
+// shows what Steps 3-4 of the tracker cost.
+TrackerConfig unrefined_config() {
+  TrackerConfig config;
+  config.adaptation.enabled = false;
+  config.refine.enabled = false;
+  return config;
+}
+
 constexpr double kAny = 1e9;
 BENCHMARK_CAPTURE(track_frames, papers_reference, papers_config(), std::string("reference"), kAny)
     ->Unit(benchmark::kMillisecond);
@@ -66,6 +75,8 @@ BENCHMARK_CAPTURE(track_frames, papers_auto, papers_config(), std::string("auto"
 BENCHMARK_CAPTURE(track_frames, defaults_reference, TrackerConfig{}, std::string("reference"), 10.0)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(track_frames, defaults_auto, TrackerConfig{}, std::string("auto"), 10.0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(track_frames, unrefined_auto, unrefined_config(), std::string("auto"), 10.0)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
