@@ -46,7 +46,7 @@ TEST(DockCli, ScenariosListsEveryScenarioOfTheIssue) {
   const auto r = run_dualeye("scenarios");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* name : {"pool-docking", "disturbance", "occlusion", "lighting", "turbid", "bubbles",
-                           "moving-marker", "current", "pool", "wide-lens"})
+                           "moving-marker", "current", "active-dark", "pool", "wide-lens"})
     EXPECT_NE(r.out.find(std::string("  ") + name + " "), std::string::npos) << name << " missing in\n" << r.out;
 }
 

@@ -1,10 +1,12 @@
 // The closed docking loop against the simulator's ground truth: a disturbed run still docks and the pushes are
-// the size the papers' experiments used; anything in the loop that throws puts every thruster at neutral; a
-// driver plug-in receives every command.
+// the size the papers' experiments used; a hidden sphere does not drag the estimate; the active marker docks in
+// dark turbid water; anything in the loop that throws puts every thruster at neutral; a driver plug-in receives
+// every command.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "host/dock/dock_run.hpp"
@@ -58,6 +60,49 @@ TEST(DockLoop, DisturbedRunDocksAndThePushesAreThePapersSize) {
   }
   EXPECT_GT(fastest_turn, 10.0);
   EXPECT_LT(fastest_turn, 25.0);
+}
+
+// Position error of the estimate (marker in H) per frame, from the time window [from_s, to_s).
+std::vector<double> estimate_errors_mm(const std::vector<DockFrame>& rows, double from_s, double to_s) {
+  std::vector<double> e;
+  for (const DockFrame& row : rows)
+    if (row.time_s >= from_s && row.time_s < to_s && row.detected)
+      e.push_back(std::hypot(row.estimate.x_mm - row.truth.x_mm, row.estimate.y_mm - row.truth.y_mm,
+                             row.estimate.z_mm - row.truth.z_mm));
+  return e;
+}
+
+double quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v.at(static_cast<std::size_t>(q * (v.size() - 1)));
+}
+
+// The red sphere hidden while regulating: the occlusion hold keeps the estimate (it wandered to a p95 of 52 mm
+// before, docs/docking.md), so the hidden windows track as well as the rest and the run docks.
+TEST(DockLoop, RedSphereHiddenKeepsTheEstimateAndDocks) {
+  DockOutcome outcome;
+  const DockScenario& scenario = find_dock_scenario("occlusion");
+  const std::vector<DockFrame> rows = run(scenario, DockSettings{}, &outcome);
+  EXPECT_TRUE(outcome.docked) << to_string(outcome.final_state) << ": " << outcome.final_reason;
+  std::vector<double> hidden;
+  for (const Occlusion& o : scenario.occlusions) {
+    const std::vector<double> e = estimate_errors_mm(rows, o.from_s + 0.5, o.to_s);
+    hidden.insert(hidden.end(), e.begin(), e.end());
+  }
+  ASSERT_GT(hidden.size(), 400u) << "detection held while hidden";
+  std::printf("[ occlusion ] while hidden: median %.2f mm, p95 %.2f mm over %zu frames\n", quantile(hidden, 0.5),
+              quantile(hidden, 0.95), hidden.size());
+  EXPECT_LT(quantile(hidden, 0.5), 3.0);
+  EXPECT_LT(quantile(hidden, 0.95), 10.0);
+}
+
+// The thesis' LED-lit marker where the painted one is not found at all: dark turbid water.
+TEST(DockLoop, TheActiveMarkerDocksInDarkTurbidWater) {
+  DockOutcome outcome;
+  const std::vector<DockFrame> rows = run(find_dock_scenario("active-dark"), DockSettings{}, &outcome);
+  EXPECT_TRUE(outcome.docked) << to_string(outcome.final_state) << ": " << outcome.final_reason;
+  EXPECT_LT(outcome.final_error_mm, 31.0);
+  EXPECT_LT(quantile(estimate_errors_mm(rows, 2, 1e9), 0.95), 3.0);
 }
 
 TEST(DockLoop, AControllerThatFailsPutsEveryThrusterAtNeutralAndSaysWhy) {

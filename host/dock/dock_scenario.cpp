@@ -83,6 +83,13 @@ DockScenario turbid() {
   return s;
 }
 
+// The thesis' case for the active marker: water too dark and murky for painted spheres.
+DockScenario active_dark() {
+  DockScenario s = base("active-dark", "LED-lit marker in dark turbid water (lamp nearly off, no daylight), docks");
+  sim::make_active_dark(s.scene);
+  return s;
+}
+
 DockScenario bubbles() {
   DockScenario s = base("bubbles", "60 air bubbles per frame rise between the vehicle and the station");
   s.bubbles = 60;
@@ -135,6 +142,7 @@ const std::vector<DockScenario>& dock_scenarios() {
       lighting("lighting", 0.25, "with daylight"),
       lighting("lighting-dark", 0.03, "no daylight"),
       turbid(),
+      active_dark(),
       bubbles(),
       moving_marker(),
       current(),

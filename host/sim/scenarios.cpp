@@ -91,13 +91,7 @@ RenderScenario dim() {
 RenderScenario active_dark() {
   RenderScenario s{"active-dark", "LED-lit marker in dark turbid water: lamp nearly off, ambient 0.02, glowing spheres",
                    default_scene(), 150, 30, Sway{{0, 20, 600}, {40, 20, 30}, {8, 6, 10}}};
-  s.scene.water = turbid_water();
-  // The veil is daylight scattered by the silt: it dims with the ambient light (0.25 in the other scenes).
-  s.scene.water.veil_bgr *= 0.08;
-  s.scene.lighting.lamp_intensity = 0.05;
-  s.scene.lighting.ambient = 0.02;
-  s.scene.active_marker = true;
-  s.scene.marker.classes = active_hue_classes();
+  make_active_dark(s.scene);
   return s;
 }
 

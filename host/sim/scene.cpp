@@ -33,6 +33,15 @@ Water turbid_water() {
   return water;
 }
 
+void make_active_dark(Scene& scene) {
+  scene.water = turbid_water();
+  scene.water.veil_bgr *= 0.08;
+  scene.lighting.lamp_intensity = 0.05;
+  scene.lighting.ambient = 0.02;
+  scene.active_marker = true;
+  scene.marker.classes = active_hue_classes();
+}
+
 Scene default_scene() {
   Scene scene;
   scene.rig.left = camera(700, 319.5, 239.5, -0.12);

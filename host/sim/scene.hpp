@@ -45,6 +45,11 @@ struct Scene {
 // Murky harbour water: strong attenuation, a bright grey veil, more sensor noise.
 Water turbid_water();
 
+// Dark turbid water with the thesis' LED-lit marker: turbid_water() with the veil dimmed to 0.08 (it is
+// daylight scattered by the silt, and the daylight is 0.02), the lamp nearly off, the spheres glowing, and the
+// active marker's hue classes. For the render scenario and the docking scenario of that name.
+void make_active_dark(Scene& scene);
+
 // The default scene of `render` and the tests: 640x480, f = 700 px, 150 mm baseline, the default marker.
 Scene default_scene();
 
