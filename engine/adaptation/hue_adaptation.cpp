@@ -14,8 +14,11 @@ constexpr double kCoreScale = 0.9, kRingInnerScale = 1.15;
 // A sphere teaches its class only when most of its core is plausibly that class: a hidden sphere's disk is water.
 constexpr double kMinCoreShare = 0.5;
 constexpr std::size_t kMinSamples = 20;
-// The floors sit this far under the darkest, palest tenth of the core, so shading within a sphere stays in.
-constexpr double kFloorFactor = 0.8;
+// The floors sit this far under the darkest, palest tenth of the core, so that the limb outside the sampled core,
+// darker and veiled, stays in too: a class that keeps only the lit centre makes the fitness prefer a smaller
+// disk, a marker placed too far (0.8 gave 5.3 mm in the dimmed pool and 2.3 mm in the plume, 0.6 gives 5.0 and
+// 1.4; tests/test_adaptation.cpp).
+constexpr double kFloorFactor = 0.6;
 // ...and this far above the water of the ring that has the class's hue, so the water stays out.
 constexpr double kGuardSat = 0.03, kGuardVal = 0.02;
 
