@@ -26,6 +26,8 @@ TEST(GaSweep, ThePapersGaIsOneIslandWithoutExtras) {
   EXPECT_EQ(c.ga.selection_rate, 0.4);
   EXPECT_EQ(c.ga.mutation_rate, 0.03);
   EXPECT_EQ(c.ga.seed, 2u);
+  EXPECT_FALSE(c.refine.enabled);
+  EXPECT_FALSE(c.adaptation.enabled);
   EXPECT_EQ(c.ga.generations_per_frame, 7) << "the other keys are the base config's";
 }
 

@@ -138,6 +138,7 @@ TrackResult Tracker::track(const ImageViewBGR& left, const ImageViewBGR& right, 
   const RefineResult refined =
       refine_pose(s.stereo, s.marker, s.segmented[0], s.segmented[1], s.config.fitness.ring_scale, ga_best,
                   s.config.refine, s.last_fully_seen ? &*s.last_fully_seen : nullptr);
+  result.T_cam_marker_gene = ga_best;
   result.T_cam_marker = refined.T_cam_marker;
   result.T_cam_marker.rotation = canonical(result.T_cam_marker.rotation);
   result.hidden_sphere = refined.hidden_sphere;

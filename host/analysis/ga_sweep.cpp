@@ -46,6 +46,10 @@ TrackerConfig papers_ga(TrackerConfig base, int population, double selection_rat
   ga.selection_rate = selection_rate;
   ga.mutation_rate = mutation_rate;
   ga.seed = seed;
+  // The papers' tracker scored the best gene on the pixel fitness with fixed hue classes: what the sweep
+  // measures is that GA, not what issue 5 put after it.
+  base.refine.enabled = false;
+  base.adaptation.enabled = false;
   return base;
 }
 

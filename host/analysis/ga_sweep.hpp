@@ -56,8 +56,9 @@ struct SweepRow {
   double evaluations_per_frame = 0;  // mean over all seeds
 };
 
-// base with the papers' GA: one island, no leader generations, no polish, no pivot moves, and the given
-// population, rates and seed. Every other key (search box, generations, fitness, backend) is base's.
+// base with the papers' GA: one island, no leader generations, no polish, no pivot moves, no refinement of the
+// best gene, fixed hue classes, and the given population, rates and seed. Every other key (search box,
+// generations, fitness, backend) is base's.
 TrackerConfig papers_ga(TrackerConfig base, int population, double selection_rate, double mutation_rate,
                         unsigned seed);
 

@@ -140,10 +140,12 @@ int run_fullsearch(const FullSearchOptions& o) {
   const auto report = [&](long done, long) {
     if (progress) progress->update((done + analysis::kGridBatch - 1) / analysis::kGridBatch);
   };
-  const analysis::GridResult grid = analysis::full_search(evaluate, result.T_cam_marker, spec, report);
+  // The papers' check is of the GA: the grid goes through its best gene, which `fitness` scores, not through the
+  // refined pose reported after it.
+  const Transform& best = result.T_cam_marker_gene;
+  const analysis::GridResult grid = analysis::full_search(evaluate, best, spec, report);
   if (progress) progress->finish(batches);
 
-  const Transform& best = result.T_cam_marker;
   analysis::FullSearchFigure figure{grid, analysis::on_axes(spec, best, best, result.fitness), {}, frame};
   for (const Transform& gene : tracker.population()) figure.genes.push_back(analysis::on_axes(spec, best, gene, 0));
   analysis::write_full_search_png(figure, o.out);

@@ -28,6 +28,9 @@ struct TrackResult {
   // The pose of the marker in the left camera frame, mm: the best gene, refined on the smooth fitness when
   // refine.enabled (include/dualeye/config.hpp).
   Transform T_cam_marker;
+  // The best gene's pose itself, before the refinement (left camera frame, mm): the pose `fitness` scores, and
+  // what `dualeye fullsearch` checks the GA by.
+  Transform T_cam_marker_gene;
   Transform T_H_marker;    // the same pose in the vehicle frame H, mm
   double fitness = 0;      // best gene's fitness: 1.0 a perfect match, 0 nothing seen
   bool detected = false;   // fitness >= fitness.detect_threshold
