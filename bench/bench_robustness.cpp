@@ -1,8 +1,8 @@
 // The tracker against the feature-based baseline (bench/baseline/) on rendered sequences under the conditions of
 // issue 5: other cameras and markers (the render scenarios, the active marker in dark turbid water), a sphere
-// hidden for a second, 60 bubbles per frame, glare, a light sweep, a dimming and a silt plume. Per condition: the share of
-// frames each method reports a pose for, and its median position error against the rendered truth over those
-// frames. `bench_robustness [frames]` prints a Markdown table.
+// hidden for a second, 60 bubbles per frame, glare, a light sweep, a dimming and a silt plume. Per condition:
+// the share of frames each method reports a pose for, and its median position error against the rendered truth
+// over those frames. `bench_robustness [frames]` prints a Markdown table.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

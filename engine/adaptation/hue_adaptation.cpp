@@ -69,19 +69,19 @@ bool target_class(const HueClass& base, const AdaptationParams& p, const std::ve
   const double hi = std::clamp(quantile(hue_off, 0.95) + p.hue_margin_deg, f.hi_off - p.max_hue_shift_deg,
                                f.hi_off + p.max_hue_shift_deg);
   if (!(lo < hi)) return false;
+  auto in_range = [&](const Hsv& h) {
+    const double off = wrap180(h.h_deg - f.centre_deg);
+    return off >= lo && off <= hi;
+  };
   std::vector<double> ring_sat;
-  for (const Hsv* h : ring) {
-    const double off = wrap180(h->h_deg - f.centre_deg);
-    if (off >= lo && off <= hi) ring_sat.push_back(h->s);
-  }
+  for (const Hsv* h : ring)
+    if (in_range(*h)) ring_sat.push_back(h->s);
   double sat_min = kFloorFactor * quantile(sat, 0.1);
   if (!ring_sat.empty()) sat_min = std::max(sat_min, quantile(ring_sat, 0.95) + kGuardSat);
   sat_min = std::clamp(sat_min, std::min(p.sat_floor, base.sat_min), base.sat_min);
   std::vector<double> ring_val;
-  for (const Hsv* h : ring) {
-    const double off = wrap180(h->h_deg - f.centre_deg);
-    if (off >= lo && off <= hi && h->s >= sat_min) ring_val.push_back(h->v);
-  }
+  for (const Hsv* h : ring)
+    if (in_range(*h) && h->s >= sat_min) ring_val.push_back(h->v);
   double val_min = kFloorFactor * quantile(val, 0.1);
   if (!ring_val.empty()) val_min = std::max(val_min, quantile(ring_val, 0.95) + kGuardVal);
   val_min = std::clamp(val_min, std::min(p.val_floor, base.val_min), base.val_min);
@@ -109,7 +109,7 @@ void HueAdaptation::update(const std::array<ImageViewBGR, 2>& images, const Mark
     reset_ = true;
     return;
   }
-  if (!params_.enabled || fitness < params_.min_fitness) return;
+  if (fitness < params_.min_fitness) return;
   for (int cam = 0; cam < 2; ++cam)
     for (std::size_t k = 0; k < marker_.classes.size(); ++k) {
       std::vector<SphereSamples> spheres;

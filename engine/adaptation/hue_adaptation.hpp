@@ -25,6 +25,7 @@ class HueAdaptation {
 
   // After a frame: `images` the frame, `silhouettes` the best pose projected, `fitness` that pose's. Moves the
   // ranges towards the sampled ones when the fitness says the model is on the marker; counts lost frames else.
+  // The tracker calls it only when adaptation is enabled.
   void update(const std::array<ImageViewBGR, 2>& images, const MarkerSilhouettes& silhouettes, double fitness,
               double detect_threshold);
 

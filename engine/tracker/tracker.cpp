@@ -139,8 +139,7 @@ TrackResult Tracker::track(const ImageViewBGR& left, const ImageViewBGR& right, 
       refine_pose(s.stereo, s.marker, s.segmented[0], s.segmented[1], s.config.fitness.ring_scale, ga_best,
                   s.config.refine, s.last_fully_seen ? &*s.last_fully_seen : nullptr);
   result.T_cam_marker_gene = ga_best;
-  result.T_cam_marker = refined.T_cam_marker;
-  result.T_cam_marker.rotation = canonical(result.T_cam_marker.rotation);
+  result.T_cam_marker = refined.T_cam_marker;  // canonical: ga_best itself, or refine_pose's canonical moves of it
   result.hidden_sphere = refined.hidden_sphere;
   result.rotation_held = refined.held_rotation;
   result.T_H_marker = s.rig.T_H_cam * result.T_cam_marker;
@@ -153,9 +152,11 @@ TrackResult Tracker::track(const ImageViewBGR& left, const ImageViewBGR& right, 
       elite_spread(s.decoded_population(static_cast<std::size_t>(elite_count(s.config.ga))), result.T_cam_marker);
 
   // Step 4: the best pose teaches the next frame's classes, and is filtered.
-  s.adaptation.update({left, right}, project_marker(s.stereo, s.marker, result.T_cam_marker), result.fitness,
-                      s.config.fitness.detect_threshold);
-  result.adaptation_reset = s.adaptation.reset_last_update();
+  if (s.config.adaptation.enabled) {
+    s.adaptation.update({left, right}, project_marker(s.stereo, s.marker, result.T_cam_marker), result.fitness,
+                        s.config.fitness.detect_threshold);
+    result.adaptation_reset = s.adaptation.reset_last_update();
+  }
   const double dt_s = s.frame_interval(time_s);
   result.T_cam_marker_filtered =
       s.config.filter.enabled ? s.filter.update(result.T_cam_marker, result.detected, dt_s) : result.T_cam_marker;
