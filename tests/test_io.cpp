@@ -736,7 +736,8 @@ TEST_F(FrameSource, VideoThatEndsBeforeTheOtherIsNamed) {
 const char* const kHeader =
     "frame,time_s,fitness,detected,x_mm,y_mm,z_mm,qw,qx,qy,qz,hx_mm,hy_mm,hz_mm,yaw_deg,pitch_deg,roll_deg,"
     "generations,evaluations,frame_ms,sigma_x_mm,sigma_y_mm,sigma_z_mm,sigma_deg,filt_x_mm,filt_y_mm,filt_z_mm,"
-    "filt_qw,filt_qx,filt_qy,filt_qz,hidden_sphere,rotation_held";
+    "filt_qw,filt_qx,filt_qy,filt_qz,hidden_sphere,rotation_held,gene_x_mm,gene_y_mm,gene_z_mm,gene_qw,gene_qx,gene_qy,"
+    "gene_qz,smooth_fitness,gene_smooth_fitness,segment_ms,evolve_ms,refine_ms,adapt_filter_ms";
 
 std::vector<std::string> split(const std::string& text, char separator) {
   std::vector<std::string> parts;
@@ -759,7 +760,13 @@ PoseRow sample_row() {
   r.detected = true;
   r.generations = 9;
   r.evaluations = 540;
-  r.frame_ms = 12.345;
+  r.times = {.segment_ms = 1.25, .evolve_ms = 8.5, .refine_ms = 2.125, .adapt_filter_ms = 0.375, .frame_ms = 12.345};
+  // The GA's best gene, 0.75 mm nearer than the refined pose and turned 10 degrees about y, given with w < 0.
+  r.T_cam_marker_gene.translation_mm = {12.5, -3.25, 499.25};
+  r.T_cam_marker_gene.rotation.coeffs() =
+      -Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 18, Eigen::Vector3d::UnitY())).coeffs();
+  r.smooth_fitness = 0.9375;
+  r.gene_smooth_fitness = 0.90625;
   r.uncertainty.sigma_mm = {0.25, 0.5, 1.75};
   r.uncertainty.sigma_deg = 0.125;
   r.T_cam_marker_filtered.translation_mm = {12, -3, 499.5};
@@ -810,7 +817,20 @@ std::map<std::string, double> expected_values(const PoseRow& row) {
           {"filt_qy", 0},
           {"filt_qz", 0},
           {"hidden_sphere", 2},
-          {"rotation_held", 1}};
+          {"rotation_held", 1},
+          {"gene_x_mm", 12.5},
+          {"gene_y_mm", -3.25},
+          {"gene_z_mm", 499.25},
+          {"gene_qw", std::cos(M_PI / 36)},
+          {"gene_qx", 0},
+          {"gene_qy", std::sin(M_PI / 36)},
+          {"gene_qz", 0},
+          {"smooth_fitness", 0.9375},
+          {"gene_smooth_fitness", 0.90625},
+          {"segment_ms", 1.25},
+          {"evolve_ms", 8.5},
+          {"refine_ms", 2.125},
+          {"adapt_filter_ms", 0.375}};
 }
 
 void expect_values(const std::map<std::string, double>& got) {

@@ -40,7 +40,7 @@ TrackRun track_rendered(const sim::Scene& scene, const Truth& truth, int frames,
     const Transform t = truth(f);
     const sim::StereoFrame frame = renderer.render(t, 1000 + f);
     const TrackResult r = tracker.track(view_of(frame.left), view_of(frame.right));
-    run.ms_per_frame += r.frame_ms / frames;
+    run.ms_per_frame += r.times.frame_ms / frames;
     run.mm.push_back((r.T_cam_marker.translation_mm - t.translation_mm).norm());
     run.deg.push_back(rotation_angle_deg(r.T_cam_marker.rotation, t.rotation));
   }

@@ -68,6 +68,7 @@ RefineResult refine_pose(const StereoModel& stereo, const Marker& marker, const 
   result.T_cam_marker = start_T_cam_marker;
   SphereScores scores;
   result.smooth_fitness = fitness.evaluate(start_T_cam_marker, &scores);
+  result.start_smooth_fitness = result.smooth_fitness;
   result.evaluations = 1;
   const int n = static_cast<int>(marker.spheres.size());
   for (int i = 0; i < n; ++i) {

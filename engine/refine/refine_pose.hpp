@@ -14,7 +14,8 @@ namespace dualeye {
 
 struct RefineResult {
   Transform T_cam_marker;
-  double smooth_fitness = 0;   // of T_cam_marker; never below the search's start pose's
+  double smooth_fitness = 0;        // of T_cam_marker; never below the search's start pose's
+  double start_smooth_fitness = 0;  // of start_T_cam_marker, the GA's best as it came in (before any hold)
   int hidden_sphere = -1;      // the one sphere under params.hidden_score in both images, else -1
   int hidden_count = 0;        // spheres under params.hidden_score in both images (at the start pose)
   bool held_rotation = false;  // the hidden sphere's angle was taken from *previous_T_cam_marker

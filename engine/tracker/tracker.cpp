@@ -63,8 +63,8 @@ struct Tracker::Impl {
         config((validate(config_in), config_in)),
         codec(config.search, config.ga.bits),
         stereo{CameraModel(rig.left), CameraModel(rig.right), rig.T_right_left},
-        backend_options{config.device, config.cpu_threads, {}},
-        backend(make_backend(config.backend, rig, marker, config.fitness, backend_options)),
+        backend(make_backend(config.backend, rig, marker, config.fitness,
+                             BackendOptions{config.device, config.cpu_threads, {}})),
         ga(make_pose_search(codec, config.ga, sphere_centres(marker), *backend)),
         adaptation(marker, config.adaptation, config.fitness.ring_scale),
         filter(config.filter) {}
@@ -74,8 +74,6 @@ struct Tracker::Impl {
   TrackerConfig config;
   GeneCodec codec;
   StereoModel stereo;
-  // make_backend's CPU fall-back, made when a device is lost, reads these (and rig, marker, config) by reference.
-  BackendOptions backend_options;
   std::unique_ptr<FitnessBackend> backend;
   std::unique_ptr<PoseSearch> ga;  // after the backend: a device search must go before the device it runs on
   SegmentedImage segmented[2];
@@ -94,6 +92,29 @@ struct Tracker::Impl {
       dt = kDefaultFrameInterval_s;
     }
     return dt;
+  }
+
+  // Step 3 of track(): the GA's best gene, its refinement (the reported pose), both poses' fitness, the hold's
+  // memory of the last fully seen pose, and the elites' spread around the reported pose.
+  void refine_best_gene(TrackResult& result) {
+    Transform gene = codec.decode(ga->best());
+    gene.rotation = canonical(gene.rotation);
+    const RefineResult refined = refine_pose(stereo, marker, segmented[0], segmented[1], config.fitness.ring_scale,
+                                             gene, config.refine, last_fully_seen ? &*last_fully_seen : nullptr);
+    result.T_cam_marker_gene = gene;
+    result.T_cam_marker = refined.T_cam_marker;  // canonical: the gene itself, or refine_pose's canonical moves of it
+    result.hidden_sphere = refined.hidden_sphere;
+    result.rotation_held = refined.held_rotation;
+    result.T_H_marker = rig.T_H_cam * result.T_cam_marker;
+    result.T_H_marker.rotation = canonical(result.T_H_marker.rotation);
+    result.fitness = ga->best_fitness();
+    result.smooth_fitness = refined.smooth_fitness;
+    result.gene_smooth_fitness = refined.start_smooth_fitness;
+    result.detected = result.fitness >= config.fitness.detect_threshold;
+    if (result.detected && refined.hidden_count == 0) last_fully_seen = result.T_cam_marker;
+    if (!result.detected) last_fully_seen.reset();
+    result.uncertainty =
+        elite_spread(decoded_population(static_cast<std::size_t>(elite_count(config.ga))), result.T_cam_marker);
   }
 
   // The first `count` genes of the population the pose came from (best first; wide: its elites' slots).
@@ -130,28 +151,15 @@ TrackResult Tracker::track(const ImageViewBGR& left, const ImageViewBGR& right, 
   // Step 2: evolve the surviving population on this frame (ga.search picks the GA).
   s.backend->set_frame(s.segmented[0], s.segmented[1]);
   const EvolveStats stats = s.ga->evolve_frame(*s.backend, s.config.fitness.detect_threshold);
+  result.generations = stats.generations;
+  result.evaluations = stats.evaluations;
   const auto t2 = Clock::now();
 
   // Step 3: the best gene, refined on the smooth fitness (and held about a hidden sphere's axis), is the pose.
-  Transform ga_best = s.codec.decode(s.ga->best());
-  ga_best.rotation = canonical(ga_best.rotation);
-  const RefineResult refined =
-      refine_pose(s.stereo, s.marker, s.segmented[0], s.segmented[1], s.config.fitness.ring_scale, ga_best,
-                  s.config.refine, s.last_fully_seen ? &*s.last_fully_seen : nullptr);
-  result.T_cam_marker_gene = ga_best;
-  result.T_cam_marker = refined.T_cam_marker;  // canonical: ga_best itself, or refine_pose's canonical moves of it
-  result.hidden_sphere = refined.hidden_sphere;
-  result.rotation_held = refined.held_rotation;
-  result.T_H_marker = s.rig.T_H_cam * result.T_cam_marker;
-  result.T_H_marker.rotation = canonical(result.T_H_marker.rotation);
-  result.fitness = s.ga->best_fitness();
-  result.detected = result.fitness >= s.config.fitness.detect_threshold;
-  if (result.detected && refined.hidden_count == 0) s.last_fully_seen = result.T_cam_marker;
-  if (!result.detected) s.last_fully_seen.reset();
-  result.uncertainty =
-      elite_spread(s.decoded_population(static_cast<std::size_t>(elite_count(s.config.ga))), result.T_cam_marker);
+  s.refine_best_gene(result);
+  const auto t3 = Clock::now();
 
-  // Step 4: the best pose teaches the next frame's classes, and is filtered.
+  // Step 4: the pose teaches the next frame's classes, and is filtered.
   if (s.config.adaptation.enabled) {
     s.adaptation.update({left, right}, project_marker(s.stereo, s.marker, result.T_cam_marker), result.fitness,
                         s.config.fitness.detect_threshold);
@@ -160,11 +168,13 @@ TrackResult Tracker::track(const ImageViewBGR& left, const ImageViewBGR& right, 
   const double dt_s = s.frame_interval(time_s);
   result.T_cam_marker_filtered =
       s.config.filter.enabled ? s.filter.update(result.T_cam_marker, result.detected, dt_s) : result.T_cam_marker;
-  result.generations = stats.generations;
-  result.evaluations = stats.evaluations;
-  result.segment_ms = ms_between(t0, t1);
-  result.evolve_ms = ms_between(t1, t2);
-  result.frame_ms = ms_between(t0, Clock::now());
+  const auto t4 = Clock::now();
+
+  result.times = {.segment_ms = ms_between(t0, t1),
+                  .evolve_ms = ms_between(t1, t2),
+                  .refine_ms = ms_between(t2, t3),
+                  .adapt_filter_ms = ms_between(t3, t4),
+                  .frame_ms = ms_between(t0, t4)};
   return result;
 }
 

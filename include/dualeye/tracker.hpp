@@ -24,28 +24,42 @@ struct PoseUncertainty {
   double sigma_deg = 0;  // RMS rotation angle of the elites from the reported pose, degrees
 };
 
+// Wall time of each stage of Tracker::track, milliseconds (engine/tracker/tracker.cpp's Steps 1-4).
+struct StageTimes {
+  double segment_ms = 0;       // Step 1: both images to per-class row prefix sums
+  double evolve_ms = 0;        // Step 2: the GA's generations on this frame
+  double refine_ms = 0;        // Step 3: refinement of the best gene, the occlusion hold and the elites' spread
+  double adapt_filter_ms = 0;  // Step 4: the lighting adaptation's update and the temporal filter
+  double frame_ms = 0;         // the whole call, the four steps and the checks between them
+};
+
 struct TrackResult {
-  // The pose of the marker in the left camera frame, mm: the best gene, refined on the smooth fitness when
-  // refine.enabled (include/dualeye/config.hpp).
+  // The reported pose of the marker in the left camera frame, mm: the best gene, refined on the smooth fitness
+  // when refine.enabled (include/dualeye/config.hpp), else the best gene's pose itself.
   Transform T_cam_marker;
-  // The best gene's pose itself, before the refinement (left camera frame, mm): the pose `fitness` scores, and
-  // what `dualeye fullsearch` checks the GA by.
+  // The best gene's pose before the refinement (left camera frame, mm): the pose `fitness` scores, and what
+  // `dualeye fullsearch` checks the GA by. Equal to T_cam_marker when refine.enabled is false.
   Transform T_cam_marker_gene;
-  Transform T_H_marker;    // the same pose in the vehicle frame H, mm
-  double fitness = 0;      // best gene's fitness: 1.0 a perfect match, 0 nothing seen
+  Transform T_H_marker;    // T_cam_marker in the vehicle frame H, mm
+  double fitness = 0;      // T_cam_marker_gene's image fitness: 1.0 a perfect match, 0 nothing seen
   bool detected = false;   // fitness >= fitness.detect_threshold
+  // The smooth (fractional-coverage) fitness the refinement maximises (engine/refine/smooth_fitness.hpp), of
+  // T_cam_marker and of T_cam_marker_gene: the refinement's gain on its own scale. Not comparable with `fitness`
+  // term by term (the pixel fitness counts whole pixels), but close to it on a clean frame.
+  double smooth_fitness = 0;
+  double gene_smooth_fitness = 0;
   int generations = 0;     // generations evolved this frame
-  long evaluations = 0;    // fitness evaluations this frame
-  double segment_ms = 0, evolve_ms = 0, frame_ms = 0;  // wall time per stage and in all
+  long evaluations = 0;    // image-fitness evaluations this frame (the refinement's smooth ones not included)
+  StageTimes times;
   PoseUncertainty uncertainty;  // of T_cam_marker, in the left camera frame
   // filter.enabled: T_cam_marker through the temporal filter (left camera frame, mm); else T_cam_marker itself.
   Transform T_cam_marker_filtered;
   // The hue classes each camera (0 left, 1 right) was segmented with this frame: the marker's, or as the lighting
   // adaptation left them after the last frame. Indexed like Marker::classes.
   std::array<std::vector<HueClass>, 2> hue_classes;
-  bool adaptation_reset = false;
-  int hidden_sphere = -1;      // index of the one sphere seen in neither image (occlusion), else -1
-  bool rotation_held = false;  // T_cam_marker's angle about the two visible spheres' axis is the last full view's  // this frame's update sent the classes back to the marker's (marker lost)
+  bool adaptation_reset = false;  // this frame's update sent the classes back to the marker's (marker lost)
+  int hidden_sphere = -1;         // index of the one sphere seen in neither image (occlusion), else -1
+  bool rotation_held = false;     // T_cam_marker's angle about the two visible spheres' axis is the last full view's
 };
 
 // Where one sphere of a pose lands in one image: the circle the fitness uses.
