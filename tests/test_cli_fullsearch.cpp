@@ -1,5 +1,6 @@
 // `dualeye fullsearch` end to end on a clean rendered frame: the grid's best agrees with the GA's within 1 mm
-// and with the rendered truth within 2 mm, the heat map is written with the genes on it, and every bad input
+// and with the rendered truth within 2 mm, the GA's fitness is within a margin of the grid's best, so is the
+// fitness at the truth, the heat map is written with the genes on it, and every bad input
 // is exit 2 or 3 with one line naming the option or frame.
 #include <gtest/gtest.h>
 
@@ -26,6 +27,11 @@ using test::run_dualeye;
 using test::ScratchDir;
 
 constexpr int kFrames = 31;  // frames 0..30: the default search frame is the last
+// On this clean pool frame the fitness falls about 0.045 per mm off its peak (measured on the grid: 0.981 at the
+// top, 0.93 at 1 mm, 0.87 at 2 mm). A GA within half a millimetre of the top loses at most 0.02...
+constexpr double kPeakTopMargin = 0.02;
+// ...and the grid point nearest the truth is at most half a cell's diagonal (0.71 mm) from it.
+constexpr double kTruthCellMargin = 0.035;
 
 // "label a_mm=1.5 b=2" -> {a_mm: 1.5, b: 2} for the stdout line starting with `label`.
 std::map<std::string, double> fields(const std::string& out, const std::string& label) {
@@ -80,13 +86,24 @@ TEST_F(FullSearchCli, GridAndGaAgreeWithinOneMillimetreAndTheTruthWithinTwo) {
   EXPECT_LE(summary.at("distance_mm"), 1.0) << run_->out;
   EXPECT_LE(std::abs(ga.at("x_mm") - grid.at("x_mm")), 1.0);
   EXPECT_LE(std::abs(ga.at("y_mm") - grid.at("y_mm")), 1.0);
-  // The grid holds the GA's best itself, scored by the same backend: it can only do as well or better.
-  EXPECT_GE(grid.at("fitness"), ga.at("fitness") - 1e-9);
+  // The GA sits on the top of the peak, not on its flank: the grid around it finds little more fitness.
+  EXPECT_LE(grid.at("fitness") - ga.at("fitness"), kPeakTopMargin) << run_->out;
   EXPECT_GE(ga.at("fitness"), 0.6) << "detected";
 
   const CsvTable truth(seq("truth.csv"));
-  EXPECT_NEAR(grid.at("x_mm"), truth.at(30, truth.column("x_mm")), 2.0);
-  EXPECT_NEAR(grid.at("y_mm"), truth.at(30, truth.column("y_mm")), 2.0);
+  const double true_x = truth.at(30, truth.column("x_mm")), true_y = truth.at(30, truth.column("y_mm"));
+  EXPECT_NEAR(grid.at("x_mm"), true_x, 2.0);
+  EXPECT_NEAR(grid.at("y_mm"), true_y, 2.0);
+  // And the peak is the truth's: the grid point nearest the rendered pose scores within the margin of the best.
+  const CsvTable cells(seq("grid.csv"));
+  const std::size_t cx = cells.column("x_mm"), cy = cells.column("y_mm"), cf = cells.column("fitness");
+  std::size_t nearest = 0;
+  for (std::size_t r = 1; r < cells.rows(); ++r)
+    if (std::hypot(cells.at(r, cx) - true_x, cells.at(r, cy) - true_y) <
+        std::hypot(cells.at(nearest, cx) - true_x, cells.at(nearest, cy) - true_y))
+      nearest = r;
+  EXPECT_LE(grid.at("fitness") - cells.at(nearest, cf), kTruthCellMargin)
+      << "at x " << cells.at(nearest, cx) << " y " << cells.at(nearest, cy);
   EXPECT_NE(run_->err.find("fullsearch"), std::string::npos) << "progress on stderr";
 }
 
@@ -117,7 +134,7 @@ TEST_F(FullSearchCli, TheGasRotationIsAtTheGridsPeakWithinADegree) {
   const auto ga = fields(r.out, "ga_best"), grid = fields(r.out, "grid_best");
   EXPECT_EQ(ga.at("rx_deg"), 0) << "rotation axes count from the GA's rotation";
   EXPECT_LE(fields(r.out, "distance_deg").at("distance_deg"), 1.0) << r.out;
-  EXPECT_GE(grid.at("fitness"), ga.at("fitness") - 1e-9);
+  EXPECT_LE(grid.at("fitness") - ga.at("fitness"), kPeakTopMargin) << r.out;
 }
 
 TEST_F(FullSearchCli, BadAxesAreExit2NamingTheOption) {

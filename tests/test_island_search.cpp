@@ -26,18 +26,40 @@ class TwoPeaks final : public FitnessBackend {
   Eigen::Vector3d false_peak{0, 0, 700}, true_peak{-300, 150, 350};
 };
 
-// With `islands: 1` every one of these seeds stays on the false peak (checked when this test was written).
-TEST(IslandSearch, LeavesTheFalsePeakForTheTrueOne) {
+constexpr unsigned kSeeds = 5;
+
+// The search's best gene after 80 frames on TwoPeaks from a cold start, with `islands` populations.
+struct Outcome {
+  Eigen::Vector3d t_mm;
+  double fitness;
+};
+Outcome search_two_peaks(unsigned seed, int islands) {
   const GeneCodec codec(SearchBox{}, 12);
-  for (unsigned seed = 1; seed <= 5; ++seed) {
-    GaParams params;
-    params.seed = seed;
-    IslandSearch search(codec, params, {});
-    TwoPeaks backend;
-    for (int frame = 0; frame < 80; ++frame) search.evolve_frame(backend, 0.6);
-    const Transform best = codec.decode(search.best());
-    EXPECT_LT((best.translation_mm - backend.true_peak).norm(), 5.0) << "seed " << seed;
-    EXPECT_GT(search.best_fitness(), 0.99) << "seed " << seed;
+  GaParams params;
+  params.seed = seed;
+  params.islands = islands;
+  IslandSearch search(codec, params, {});
+  TwoPeaks backend;
+  for (int frame = 0; frame < 80; ++frame) search.evolve_frame(backend, 0.6);
+  return {codec.decode(search.best()).translation_mm, search.best_fitness()};
+}
+
+// The islands' reason to exist: on the same seeds one population (the other defaults kept) stays on the false peak.
+TEST(IslandSearch, ASinglePopulationStaysOnTheFalsePeak) {
+  const TwoPeaks peaks;
+  for (unsigned seed = 1; seed <= kSeeds; ++seed) {
+    const Outcome one = search_two_peaks(seed, 1);
+    EXPECT_LT((one.t_mm - peaks.false_peak).norm(), 20.0) << "seed " << seed;
+    EXPECT_LT(one.fitness, 0.86) << "seed " << seed;
+  }
+}
+
+TEST(IslandSearch, LeavesTheFalsePeakForTheTrueOne) {
+  const TwoPeaks peaks;
+  for (unsigned seed = 1; seed <= kSeeds; ++seed) {
+    const Outcome six = search_two_peaks(seed, GaParams{}.islands);
+    EXPECT_LT((six.t_mm - peaks.true_peak).norm(), 5.0) << "seed " << seed;
+    EXPECT_GT(six.fitness, 0.99) << "seed " << seed;
   }
 }
 
