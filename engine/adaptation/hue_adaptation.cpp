@@ -16,8 +16,7 @@ constexpr double kMinCoreShare = 0.5;
 constexpr std::size_t kMinSamples = 20;
 // The floors sit this far under the darkest, palest tenth of the core, so that the limb outside the sampled core,
 // darker and veiled, stays in too: a class that keeps only the lit centre makes the fitness prefer a smaller
-// disk, a marker placed too far (0.8 gave 5.3 mm in the dimmed pool and 2.3 mm in the plume, 0.6 gives 5.0 and
-// 1.4; tests/test_adaptation.cpp).
+// disk, a marker placed too far. docs/tracking.md ("Lighting adaptation") has how the factor was chosen.
 constexpr double kFloorFactor = 0.6;
 // ...and this far above the water of the ring that has the class's hue, so the water stays out.
 constexpr double kGuardSat = 0.03, kGuardVal = 0.02;
