@@ -84,11 +84,10 @@ docking() {
   echo "Seeds 1-$runs per row (\`dualeye dock --scenario S --runs $runs --seed 1\`, law: the scenario's own). Final"
   echo "error: the rod's distance from the hole's axis as it went in (31 mm touches the wall); for runs that never"
   echo "docked, the distance from the setpoint at the end. Tracker error: |estimate − truth| over the frames of"
-  echo "servo to done. Compute per frame: run.csv's track_ms (the tracker) and frame_ms (the tracker and the"
-  echo "simulated world, which run at once), medians over every frame of every run; runs of a row in parallel."
+  echo "servo to done."
   echo
-  echo "| scenario | law | runs docked | median time to dock (s) | median final error (mm) | tracker error median / p95 (mm) | frames detected | compute per frame, track / frame (ms) |"
-  echo "|---|---|---|---|---|---|---|---|"
+  echo "| scenario | law | runs docked | median time to dock (s) | median final error (mm) | tracker error median / p95 (mm) | frames detected |"
+  echo "|---|---|---|---|---|---|---|"
   local s law
   for entry in "${scenarios[@]/%/|}" "pool-docking|p" "pool-docking|p-onoff"; do
     s=${entry%%|*} law=${entry#*|}
@@ -96,7 +95,7 @@ docking() {
     rm -rf "$dir" && mkdir -p "$dir"
     "$bin" dock --scenario "$s" ${law:+--law "$law"} --runs "$runs" --seed 1 --out "$dir/$s" >"$dir.txt" 2>"$dir.log"
     python3 - "$dir/$s" "$(python3 scripts/dock-error-stats.py "$dir" "$s")" <<'EOF'
-import csv, glob, json, statistics, sys
+import json, statistics, sys
 summary, stats = json.load(open(sys.argv[1] + "/summary.json")), sys.argv[2]
 runs = summary["results"]
 times = [r["time_to_dock_s"] for r in runs if r["docked"]]
@@ -108,12 +107,6 @@ if "median" in stats:  # "<scenario>: median |est-true| A mm, p95 B mm, detected
     cells += [f"{words[3]} / {words[6]}", f"{words[9]} %"]
 else:
     cells += ["", ""]
-track, frame = [], []
-for path in glob.glob(sys.argv[1] + "/run-*/run.csv"):
-    for row in csv.DictReader(open(path, newline="")):
-        track.append(float(row["track_ms"]))
-        frame.append(float(row["frame_ms"]))
-cells.append(f"{statistics.median(track):.1f} / {statistics.median(frame):.1f}")
 print("| " + " | ".join(cells) + " |")
 EOF
   done
@@ -122,9 +115,9 @@ EOF
 [ $# -gt 0 ] || { echo "usage: scripts/results.sh robustness|accuracy|acquisition|docking ..." >&2; exit 2; }
 for name in "$@"; do
   case $name in
-    robustness | accuracy | acquisition | docking) "$name" >"docs/results/$name.md.tmp" ;;
+    robustness | accuracy | acquisition | docking) "$name" >"$work/$name.md" ;;
     *) echo "scripts/results.sh: unknown table '$name'" >&2; exit 2 ;;
   esac
-  mv "docs/results/$name.md.tmp" "docs/results/$name.md"
+  mv "$work/$name.md" "docs/results/$name.md"
   echo "wrote docs/results/$name.md"
 done
