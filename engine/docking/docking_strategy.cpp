@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -82,127 +83,139 @@ void DockingStrategy::fail(double time_s, const std::string& reason) {
   last_ = enter(DockState::failsafe, time_s, reason);
 }
 
+// What one update sees: the observation, with the bookkeeping of frames and detections applied.
+struct DockingStrategy::Tick {
+  double t = 0;
+  bool fresh = false;
+  bool detected = false;
+  AxisPose pose;
+  double since_s = 0;            // in the current state
+  double ex = 0, ey = 0, ez = 0;  // |servo - pose| in x, y, z (mm)
+};
+
 DockDecision DockingStrategy::update(const DockObservation& observation) {
-  const double t = observation.time_s;
   if (latched_) {
     DockDecision decision = last_;  // changed only on the first decision after fail()
     last_.changed = false;
     return decision;
   }
+  const bool first = !started_;
+  const Tick tick = observe(observation);
+  if (std::optional<Transition> next = transition(tick))
+    last_ = enter(next->to, tick.t, std::move(next->reason));
+  else
+    last_.changed = first;
+  set_output(tick.t);
+  return last_;
+}
 
-  bool first = false;
+DockingStrategy::Tick DockingStrategy::observe(const DockObservation& observation) {
+  const double t = observation.time_s;
   if (!started_) {
     started_ = true;
-    first = true;
     state_since_s_ = t;                      // search is entered at the first update
     if (last_frame_s_ < 0) last_frame_s_ = t;  // before the first frame ever, count from here
   }
-  if (observation.frame_fresh) last_frame_s_ = t;
-  const bool fresh = observation.frame_fresh;
-  const bool detected = fresh && observation.detected;
-  if (detected) last_detect_s_ = t;
+  Tick tick;
+  tick.t = t;
+  tick.fresh = observation.frame_fresh;
+  tick.detected = tick.fresh && observation.detected;
+  if (tick.fresh) last_frame_s_ = t;
+  if (tick.detected) last_detect_s_ = t;
+  tick.pose = observation.pose;
+  tick.since_s = t - state_since_s_;
+  const Setpoint& servo = params_.servo;
+  tick.ex = std::abs(servo.x_mm - tick.pose.x_mm);
+  tick.ey = std::abs(servo.y_mm - tick.pose.y_mm);
+  tick.ez = std::abs(servo.z_mm - tick.pose.z_mm);
+  return tick;
+}
 
+bool DockingStrategy::hold(const Tick& tick, bool ok, double hold_s) {
+  if (!tick.fresh) return false;
+  if (!tick.detected || !ok) {
+    condition_since_s_ = -1;
+    return false;
+  }
+  if (condition_since_s_ < 0) condition_since_s_ = tick.t;
+  return at_least(tick.t - condition_since_s_, hold_s);
+}
+
+std::optional<DockingStrategy::Transition> DockingStrategy::transition(const Tick& tick) {
   const DockingParams& p = params_;
-  const AxisPose& pose = observation.pose;
-  const double since = t - state_since_s_;
   const DockState state = last_.state;
-
-  bool change = false;
-  DockState next = state;
-  std::string why;
-  auto go = [&](DockState to, std::string reason) {
-    change = true;
-    next = to;
-    why = std::move(reason);
-  };
-  // Hold bookkeeping on fresh frames (see the file comment). Returns true when the hold is complete.
-  auto hold = [&](bool ok, double hold_s) {
-    if (!fresh) return false;
-    if (!detected || !ok) {
-      condition_since_s_ = -1;
-      return false;
-    }
-    if (condition_since_s_ < 0) condition_since_s_ = t;
-    return at_least(t - condition_since_s_, hold_s);
-  };
-  const double ex = std::abs(p.servo.x_mm - pose.x_mm);
-  const double ey = std::abs(p.servo.y_mm - pose.y_mm);
-  const double ez = std::abs(p.servo.z_mm - pose.z_mm);
-
-  const double no_frame_s = t - last_frame_s_;
-  if (state != DockState::failsafe && no_frame_s > p.stale_pose_s) {
-    go(DockState::failsafe, "no frame for " + brief(no_frame_s, 3) + " s");
-  } else {
-    switch (state) {
-      case DockState::failsafe:
-        if (detected) go(completed_ ? DockState::done : DockState::servo, "marker detected");
-        break;
-
-      case DockState::search:
-        if (detected)
-          go(DockState::servo, "marker detected");
-        else if (at_least(since, p.search_timeout_s))
-          go(DockState::failsafe, "marker not found for " + shown(p.search_timeout_s) + " s");
-        break;
-
-      case DockState::servo: {
-        const bool small = ey < p.enter_error_mm && ez < p.enter_error_mm;
-        if (hold(small, p.enter_hold_s) && t >= p.not_before_s - kEps)
-          go(DockState::docking,
-             "y-z error < " + shown(p.enter_error_mm) + " mm for " + shown(p.enter_hold_s) + " s");
-        else if (!detected && at_least(t - last_detect_s_, p.lost_s))
-          go(DockState::search, "marker not detected for " + shown(p.lost_s) + " s");
-        break;
-      }
-
-      case DockState::docking: {
-        dock_x_now_mm_ = ramp(p.servo.x_mm, p.dock_x_mm, p.approach_mm_per_s, since);
-        const double dx = std::abs(p.dock_x_mm - pose.x_mm);
-        if (fresh && !detected) {
-          go(DockState::servo, "marker lost while docking");
-        } else if (detected && ey > p.abort_error_mm) {
-          go(DockState::servo, "y error " + brief(ey, 1) + " mm > " + shown(p.abort_error_mm) + " mm");
-        } else if (detected && ez > p.abort_error_mm) {
-          go(DockState::servo, "z error " + brief(ez, 1) + " mm > " + shown(p.abort_error_mm) + " mm");
-        } else if (hold(dx < p.docked_x_error_mm && ey < p.docked_yz_error_mm && ez < p.docked_yz_error_mm,
-                        p.docked_hold_s)) {
-          go(DockState::docked, "x error < " + shown(p.docked_x_error_mm) + " mm, y-z error < " +
-                                    shown(p.docked_yz_error_mm) + " mm for " + shown(p.docked_hold_s) + " s");
-        } else if (at_least(since, p.docking_timeout_s)) {
-          go(DockState::servo, "not docked within " + shown(p.docking_timeout_s) + " s");
-        }
-        break;
-      }
-
-      case DockState::docked:
-        go(DockState::stay, "docked: staying " + shown(p.stay_s) + " s");
-        break;
-
-      case DockState::stay:
-        if (at_least(since, p.stay_s)) go(DockState::launch, "stayed " + shown(p.stay_s) + " s");
-        break;
-
-      case DockState::launch: {
-        dock_x_now_mm_ = ramp(p.dock_x_mm, p.servo.x_mm, p.approach_mm_per_s, since);
-        const bool ramp_done = dock_x_now_mm_ == p.servo.x_mm;
-        const double near = p.launched_error_mm;
-        if (ramp_done && detected && ex < near && ey < near && ez < near)
-          go(DockState::done, "back at the servo pose (x-y-z error < " + shown(near) + " mm)");
-        break;
-      }
-
-      case DockState::done:
-        break;
-    }
+  const double no_frame_s = tick.t - last_frame_s_;
+  if (state != DockState::failsafe && no_frame_s > p.stale_pose_s)
+    return Transition{DockState::failsafe, "no frame for " + brief(no_frame_s, 3) + " s"};
+  switch (state) {
+    case DockState::failsafe:
+      if (tick.detected) return Transition{completed_ ? DockState::done : DockState::servo, "marker detected"};
+      return std::nullopt;
+    case DockState::search:
+      if (tick.detected) return Transition{DockState::servo, "marker detected"};
+      if (at_least(tick.since_s, p.search_timeout_s))
+        return Transition{DockState::failsafe, "marker not found for " + shown(p.search_timeout_s) + " s"};
+      return std::nullopt;
+    case DockState::servo:
+      return from_servo(tick);
+    case DockState::docking:
+      return from_docking(tick);
+    case DockState::docked:
+      return Transition{DockState::stay, "docked: staying " + shown(p.stay_s) + " s"};
+    case DockState::stay:
+      if (at_least(tick.since_s, p.stay_s)) return Transition{DockState::launch, "stayed " + shown(p.stay_s) + " s"};
+      return std::nullopt;
+    case DockState::launch:
+      return from_launch(tick);
+    case DockState::done:
+      return std::nullopt;
   }
+  return std::nullopt;
+}
 
-  if (change) {
-    last_ = enter(next, t, std::move(why));
-  } else {
-    last_.changed = first;
-  }
+std::optional<DockingStrategy::Transition> DockingStrategy::from_servo(const Tick& tick) {
+  const DockingParams& p = params_;
+  const bool small = tick.ey < p.enter_error_mm && tick.ez < p.enter_error_mm;
+  if (hold(tick, small, p.enter_hold_s) && tick.t >= p.not_before_s - kEps)
+    return Transition{DockState::docking,
+                      "y-z error < " + shown(p.enter_error_mm) + " mm for " + shown(p.enter_hold_s) + " s"};
+  if (!tick.detected && at_least(tick.t - last_detect_s_, p.lost_s))
+    return Transition{DockState::search, "marker not detected for " + shown(p.lost_s) + " s"};
+  return std::nullopt;
+}
 
-  // What the controller gets in the (possibly new) state.
+std::optional<DockingStrategy::Transition> DockingStrategy::from_docking(const Tick& tick) {
+  const DockingParams& p = params_;
+  dock_x_now_mm_ = ramp(p.servo.x_mm, p.dock_x_mm, p.approach_mm_per_s, tick.since_s);
+  const double dx = std::abs(p.dock_x_mm - tick.pose.x_mm), ey = tick.ey, ez = tick.ez;
+  if (tick.fresh && !tick.detected) return Transition{DockState::servo, "marker lost while docking"};
+  if (tick.detected && ey > p.abort_error_mm)
+    return Transition{DockState::servo, "y error " + brief(ey, 1) + " mm > " + shown(p.abort_error_mm) + " mm"};
+  if (tick.detected && ez > p.abort_error_mm)
+    return Transition{DockState::servo, "z error " + brief(ez, 1) + " mm > " + shown(p.abort_error_mm) + " mm"};
+  if (hold(tick, dx < p.docked_x_error_mm && ey < p.docked_yz_error_mm && ez < p.docked_yz_error_mm,
+           p.docked_hold_s))
+    return Transition{DockState::docked, "x error < " + shown(p.docked_x_error_mm) + " mm, y-z error < " +
+                                             shown(p.docked_yz_error_mm) + " mm for " + shown(p.docked_hold_s) +
+                                             " s"};
+  if (at_least(tick.since_s, p.docking_timeout_s))
+    return Transition{DockState::servo, "not docked within " + shown(p.docking_timeout_s) + " s"};
+  return std::nullopt;
+}
+
+std::optional<DockingStrategy::Transition> DockingStrategy::from_launch(const Tick& tick) {
+  const DockingParams& p = params_;
+  dock_x_now_mm_ = ramp(p.dock_x_mm, p.servo.x_mm, p.approach_mm_per_s, tick.since_s);
+  const bool ramp_done = dock_x_now_mm_ == p.servo.x_mm;
+  const double near = p.launched_error_mm;
+  if (ramp_done && tick.detected && tick.ex < near && tick.ey < near && tick.ez < near)
+    return Transition{DockState::done, "back at the servo pose (x-y-z error < " + shown(near) + " mm)"};
+  return std::nullopt;
+}
+
+// What the controller gets in the (possibly new) state.
+void DockingStrategy::set_output(double t) {
+  const DockingParams& p = params_;
   DockDecision& d = last_;
   d.setpoint = p.servo;
   d.feedforward = {};
@@ -223,7 +236,6 @@ DockDecision DockingStrategy::update(const DockObservation& observation) {
     case DockState::failsafe:
       break;
   }
-  return d;
 }
 
 }  // namespace dualeye

@@ -3,6 +3,7 @@
 // regulates to; it never touches thrusters itself.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "dualeye/control.hpp"
@@ -74,6 +75,20 @@ class DockingStrategy {
   const DockingParams& params() const { return params_; }
 
  private:
+  struct Tick;
+  struct Transition {
+    DockState to;
+    std::string reason;
+  };
+  Tick observe(const DockObservation& observation);
+  // The state to go to at this tick, if any; one function per state with more than one way out.
+  std::optional<Transition> transition(const Tick& tick);
+  std::optional<Transition> from_servo(const Tick& tick);
+  std::optional<Transition> from_docking(const Tick& tick);
+  std::optional<Transition> from_launch(const Tick& tick);
+  // Hold bookkeeping (docking_strategy.cpp's file comment): true once `ok` has held on fresh frames for hold_s.
+  bool hold(const Tick& tick, bool ok, double hold_s);
+  void set_output(double time_s);
   DockDecision enter(DockState state, double time_s, std::string reason);
   DockingParams params_;
   DockDecision last_;
