@@ -22,6 +22,26 @@ double ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
+// What a run carries from one frame to the next.
+struct Loop {
+  Loop(std::size_t thrusters, const Setpoint& servo)
+      : acting(thrusters, kNeutralVolts), volts(thrusters, kNeutralVolts), last_setpoint(servo) {}
+
+  // True once the launch step has been done for kAfterDoneS: the run ends with this frame.
+  bool over(const DockDecision& decision, double t) {
+    if (decision.state != DockState::done)
+      done_since_s = -1;
+    else if (done_since_s < 0)
+      done_since_s = t;
+    return done_since_s >= 0 && t - done_since_s >= kAfterDoneS;
+  }
+
+  std::vector<double> acting;  // the command the world applies during this frame (the previous frame's)
+  std::vector<double> volts;   // the command computed from this frame
+  Setpoint last_setpoint;      // what the controller last regulated to
+  double done_since_s = -1;
+};
+
 }  // namespace
 
 struct DockRun::Impl {
@@ -79,7 +99,76 @@ struct DockRun::Impl {
     return params;
   }
 
+  int max_frames() const {
+    const double duration_s = settings.duration_s > 0 ? settings.duration_s : scenario.duration_s;
+    return static_cast<int>(std::ceil(duration_s * scenario.fps));
+  }
+
+  DockDecision control(const WorldFrame& world, double dt, DockFrame& row, Loop& loop);
+  void track(const WorldFrame& world, DockFrame& row);
+  void command(const DockDecision& decision, const DockFrame& row, double dt, Loop& loop);
+  void conclude(DockOutcome& outcome, int frames, double dt, const AxisPose& truth, const Loop& loop) const;
 };
+
+// Track, decide the docking step, compute the thruster commands into loop.volts and send them. A throw anywhere
+// latches the fail-safe: every thruster to neutral, the reason in the state.
+DockDecision DockRun::Impl::control(const WorldFrame& world, double dt, DockFrame& row, Loop& loop) {
+  const double t = row.time_s;
+  try {
+    track(world, row);
+    const DockDecision decision = strategy.update({t, true, row.detected, row.estimate, row.fitness});
+    command(decision, row, dt, loop);
+    if (driver) driver->send(t, loop.volts);
+    return decision;
+  } catch (const std::exception& e) {
+    strategy.fail(t, e.what());
+    const DockDecision decision = strategy.update({t, true, false, row.estimate, row.fitness});
+    std::fill(loop.volts.begin(), loop.volts.end(), kNeutralVolts);
+    return decision;
+  }
+}
+
+void DockRun::Impl::track(const WorldFrame& world, DockFrame& row) {
+  const auto start = std::chrono::steady_clock::now();
+  const TrackResult result = tracker.track(view_of(world.images.left), view_of(world.images.right));
+  row.track_ms = ms_since(start);
+  row.fitness = result.fitness;
+  row.detected = result.detected;
+  row.estimate = axis_pose(result.T_H_marker, R_facing);
+  row.T_cam_marker_estimate = result.T_cam_marker;
+}
+
+void DockRun::Impl::command(const DockDecision& decision, const DockFrame& row, double dt, Loop& loop) {
+  if (decision.neutral) {
+    std::fill(loop.volts.begin(), loop.volts.end(), kNeutralVolts);
+    return;
+  }
+  ControlInput in;
+  in.time_s = row.time_s;
+  in.dt_s = row.frame == 0 ? 0 : dt;
+  in.pose_valid = row.detected;
+  in.pose = row.estimate;
+  in.fitness = row.fitness;
+  in.mode = decision.mode;
+  in.setpoint = decision.setpoint;
+  in.feedforward = decision.feedforward;
+  controller->command(in, loop.volts);
+  if (decision.mode == ControlMode::regulate) loop.last_setpoint = decision.setpoint;
+}
+
+// The ground truth's verdict, after `frames` frames; truth is the marker at the end.
+void DockRun::Impl::conclude(DockOutcome& outcome, int frames, double dt, const AxisPose& truth,
+                             const Loop& loop) const {
+  outcome.frames = frames;
+  outcome.sim_time_s = frames * dt;
+  const DockedAt& docked = world->docked();
+  outcome.docked = docked.docked;
+  outcome.time_to_dock_s = docked.time_s;
+  const Setpoint& last = loop.last_setpoint;
+  outcome.final_error_mm = docked.docked ? docked.offset_mm
+                                         : std::hypot(truth.x_mm - last.x_mm, truth.y_mm - last.y_mm,
+                                                      truth.z_mm - last.z_mm);
+}
 
 DockRun::DockRun(const DockScenario& scenario, const DockSettings& settings)
     : impl_(std::make_unique<Impl>(scenario, settings)) {}
@@ -95,24 +184,20 @@ DockOutcome DockRun::run(const FrameSink& sink) {
   Impl& m = *impl_;
   const auto wall_start = std::chrono::steady_clock::now();
   const double dt = 1.0 / m.scenario.fps;
-  const double duration_s = m.settings.duration_s > 0 ? m.settings.duration_s : m.scenario.duration_s;
-  const int max_frames = static_cast<int>(std::ceil(duration_s * m.scenario.fps));
-  const std::size_t n = m.profile.thrusters.size();
+  const int max_frames = m.max_frames();
   DockWorld& sim = *m.world;
+  Loop loop(m.profile.thrusters.size(), m.strategy.params().servo);
   DockOutcome outcome;
   outcome.scenario = m.scenario.name;
   outcome.seed = m.settings.seed;
-  double done_since_s = -1;
-  Setpoint last_setpoint = m.strategy.params().servo;
-  std::vector<double> acting(n, kNeutralVolts), volts(n, kNeutralVolts);
 
   WorldFrame world = sim.render(0, 0);
   int frame = 0;
-  for (; frame < max_frames; ++frame) {
+  while (frame < max_frames) {
     const auto frame_start = std::chrono::steady_clock::now();
     const double t = frame * dt;
     std::future<WorldFrame> next = std::async(std::launch::async, [&, frame, t] {
-      sim.advance(acting, t, dt);
+      sim.advance(loop.acting, t, dt);
       return sim.render(frame + 1, t + dt);
     });
 
@@ -121,75 +206,26 @@ DockOutcome DockRun::run(const FrameSink& sink) {
     row.time_s = t;
     row.T_W_H = world.T_W_H;
     row.truth = world.truth;
-    // Track, decide the docking step, compute the thruster commands. A throw anywhere latches the fail-safe:
-    // every thruster to neutral, the reason in the state.
-    DockDecision decision;
-    try {
-      const auto track_start = std::chrono::steady_clock::now();
-      const TrackResult result = m.tracker.track(view_of(world.images.left), view_of(world.images.right));
-      row.track_ms = ms_since(track_start);
-      row.fitness = result.fitness;
-      row.detected = result.detected;
-      row.estimate = axis_pose(result.T_H_marker, m.R_facing);
-      row.T_cam_marker_estimate = result.T_cam_marker;
-      decision = m.strategy.update({t, true, result.detected, row.estimate, result.fitness});
-      if (decision.neutral) {
-        std::fill(volts.begin(), volts.end(), kNeutralVolts);
-      } else {
-        ControlInput in;
-        in.time_s = t;
-        in.dt_s = frame == 0 ? 0 : dt;
-        in.pose_valid = result.detected;
-        in.pose = row.estimate;
-        in.fitness = result.fitness;
-        in.mode = decision.mode;
-        in.setpoint = decision.setpoint;
-        in.feedforward = decision.feedforward;
-        m.controller->command(in, volts);
-        if (decision.mode == ControlMode::regulate) last_setpoint = decision.setpoint;
-      }
-      if (m.driver) m.driver->send(t, volts);
-    } catch (const std::exception& e) {
-      m.strategy.fail(t, e.what());
-      decision = m.strategy.update({t, true, false, row.estimate, row.fitness});
-      std::fill(volts.begin(), volts.end(), kNeutralVolts);
-    }
+    const DockDecision decision = m.control(world, dt, row, loop);
     row.state = decision.state;
     if (decision.changed) row.event = decision.reason;
-    row.setpoint = last_setpoint;
-    row.volts = volts;
+    row.setpoint = loop.last_setpoint;
+    row.volts = loop.volts;
 
     WorldFrame upcoming = next.get();
     row.thrust_n = sim.vehicle().state().thrust_n;
     row.rod = sim.rod(t + dt);
     row.frame_ms = ms_since(frame_start);
     sink(row, world.images, m.tracker);
-    acting = volts;
+    loop.acting = loop.volts;
     world = std::move(upcoming);
+    ++frame;
 
     outcome.final_state = decision.state;
     outcome.final_reason = decision.reason;
-    if (decision.state != DockState::done)
-      done_since_s = -1;
-    else if (done_since_s < 0)
-      done_since_s = t;
-    if (done_since_s >= 0 && t - done_since_s >= kAfterDoneS) {
-      ++frame;
-      break;
-    }
+    if (loop.over(decision, t)) break;
   }
-  outcome.frames = frame;
-  outcome.sim_time_s = frame * dt;
-  const DockedAt& docked = sim.docked();
-  outcome.docked = docked.docked;
-  outcome.time_to_dock_s = docked.time_s;
-  if (docked.docked) {
-    outcome.final_error_mm = docked.offset_mm;
-  } else {
-    const AxisPose& truth = world.truth;
-    outcome.final_error_mm = std::hypot(truth.x_mm - last_setpoint.x_mm, truth.y_mm - last_setpoint.y_mm,
-                                        truth.z_mm - last_setpoint.z_mm);
-  }
+  m.conclude(outcome, frame, dt, world.truth, loop);
   outcome.wall_s = ms_since(wall_start) / 1000.0;
   return outcome;
 }
