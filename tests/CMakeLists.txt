@@ -31,24 +31,25 @@ foreach(source IN LISTS DUALEYE_TEST_SOURCES)
   endif()
 endforeach()
 
-# ---- Plug-ins for test_plugin and test_dock: small C shared libraries loaded at run time
+# ---- Plug-ins for test_plugin, test_dock and test_cli_dock_plugins: small C shared libraries loaded at run time
 # (dualeye/controller_plugin.h), so the ABI is exercised from C exactly as a vehicle integrator would build against it.
-if(TARGET test_plugin AND TARGET test_dock)
+if(TARGET test_plugin AND TARGET test_dock AND TARGET test_cli_dock_plugins)
   enable_language(C)
-  set(DUALEYE_TEST_PLUGINS example_controller example_driver bad_abi_controller)
+  set(DUALEYE_TEST_PLUGINS example_controller example_driver bad_abi_controller not_a_plugin)
   foreach(plugin IN LISTS DUALEYE_TEST_PLUGINS)
     add_library(plugin_${plugin} MODULE plugins/${plugin}.c)
     target_include_directories(plugin_${plugin} PRIVATE ${PROJECT_SOURCE_DIR}/include)
     set_target_properties(plugin_${plugin} PROPERTIES OUTPUT_NAME ${plugin} PREFIX "" C_STANDARD 11
                                                       C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
   endforeach()
-  foreach(consumer IN ITEMS test_plugin test_dock)
+  foreach(consumer IN ITEMS test_plugin test_dock test_cli_dock_plugins)
     foreach(plugin IN LISTS DUALEYE_TEST_PLUGINS)
       add_dependencies(${consumer} plugin_${plugin})
     endforeach()
     target_compile_definitions(${consumer} PRIVATE
       DUALEYE_EXAMPLE_CONTROLLER="$<TARGET_FILE:plugin_example_controller>"
       DUALEYE_EXAMPLE_DRIVER="$<TARGET_FILE:plugin_example_driver>"
-      DUALEYE_BAD_ABI_CONTROLLER="$<TARGET_FILE:plugin_bad_abi_controller>")
+      DUALEYE_BAD_ABI_CONTROLLER="$<TARGET_FILE:plugin_bad_abi_controller>"
+      DUALEYE_NOT_A_PLUGIN="$<TARGET_FILE:plugin_not_a_plugin>")
   endforeach()
 endif()

@@ -501,7 +501,7 @@ TEST(MakeController, BadValuesNameTheirKey) {
   params.onoff_threshold_mm = 0;
   EXPECT_EQ(invalid_message(params).rfind("control.onoff_threshold_mm:", 0), 0u);
   params = params_for("plugin");
-  EXPECT_EQ(invalid_message(params).rfind("control.plugin_path:", 0), 0u);
+  EXPECT_EQ(invalid_message(params).rfind("control.plugin.path:", 0), 0u);
 }
 
 TEST(MakeController, LinearisationNeedsOneCurvePerThruster) {

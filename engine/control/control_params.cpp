@@ -38,7 +38,7 @@ void validate(const ControlParams& params) {
   for (const std::string& name : controller_names()) known = known || name == params.law;
   if (!known) reject("law", "unknown '" + params.law + "' (known: " + known_laws() + ")");
   if (params.law == "plugin" && params.plugin_path.empty())
-    reject("plugin_path", "required when control.law is 'plugin'");
+    reject("plugin.path", "required when control.law is 'plugin'");
   check_gains("kp", params.kp);
   check_gains("ki", params.ki);
   check_gains("kd", params.kd);

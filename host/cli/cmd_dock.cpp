@@ -46,6 +46,7 @@ dock::DockSettings settings_from(const DockOptions& o) {
     settings.vehicle = file.dock.vehicle;
     settings.driver_path = file.dock.driver_path;
     settings.driver_params = file.dock.driver_params;
+    settings.config_file = o.config;
   }
   if (!o.backend.empty()) settings.tracker.backend = o.backend;
   if (!o.vehicle.empty()) settings.vehicle = o.vehicle;

@@ -8,8 +8,8 @@
 
 #include <Eigen/Geometry>
 
+#include "host/dock/dock_setup.hpp"
 #include "host/dock/dock_world.hpp"
-#include "host/io/errors.hpp"
 #include "host/io/image_view.hpp"
 #include "host/sim/vehicle.hpp"
 
@@ -49,9 +49,11 @@ struct DockRun::Impl {
   DockSettings settings;
   Eigen::Quaterniond R_facing;
   sim::VehicleProfile profile;
-  Tracker tracker;
+  // The plug-ins load before the tracker starts its fitness backend: a config error stops the run before any
+  // device is touched, and its line is the only one on stderr.
   std::unique_ptr<ThrusterController> controller;
   std::unique_ptr<ThrusterDriver> driver;
+  Tracker tracker;
   DockingStrategy strategy;
   std::optional<DockWorld> world;
   std::string controller_name;
@@ -60,43 +62,16 @@ struct DockRun::Impl {
       : scenario(sc),
         settings(se),
         R_facing(default_T_H_cam().rotation),
-        profile(load_profile(sc, se)),
-        tracker(sc.scene.rig, sc.scene.marker, tracker_config(se)),
-        strategy(docking_params(sc, se)) {
-    ControlParams control = settings.control;
-    if (!settings.law_from_user && !scenario.law.empty()) control.law = scenario.law;
-    std::vector<ThrustCurve> curves;
-    for (const ThrusterSpec& thruster : profile.thrusters) curves.push_back(sim::measure_thrust_curve(thruster));
-    try {
-      controller = make_controller(control, profile.thrusters, curves);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
-    controller_name = controller->name();
-    if (!settings.driver_path.empty())
-      driver = load_driver(settings.driver_path, settings.driver_params, profile.thrusters);
+        profile(dock_vehicle(sc, se)),
+        controller(dock_controller(sc, se, profile.thrusters)),
+        driver(dock_driver(se, profile.thrusters)),
+        tracker(dock_tracker(sc, se)),
+        strategy(dock_docking_params(sc, se)),
+        controller_name(controller->name()) {
     Setpoint dock_setpoint = strategy.params().servo;
     dock_setpoint.x_mm = strategy.params().dock_x_mm;
     const StationGeometry station;
     world.emplace(scenario, profile, station, rod_tip_H_mm(station, dock_setpoint, R_facing), settings.seed);
-  }
-
-  static sim::VehicleProfile load_profile(const DockScenario& sc, const DockSettings& se) {
-    try {
-      return sim::find_vehicle(se.vehicle.empty() ? sc.vehicle : se.vehicle);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
-  }
-  static TrackerConfig tracker_config(const DockSettings& se) {
-    TrackerConfig config = se.tracker;
-    config.ga.seed = static_cast<unsigned>(se.seed);
-    return config;
-  }
-  static DockingParams docking_params(const DockScenario& sc, const DockSettings& se) {
-    DockingParams params = se.docking;
-    params.not_before_s = std::max(params.not_before_s, sc.not_before_s);
-    return params;
   }
 
   int max_frames() const {

@@ -25,6 +25,7 @@ struct DockSettings {
   DockingParams docking;   // the scenario's not_before_s is added on top
   std::string vehicle;     // "" keeps the scenario's
   std::string driver_path, driver_params;  // an optional thruster-driver plug-in that receives every command
+  std::string config_file;  // the config the settings came from, named in a plug-in's load error ("": none)
   std::uint64_t seed = 1;  // start pose, station heading, sensor noise, bubbles and the GA seed of this run
   double duration_s = 0;   // > 0: end the run by then instead of the scenario's duration
 };
@@ -66,8 +67,8 @@ using FrameSink = std::function<void(const DockFrame& row, const sim::StereoFram
 
 class DockRun {
  public:
-  // Throws UsageError for an unusable setting (naming the key) and std::runtime_error for a plug-in that does
-  // not load.
+  // Throws UsageError for an unusable setting, naming the key: a plug-in that does not load or start is one
+  // ("<config_file>: control.plugin.path: <path>: cannot load: ...").
   DockRun(const DockScenario& scenario, const DockSettings& settings);
   ~DockRun();
   const std::vector<ThrusterSpec>& thrusters() const;

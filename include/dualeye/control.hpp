@@ -107,8 +107,8 @@ struct ControlParams {
   AxisValues sta_k1{0.006, 0.004, 0.006, 0.006};     // effort per (mm/s)^1/2 or (deg/s)^1/2
   AxisValues sta_k2{0.001, 0.001, 0.002, 0.001};     // effort per s
   bool linearise_dead_band = true;  // map desired thrust through the measured ThrustCurve (papers' 4.2.1)
-  std::string plugin_path;          // law: plugin, the shared library to load
-  std::string plugin_params;        // passed to the plug-in's create function as text
+  std::string plugin_path;          // law: plugin, the shared library to load (control.plugin.path)
+  std::string plugin_params;        // passed to the plug-in's create function as text (control.plugin.params)
 };
 
 // Throws std::invalid_argument naming the key ("control.kp[1]", "control.law") when a value is unusable.

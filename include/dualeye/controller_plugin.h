@@ -1,6 +1,8 @@
 /* The stable C ABI for a vehicle integrator's own thruster controller or thruster driver, loaded at run time
- * from a shared library named in the config (control.plugin_path, control.driver_path), so that dualeye is
- * never rebuilt for a vehicle. Plain C types only; every struct starts with its ABI version.
+ * from a shared library named in the config (control.plugin.path, control.driver.path), so that dualeye is
+ * never rebuilt for a vehicle. Plain C types only; every struct starts with its ABI version. A library that does
+ * not load, lacks a symbol, reports another ABI version or returns NULL from create stops `dualeye dock` with
+ * exit code 2 and one line naming the key; a failing call during the run latches the fail-safe instead.
  *
  * Units and frames: millimetres, degrees, seconds, volts. Poses are the marker in the vehicle frame H
  * (x forward, y starboard, z down). Axis order: x, y, z, yaw. Command voltages 0..5 V, 2.5 V neutral; below

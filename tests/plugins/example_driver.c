@@ -1,5 +1,5 @@
 /* A driver plug-in for test_plugin: keeps the last command it was sent, for the test to query through dlsym.
- * params: "fail=<n>" makes send return n. */
+ * params: "fail=<n>" makes send return n, "null" makes create fail. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -23,7 +23,7 @@ void* dualeye_driver_create(const dualeye_thruster* thrusters, uint32_t thruster
   example_driver* self;
   const char* fail = strstr(params, "fail=");
   (void)thrusters;
-  if (thruster_count > MAX_THRUSTERS) return NULL;
+  if (thruster_count > MAX_THRUSTERS || strstr(params, "null")) return NULL;
   self = calloc(1, sizeof *self);
   if (!self) return NULL;
   if (fail) self->fail = atoi(fail + strlen("fail="));

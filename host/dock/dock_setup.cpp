@@ -1,0 +1,69 @@
+#include "host/dock/dock_setup.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "host/io/errors.hpp"
+
+namespace dualeye::dock {
+namespace {
+
+// A plug-in's path is a config value, so a plug-in that does not load or start is a config error (exit 2). The
+// engine's message starts with the path: "<file>: control.plugin.path: /x/y.so: cannot load: ...".
+[[noreturn]] void plugin_failed(const DockSettings& settings, const char* key, const std::exception& e) {
+  const std::string file = settings.config_file.empty() ? "" : settings.config_file + ": ";
+  throw UsageError(file + key + ": " + e.what());
+}
+
+}  // namespace
+
+sim::VehicleProfile dock_vehicle(const DockScenario& scenario, const DockSettings& settings) {
+  try {
+    return sim::find_vehicle(settings.vehicle.empty() ? scenario.vehicle : settings.vehicle);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+}
+
+Tracker dock_tracker(const DockScenario& scenario, const DockSettings& settings) {
+  TrackerConfig config = settings.tracker;
+  config.ga.seed = static_cast<unsigned>(settings.seed);
+  try {
+    return Tracker(scenario.scene.rig, scenario.scene.marker, config);
+  } catch (const std::invalid_argument& e) {  // --backend is checked here, as in `dualeye track`
+    throw UsageError(e.what());
+  }
+}
+
+DockingParams dock_docking_params(const DockScenario& scenario, const DockSettings& settings) {
+  DockingParams params = settings.docking;
+  params.not_before_s = std::max(params.not_before_s, scenario.not_before_s);
+  return params;
+}
+
+std::unique_ptr<ThrusterController> dock_controller(const DockScenario& scenario, const DockSettings& settings,
+                                                    const std::vector<ThrusterSpec>& thrusters) {
+  ControlParams control = settings.control;
+  if (!settings.law_from_user && !scenario.law.empty()) control.law = scenario.law;
+  std::vector<ThrustCurve> curves;
+  for (const ThrusterSpec& thruster : thrusters) curves.push_back(sim::measure_thrust_curve(thruster));
+  try {
+    return make_controller(control, thrusters, curves);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  } catch (const std::runtime_error& e) {  // make_controller's only runtime_error: a plug-in (control.hpp)
+    plugin_failed(settings, "control.plugin.path", e);
+  }
+}
+
+std::unique_ptr<ThrusterDriver> dock_driver(const DockSettings& settings, const std::vector<ThrusterSpec>& thrusters) {
+  if (settings.driver_path.empty()) return nullptr;
+  try {
+    return load_driver(settings.driver_path, settings.driver_params, thrusters);
+  } catch (const std::runtime_error& e) {
+    plugin_failed(settings, "control.driver.path", e);
+  }
+}
+
+}  // namespace dualeye::dock

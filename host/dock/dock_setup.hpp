@@ -1,0 +1,27 @@
+// The parts of a DockRun made from the scenario and the user's settings. Each throws UsageError, one line
+// naming the key or option, when a setting is unusable (dock_run.hpp).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "dualeye/control.hpp"
+#include "dualeye/docking.hpp"
+#include "dualeye/tracker.hpp"
+#include "host/dock/dock_run.hpp"
+#include "host/dock/dock_scenario.hpp"
+#include "host/sim/vehicle.hpp"
+
+namespace dualeye::dock {
+
+sim::VehicleProfile dock_vehicle(const DockScenario& scenario, const DockSettings& settings);
+Tracker dock_tracker(const DockScenario& scenario, const DockSettings& settings);
+DockingParams dock_docking_params(const DockScenario& scenario, const DockSettings& settings);
+// The law the settings or else the scenario name; a plug-in that will not load or start names
+// control.plugin.path.
+std::unique_ptr<ThrusterController> dock_controller(const DockScenario& scenario, const DockSettings& settings,
+                                                    const std::vector<ThrusterSpec>& thrusters);
+// Null when no driver is set; one that will not load or start names control.driver.path.
+std::unique_ptr<ThrusterDriver> dock_driver(const DockSettings& settings, const std::vector<ThrusterSpec>& thrusters);
+
+}  // namespace dualeye::dock

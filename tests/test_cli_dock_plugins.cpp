@@ -1,0 +1,104 @@
+// `dualeye dock` with controller and driver plug-ins that cannot be used, through the binary and the real shared
+// libraries of tests/plugins: each way a plug-in fails to load or start is a config error (exit 2) whose one
+// stderr line names the config file, the key, the path and what is wrong with it.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "support/test_support.hpp"
+
+namespace dualeye {
+namespace {
+
+using test::expect_failure;
+using test::run_dualeye;
+using test::ScratchDir;
+using test::write_text;
+
+constexpr const char* kMissingFile = "/nonexistent/dualeye_no_such_plugin.so";
+
+struct Case {
+  std::string path, params;
+  std::string expected;  // the engine's words after "<path>: "
+};
+
+// The cases every plug-in kind shares: the library does not load, or is not a dualeye plug-in at all.
+std::vector<Case> load_failures(const std::string& text_file) {
+  return {{kMissingFile, "", "cannot load: "},
+          {text_file, "", "cannot load: "},
+          {DUALEYE_NOT_A_PLUGIN, "", "missing symbol dualeye_plugin_abi_version"},
+          {DUALEYE_BAD_ABI_CONTROLLER, "", "ABI version 7, expected 1"}};
+}
+
+class DockPluginCli : public ::testing::Test {
+ protected:
+  DockPluginCli() : dir_("dock-cli-plugin") {
+    write_text(text_file(), "not a shared library\n");
+  }
+  std::string text_file() const { return dir_ / "notes.so"; }
+  std::string config() const { return dir_ / "cfg.yml"; }
+  std::string out() const { return dir_ / "out"; }
+
+  // `section` is the YAML under control:, e.g. "law: plugin, plugin: {path: ..., params: ...}".
+  test::CommandResult dock(const std::string& section, const std::string& extra = "") const {
+    write_text(config(), "control: {" + section + "}\n");
+    return run_dualeye("dock --config '" + config() + "' --duration 0.2 --out '" + (dir_ / "out") + "'" + extra);
+  }
+  static std::string entry(const Case& c) { return "{path: '" + c.path + "', params: '" + c.params + "'}"; }
+  // The one line: "<config>: <key>: <path>: <what>".
+  std::string named(const char* key, const Case& c) const {
+    return config() + ": " + key + ": " + c.path + ": " + c.expected;
+  }
+
+ private:
+  ScratchDir dir_;
+};
+
+TEST_F(DockPluginCli, AControllerThatCannotBeUsedIsAConfigError) {
+  std::vector<Case> cases = load_failures(text_file());
+  // The driver plug-in has no controller functions; "null" makes the example controller's create fail.
+  cases.push_back({DUALEYE_EXAMPLE_DRIVER, "", "missing symbol dualeye_controller_create"});
+  cases.push_back({DUALEYE_EXAMPLE_CONTROLLER, "null", "dualeye_controller_create returned NULL"});
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.path + " " + c.params);
+    expect_failure(dock("law: plugin, plugin: " + entry(c)), 2, named("control.plugin.path", c));
+  }
+}
+
+TEST_F(DockPluginCli, ADriverThatCannotBeUsedIsAConfigError) {
+  std::vector<Case> cases = load_failures(text_file());
+  cases.push_back({DUALEYE_EXAMPLE_CONTROLLER, "", "missing symbol dualeye_driver_send"});
+  cases.push_back({DUALEYE_EXAMPLE_DRIVER, "null", "dualeye_driver_create returned NULL"});
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.path + " " + c.params);
+    expect_failure(dock("driver: " + entry(c)), 2, named("control.driver.path", c));
+  }
+}
+
+// --runs loads the plug-in in every worker; the first failure is the one reported, on its own line.
+TEST_F(DockPluginCli, ParallelRunsReportTheFailureOnce) {
+  const Case c{kMissingFile, "", "cannot load: "};
+  expect_failure(dock("law: plugin, plugin: " + entry(c), " --runs 3 --threads 2"), 2,
+                 named("control.plugin.path", c));
+}
+
+// --law plugin names the config key that is missing, as the config file spells it.
+TEST_F(DockPluginCli, PluginLawWithoutAPathNamesTheKey) {
+  const auto r = run_dualeye("dock --law plugin --duration 0.2 --out '" + out() + "'");
+  expect_failure(r, 2, "control.plugin.path: required when control.law is 'plugin'");
+}
+
+// A plug-in that loads but fails during the run is not a config error: the loop latches the fail-safe, the run
+// ends normally and says why (docs/docking.md).
+TEST_F(DockPluginCli, AFailingCallDuringTheRunLatchesTheFailSafe) {
+  const auto r = dock(std::string("law: plugin, plugin: {path: '") + DUALEYE_EXAMPLE_CONTROLLER + "', params: 'fail=3'}");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find(std::string("not docked (failsafe: ") + DUALEYE_EXAMPLE_CONTROLLER +
+                       ": dualeye_controller_command returned 3)"),
+            std::string::npos)
+      << r.out;
+}
+
+}  // namespace
+}  // namespace dualeye
