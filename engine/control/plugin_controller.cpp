@@ -10,17 +10,16 @@
 namespace dualeye {
 namespace {
 
-using CreateFn = void* (*)(const dualeye_thruster*, std::uint32_t, const char*);
+constexpr const char* kCreate = "dualeye_controller_create";
 using CommandFn = int (*)(void*, const dualeye_control_input*, double*);
-using DestroyFn = void (*)(void*);
 
 class PluginController final : public ThrusterController {
  public:
   PluginController(const std::string& path, const std::string& params, const std::vector<ThrusterSpec>& thrusters)
       : library_(path),
-        create_(library_.function<CreateFn>("dualeye_controller_create")),
+        create_(library_.function<PluginCreateFn>(kCreate)),
         command_(library_.function<CommandFn>("dualeye_controller_command")),
-        destroy_(library_.function<DestroyFn>("dualeye_controller_destroy")),
+        destroy_(library_.function<PluginDestroyFn>("dualeye_controller_destroy")),
         params_(params),
         thrusters_(thrusters),
         buffer_(thrusters.size()) {
@@ -43,21 +42,16 @@ class PluginController final : public ThrusterController {
   void command(const ControlInput& in, std::span<double> volts) override;
 
  private:
-  void* create() const {
-    const std::vector<dualeye_thruster> c = c_thrusters(thrusters_);
-    void* self = create_(c.data(), static_cast<std::uint32_t>(c.size()), params_.c_str());
-    if (!self) throw std::runtime_error(library_.path() + ": dualeye_controller_create returned NULL");
-    return self;
-  }
+  void* create() const { return create_instance(library_, create_, kCreate, thrusters_, params_); }
   [[noreturn]] void fail(std::span<double> volts, const std::string& why) const {
     std::fill(volts.begin(), volts.end(), kNeutralVolts);
     throw std::runtime_error(library_.path() + ": " + why);
   }
 
   PluginLibrary library_;  // first member: closed only after the instance below is destroyed
-  CreateFn create_;
+  PluginCreateFn create_;
   CommandFn command_;
-  DestroyFn destroy_;
+  PluginDestroyFn destroy_;
   std::string params_;
   std::vector<ThrusterSpec> thrusters_;
   std::vector<double> buffer_;

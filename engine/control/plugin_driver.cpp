@@ -6,22 +6,17 @@
 namespace dualeye {
 namespace {
 
-using CreateFn = void* (*)(const dualeye_thruster*, std::uint32_t, const char*);
+constexpr const char* kCreate = "dualeye_driver_create";
 using SendFn = int (*)(void*, double, const double*, std::uint32_t);
-using DestroyFn = void (*)(void*);
 
 class PluginDriver final : public ThrusterDriver {
  public:
   PluginDriver(const std::string& path, const std::string& params, const std::vector<ThrusterSpec>& thrusters)
       : library_(path),
         send_(library_.function<SendFn>("dualeye_driver_send")),
-        destroy_(library_.function<DestroyFn>("dualeye_driver_destroy")),
-        count_(thrusters.size()) {
-    const auto create = library_.function<CreateFn>("dualeye_driver_create");
-    const std::vector<dualeye_thruster> c = c_thrusters(thrusters);
-    self_ = create(c.data(), static_cast<std::uint32_t>(c.size()), params.c_str());
-    if (!self_) throw std::runtime_error(path + ": dualeye_driver_create returned NULL");
-  }
+        destroy_(library_.function<PluginDestroyFn>("dualeye_driver_destroy")),
+        count_(thrusters.size()),
+        self_(create_instance(library_, library_.function<PluginCreateFn>(kCreate), kCreate, thrusters, params)) {}
   ~PluginDriver() override { destroy_(self_); }
   PluginDriver(const PluginDriver&) = delete;
   PluginDriver& operator=(const PluginDriver&) = delete;
@@ -37,9 +32,9 @@ class PluginDriver final : public ThrusterDriver {
  private:
   PluginLibrary library_;  // first member: closed only after the instance is destroyed
   SendFn send_;
-  DestroyFn destroy_;
+  PluginDestroyFn destroy_;
   std::size_t count_;
-  void* self_ = nullptr;
+  void* self_;
 };
 
 }  // namespace

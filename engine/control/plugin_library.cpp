@@ -50,6 +50,10 @@ void* PluginLibrary::symbol(const char* name) const {
   return address;
 }
 
+namespace {
+
+// The thrusters as the C ABI sees them. The names point into `thrusters`, so the result is only good while
+// that vector lives unchanged; it is built right before each create call.
 std::vector<dualeye_thruster> c_thrusters(const std::vector<ThrusterSpec>& thrusters) {
   std::vector<dualeye_thruster> out;
   out.reserve(thrusters.size());
@@ -63,6 +67,16 @@ std::vector<dualeye_thruster> c_thrusters(const std::vector<ThrusterSpec>& thrus
     out.push_back(t);
   }
   return out;
+}
+
+}  // namespace
+
+void* create_instance(const PluginLibrary& library, PluginCreateFn create, const char* name,
+                      const std::vector<ThrusterSpec>& thrusters, const std::string& params) {
+  const std::vector<dualeye_thruster> c = c_thrusters(thrusters);
+  void* self = create(c.data(), static_cast<std::uint32_t>(c.size()), params.c_str());
+  if (!self) throw std::runtime_error(library.path() + ": " + name + " returned NULL");
+  return self;
 }
 
 }  // namespace dualeye

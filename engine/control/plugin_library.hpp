@@ -39,8 +39,13 @@ class PluginLibrary {
   void* handle_ = nullptr;
 };
 
-// The thrusters as the C ABI sees them. The names point into `thrusters`, so the result is only good while
-// that vector lives unchanged; it is built right before each create call.
-std::vector<dualeye_thruster> c_thrusters(const std::vector<ThrusterSpec>& thrusters);
+// dualeye_controller_create and dualeye_driver_create.
+using PluginCreateFn = void* (*)(const dualeye_thruster*, std::uint32_t, const char*);
+using PluginDestroyFn = void (*)(void*);
+
+// A new plug-in instance: calls `create` (the library's function `name`) with the thrusters and the params text.
+// Throws std::runtime_error "<path>: <name> returned NULL".
+void* create_instance(const PluginLibrary& library, PluginCreateFn create, const char* name,
+                      const std::vector<ThrusterSpec>& thrusters, const std::string& params);
 
 }  // namespace dualeye
