@@ -109,6 +109,11 @@ TEST(DockCli, BadConfigKeysAreNamed) {
   }
 }
 
+TEST(DockCli, UnknownBackendIsAUsageError) {
+  ScratchDir dir("dock-cli-backend");
+  test::expect_failure(run_dualeye("dock --backend gpu --out '" + (dir / "out") + "'"), 2, "backend: unknown 'gpu'");
+}
+
 TEST(DockCli, UnknownVehicleIsAUsageError) {
   ScratchDir dir("dock-cli-vehicle");
   const auto r = run_dualeye("dock --vehicle submarine --out '" + (dir / "out") + "'");
