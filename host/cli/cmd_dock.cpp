@@ -77,7 +77,7 @@ std::string describe(const dock::DockOutcome& run) {
   return text;
 }
 
-// One run into `dir`. progress: a per-frame progress line (single runs only).
+// One run into `dir`. progress_line: a per-frame progress line (single runs only).
 dock::DockOutcome run_one(const dock::DockScenario& scenario, const dock::DockSettings& settings,
                           const std::filesystem::path& dir, bool video, bool progress_line,
                           std::string* vehicle_controller) {
@@ -106,6 +106,54 @@ dock::DockOutcome run_one(const dock::DockScenario& scenario, const dock::DockSe
   return outcome;
 }
 
+// --runs N: seeds S..S+N-1 on --threads workers, each into run-<seed>/; the first failure stops the others and
+// is rethrown.
+void run_many(const DockOptions& o, const dock::DockScenario& scenario, const dock::DockSettings& base,
+              const std::filesystem::path& out, dock::DockSummary& summary) {
+  summary.runs.resize(o.runs);
+  const int workers = std::clamp(o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency()),
+                                 1, o.runs);
+  std::atomic<int> next{0}, finished{0};
+  std::mutex lock;
+  std::exception_ptr failure;
+  Progress progress("dock " + scenario.name, o.runs, Progress::Unit::runs);
+  auto worker = [&] {
+    for (int i = next++; i < o.runs; i = next++) {
+      try {
+        dock::DockSettings settings = base;
+        settings.seed = o.seed + i;
+        const auto dir = make_dir(out / ("run-" + std::to_string(settings.seed)));
+        std::string controller;
+        const dock::DockOutcome outcome = run_one(scenario, settings, dir, o.video, false, &controller);
+        const std::lock_guard<std::mutex> guard(lock);
+        summary.runs[i] = outcome;
+        summary.controller = controller;
+        std::fprintf(stderr, "\nseed %llu: %s\n", static_cast<unsigned long long>(settings.seed),
+                     describe(outcome).c_str());
+        progress.update(++finished);
+      } catch (...) {
+        const std::lock_guard<std::mutex> guard(lock);
+        if (!failure) failure = std::current_exception();
+        next = o.runs;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int w = 0; w < workers; ++w) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  progress.finish(o.runs);
+}
+
+void print_stats(const std::string& scenario, const std::vector<dock::DockOutcome>& runs) {
+  const dock::SummaryStats stats = dock::summary_stats(runs);
+  char median_time[32] = "-";
+  if (stats.docked > 0) std::snprintf(median_time, sizeof median_time, "%.1f s", stats.median_time_to_dock_s);
+  std::printf("%s: %d of %zu runs docked (%.0f %%), median time to dock %s, median final error %.1f mm\n",
+              scenario.c_str(), stats.docked, runs.size(), 100 * stats.success_rate, median_time,
+              stats.median_final_error_mm);
+}
+
 int run_dock(const DockOptions& o) {
   const dock::DockScenario& scenario = dock::find_dock_scenario(o.scenario);
   const dock::DockSettings base = settings_from(o);
@@ -114,50 +162,12 @@ int run_dock(const DockOptions& o) {
   summary.scenario = scenario.name;
   summary.vehicle = base.vehicle.empty() ? scenario.vehicle : base.vehicle;
   summary.seed = o.seed;
-
   if (o.runs == 1) {
     summary.runs.push_back(run_one(scenario, base, out, o.video, true, &summary.controller));
     std::printf("%s: %s\n", scenario.name.c_str(), describe(summary.runs.back()).c_str());
   } else {
-    summary.runs.resize(o.runs);
-    const int workers = std::clamp(o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency()),
-                                   1, o.runs);
-    std::atomic<int> next{0}, finished{0};
-    std::mutex lock;
-    std::exception_ptr failure;
-    Progress progress("dock " + scenario.name, o.runs, Progress::Unit::runs);
-    auto worker = [&] {
-      for (int i = next++; i < o.runs; i = next++) {
-        try {
-          dock::DockSettings settings = base;
-          settings.seed = o.seed + i;
-          const auto dir = make_dir(out / ("run-" + std::to_string(settings.seed)));
-          std::string controller;
-          const dock::DockOutcome outcome = run_one(scenario, settings, dir, o.video, false, &controller);
-          const std::lock_guard<std::mutex> guard(lock);
-          summary.runs[i] = outcome;
-          summary.controller = controller;
-          std::fprintf(stderr, "\nseed %llu: %s\n", static_cast<unsigned long long>(settings.seed),
-                       describe(outcome).c_str());
-          progress.update(++finished);
-        } catch (...) {
-          const std::lock_guard<std::mutex> guard(lock);
-          if (!failure) failure = std::current_exception();
-          next = o.runs;
-        }
-      }
-    };
-    std::vector<std::thread> pool;
-    for (int w = 0; w < workers; ++w) pool.emplace_back(worker);
-    for (std::thread& t : pool) t.join();
-    if (failure) std::rethrow_exception(failure);
-    progress.finish(o.runs);
-    const dock::SummaryStats stats = dock::summary_stats(summary.runs);
-    char median_time[32] = "-";
-    if (stats.docked > 0) std::snprintf(median_time, sizeof median_time, "%.1f s", stats.median_time_to_dock_s);
-    std::printf("%s: %d of %d runs docked (%.0f %%), median time to dock %s, median final error %.1f mm\n",
-                scenario.name.c_str(), stats.docked, o.runs, 100 * stats.success_rate, median_time,
-                stats.median_final_error_mm);
+    run_many(o, scenario, base, out, summary);
+    print_stats(scenario.name, summary.runs);
   }
   write_summary_json((out / "summary.json").string(), summary);
   std::printf("wrote %s (summary.json, %s)\n", out.string().c_str(),
