@@ -23,19 +23,9 @@ struct Case {
   std::string expected;  // the engine's words after "<path>: "
 };
 
-// The cases every plug-in kind shares: the library does not load, or is not a dualeye plug-in at all.
-std::vector<Case> load_failures(const std::string& text_file) {
-  return {{kMissingFile, "", "cannot load: "},
-          {text_file, "", "cannot load: "},
-          {DUALEYE_NOT_A_PLUGIN, "", "missing symbol dualeye_plugin_abi_version"},
-          {DUALEYE_BAD_ABI_CONTROLLER, "", "ABI version 7, expected 1"}};
-}
-
 class DockPluginCli : public ::testing::Test {
  protected:
-  DockPluginCli() : dir_("dock-cli-plugin") {
-    write_text(text_file(), "not a shared library\n");
-  }
+  DockPluginCli() : dir_("dock-cli-plugin") { write_text(text_file(), "not a shared library\n"); }
   std::string text_file() const { return dir_ / "notes.so"; }
   std::string config() const { return dir_ / "cfg.yml"; }
   std::string out() const { return dir_ / "out"; }
@@ -43,7 +33,7 @@ class DockPluginCli : public ::testing::Test {
   // `section` is the YAML under control:, e.g. "law: plugin, plugin: {path: ..., params: ...}".
   test::CommandResult dock(const std::string& section, const std::string& extra = "") const {
     write_text(config(), "control: {" + section + "}\n");
-    return run_dualeye("dock --config '" + config() + "' --duration 0.2 --out '" + (dir_ / "out") + "'" + extra);
+    return run_dualeye("dock --config '" + config() + "' --duration 0.2 --out '" + out() + "'" + extra);
   }
   static std::string entry(const Case& c) { return "{path: '" + c.path + "', params: '" + c.params + "'}"; }
   // The one line: "<config>: <key>: <path>: <what>".
@@ -51,29 +41,35 @@ class DockPluginCli : public ::testing::Test {
     return config() + ": " + key + ": " + c.path + ": " + c.expected;
   }
 
+  // The library does not load, or is no dualeye plug-in at all, or is one of `kind_cases`: each through the
+  // binary with the plug-in given as `yaml` + its entry, an exit 2 naming `key`.
+  void expect_config_errors(const char* key, const std::string& yaml, const std::vector<Case>& kind_cases) const {
+    std::vector<Case> cases = {{kMissingFile, "", "cannot load: "},
+                               {text_file(), "", "cannot load: "},
+                               {DUALEYE_NOT_A_PLUGIN, "", "missing symbol dualeye_plugin_abi_version"},
+                               {DUALEYE_BAD_ABI_CONTROLLER, "", "ABI version 7, expected 1"}};
+    cases.insert(cases.end(), kind_cases.begin(), kind_cases.end());
+    for (const Case& c : cases) {
+      SCOPED_TRACE(c.path + " " + c.params);
+      expect_failure(dock(yaml + entry(c)), 2, named(key, c));
+    }
+  }
+
  private:
   ScratchDir dir_;
 };
 
+// The driver plug-in has no controller functions; "null" makes the example controller's create fail.
 TEST_F(DockPluginCli, AControllerThatCannotBeUsedIsAConfigError) {
-  std::vector<Case> cases = load_failures(text_file());
-  // The driver plug-in has no controller functions; "null" makes the example controller's create fail.
-  cases.push_back({DUALEYE_EXAMPLE_DRIVER, "", "missing symbol dualeye_controller_create"});
-  cases.push_back({DUALEYE_EXAMPLE_CONTROLLER, "null", "dualeye_controller_create returned NULL"});
-  for (const Case& c : cases) {
-    SCOPED_TRACE(c.path + " " + c.params);
-    expect_failure(dock("law: plugin, plugin: " + entry(c)), 2, named("control.plugin.path", c));
-  }
+  expect_config_errors("control.plugin.path", "law: plugin, plugin: ",
+                       {{DUALEYE_EXAMPLE_DRIVER, "", "missing symbol dualeye_controller_create"},
+                        {DUALEYE_EXAMPLE_CONTROLLER, "null", "dualeye_controller_create returned NULL"}});
 }
 
 TEST_F(DockPluginCli, ADriverThatCannotBeUsedIsAConfigError) {
-  std::vector<Case> cases = load_failures(text_file());
-  cases.push_back({DUALEYE_EXAMPLE_CONTROLLER, "", "missing symbol dualeye_driver_send"});
-  cases.push_back({DUALEYE_EXAMPLE_DRIVER, "null", "dualeye_driver_create returned NULL"});
-  for (const Case& c : cases) {
-    SCOPED_TRACE(c.path + " " + c.params);
-    expect_failure(dock("driver: " + entry(c)), 2, named("control.driver.path", c));
-  }
+  expect_config_errors("control.driver.path", "driver: ",
+                       {{DUALEYE_EXAMPLE_CONTROLLER, "", "missing symbol dualeye_driver_send"},
+                        {DUALEYE_EXAMPLE_DRIVER, "null", "dualeye_driver_create returned NULL"}});
 }
 
 // --runs loads the plug-in in every worker; the first failure is the one reported, on its own line.
