@@ -7,8 +7,8 @@
 #include <string>
 
 #include "engine/fitness/agreement.hpp"
-#include "engine/fitness/backend.hpp"
-#include "engine/fitness/fallback_backend.hpp"
+#include "engine/tracker/fallback_backend.hpp"
+#include "engine/tracker/make_backend.hpp"
 #include "host/perf/bench_frame.hpp"
 
 namespace dualeye {

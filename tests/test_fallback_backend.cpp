@@ -3,8 +3,8 @@
 // so the test needs no GPU; test_vulkan_backend does the same through the real Vulkan backend.
 #include <gtest/gtest.h>
 
-#include "engine/fitness/fallback_backend.hpp"
 #include "engine/fitness/reference_backend.hpp"
+#include "engine/tracker/fallback_backend.hpp"
 #include "engine/vulkan/vulkan_backend.hpp"
 #include "host/perf/bench_frame.hpp"
 

@@ -14,6 +14,7 @@
 #include "engine/fitness/disk_counts.hpp"
 #include "engine/fitness/reference_backend.hpp"
 #include "engine/segmentation/segmented_image.hpp"
+#include "engine/tracker/make_backend.hpp"
 #include "host/io/image_view.hpp"
 
 namespace dualeye {

@@ -11,9 +11,10 @@
 #include <vector>
 
 #include "dualeye/tracker.hpp"
-#include "engine/fitness/fallback_backend.hpp"
-#include "engine/ga/wide_search.hpp"
 #include "engine/segmentation/segmented_image.hpp"
+#include "engine/tracker/fallback_backend.hpp"
+#include "engine/tracker/make_backend.hpp"
+#include "engine/tracker/wide_search.hpp"
 #include "engine/vulkan/vulkan_backend.hpp"
 #include "host/io/config_file.hpp"
 #include "host/io/errors.hpp"

@@ -27,9 +27,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/fitness/backend.hpp"
-#include "engine/fitness/fallback_backend.hpp"
 #include "engine/fitness/reference_backend.hpp"
+#include "engine/tracker/fallback_backend.hpp"
+#include "engine/tracker/make_backend.hpp"
 #include "engine/vulkan/vulkan_backend.hpp"
 #include "host/perf/bench_frame.hpp"
 #include "host/sim/scene.hpp"

@@ -2,7 +2,6 @@
 // one line per stage.
 #pragma once
 
-#include <memory>
 #include <vector>
 
 #include "dualeye/config.hpp"
@@ -23,11 +22,5 @@ class PoseSearch {
   // The genes of the population best() came from (islands: the leader's), as evolved on the last frame.
   virtual std::vector<Gene> population() const = 0;
 };
-
-// islands: IslandSearch. wide: WideSearch, on the device when `backend` scores on Vulkan; the backend must
-// outlive the search. Throws std::invalid_argument for an unknown params.search.
-std::unique_ptr<PoseSearch> make_pose_search(const GeneCodec& codec, const GaParams& params,
-                                             const std::vector<Eigen::Vector3d>& pivots_marker_mm,
-                                             FitnessBackend& backend);
 
 }  // namespace dualeye

@@ -13,10 +13,11 @@
 #include "engine/filter/pose_filter.hpp"
 #include "engine/fitness/backend.hpp"
 #include "engine/ga/elite_count.hpp"
-#include "engine/ga/pose_search.hpp"
 #include "engine/geometry/sphere_projection.hpp"
 #include "engine/refine/refine_pose.hpp"
 #include "engine/segmentation/segmented_image.hpp"
+#include "engine/tracker/make_backend.hpp"
+#include "engine/tracker/make_pose_search.hpp"
 #include "engine/tracker/pose_uncertainty.hpp"
 
 namespace dualeye {

@@ -47,7 +47,7 @@ class VulkanBackend final : public FitnessBackend {
   PoseTraces trace(std::span<const Transform> T_cam_marker);
   const VulkanDeviceInfo& device() const;
   // The device and its fitness kernel (frame set by set_frame), for work that stays on the device across
-  // calls (engine/ga/wide_search.hpp keeps a whole population there).
+  // calls (engine/tracker/wide_search.hpp keeps a whole population there).
   vk::VulkanContext& context();
   vk::FitnessKernel& kernel();
   // Runs `work`, which submits on this device. A loss there (or a simulated one) marks the backend lost as

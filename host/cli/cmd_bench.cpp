@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/fitness/backend.hpp"
+#include "engine/tracker/make_backend.hpp"
 #include "host/cli/commands.hpp"
 #include "host/io/errors.hpp"
 #include "host/perf/headline.hpp"

@@ -6,9 +6,9 @@
 #include <thread>
 
 #include "engine/fitness/agreement.hpp"
-#include "engine/fitness/backend.hpp"
-#include "engine/fitness/fallback_backend.hpp"
 #include "engine/fitness/simd/simd_backend.hpp"
+#include "engine/tracker/fallback_backend.hpp"
+#include "engine/tracker/make_backend.hpp"
 #include "engine/vulkan/vulkan_backend.hpp"
 #include "host/perf/bench_frame.hpp"
 

@@ -1,12 +1,13 @@
 // Backend choice by name, with the Vulkan fall-backs the contract promises (docs/performance.md).
+#include "engine/tracker/make_backend.hpp"
+
 #include <algorithm>
 #include <iostream>
 #include <stdexcept>
 
-#include "engine/fitness/backend.hpp"
-#include "engine/fitness/fallback_backend.hpp"
 #include "engine/fitness/reference_backend.hpp"
 #include "engine/fitness/simd/simd_backend.hpp"
+#include "engine/tracker/fallback_backend.hpp"
 #include "engine/vulkan/vulkan_backend.hpp"
 
 namespace dualeye {

@@ -1,4 +1,4 @@
-#include "engine/fitness/fallback_backend.hpp"
+#include "engine/tracker/fallback_backend.hpp"
 
 #include "engine/vulkan/vulkan_backend.hpp"
 

@@ -1,9 +1,9 @@
-#include "engine/ga/pose_search.hpp"
+#include "engine/tracker/make_pose_search.hpp"
 
 #include <stdexcept>
 
 #include "engine/ga/island_search.hpp"
-#include "engine/ga/wide_search.hpp"
+#include "engine/tracker/wide_search.hpp"
 
 namespace dualeye {
 

@@ -1,6 +1,6 @@
-#include "engine/ga/wide_search.hpp"
+#include "engine/tracker/wide_search.hpp"
 
-#include "engine/fitness/fallback_backend.hpp"
+#include "engine/tracker/fallback_backend.hpp"
 #include "engine/vulkan/device_evolution.hpp"
 #include "engine/vulkan/vulkan_backend.hpp"
 
