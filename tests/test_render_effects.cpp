@@ -14,7 +14,6 @@
 #include "dualeye/tracker.hpp"
 #include "engine/segmentation/hsv.hpp"
 #include "host/io/image_view.hpp"
-#include "host/io/marker_file.hpp"
 #include "host/sim/glare.hpp"
 #include "host/sim/renderer.hpp"
 #include "host/sim/scenarios.hpp"
@@ -221,19 +220,6 @@ StereoRenderer* ActiveDark::passive_ = nullptr;
 Transform* ActiveDark::T_ = nullptr;
 StereoFrame* ActiveDark::frame_ = nullptr;
 StereoFrame* ActiveDark::empty_ = nullptr;
-
-TEST_F(ActiveDark, TheSequencesMarkerFileCarriesTheActiveClasses) {
-  const test::ScratchDir dir("active-dark");
-  render_sequence(*scenario_, dir / "seq", 1, 1);
-  const Marker marker = load_marker(dir / "seq/marker.yml");
-  const std::vector<HueClass> expected = active_hue_classes();
-  ASSERT_EQ(marker.classes.size(), expected.size());
-  for (std::size_t k = 0; k < expected.size(); ++k) {
-    EXPECT_EQ(marker.classes[k].name, expected[k].name);
-    EXPECT_EQ(marker.classes[k].sat_min, expected[k].sat_min);
-    EXPECT_EQ(marker.classes[k].val_min, expected[k].val_min);
-  }
-}
 
 TEST_F(ActiveDark, SpheresAreInTheirActiveClass) {
   for (int camera = 0; camera < 2; ++camera)

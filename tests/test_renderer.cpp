@@ -3,22 +3,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
 #include <opencv2/calib3d.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "host/io/errors.hpp"
 #include "host/sim/renderer.hpp"
 #include "host/sim/scenarios.hpp"
-#include "support/test_support.hpp"
 
 namespace dualeye::sim {
 namespace {
@@ -273,59 +268,33 @@ TEST(Scenarios, KnownNamesFramesAndUnknownName) {
     EXPECT_NO_THROW(find_render_scenario(name)) << name;
   try {
     find_render_scenario("lake");
-    FAIL() << "no UsageError";
-  } catch (const UsageError& e) {
+    FAIL() << "no std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("lake"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("wide-lens"), std::string::npos);
   }
 }
 
-TEST(Scenarios, RenderSequenceWritesFramesCalibrationMarkerAndTruth) {
-  const test::ScratchDir dir("render");
+// The frames come in order, 1/30 s apart, each with the truth it was drawn at; saving them is the CLI's
+// (test_cli_render). Frame f's noise depends on (seed, f) alone.
+TEST(Scenarios, RenderSequenceHandsOverEachFrameWithItsTruth) {
   const RenderScenario& pool = find_render_scenario("pool");
-  const std::string out = dir / "seq";
-  render_sequence(pool, out, 3, 1);
-  for (const char* side : {"left", "right"})
-    for (int f = 0; f < 3; ++f) {
-      char name[32];
-      std::snprintf(name, sizeof name, "%s/%04d.png", side, f);
-      const cv::Mat image = cv::imread(out + "/" + name);
-      ASSERT_FALSE(image.empty()) << name;
-      EXPECT_EQ(image.size(), cv::Size(640, 480)) << name;
-    }
-  EXPECT_FALSE(std::filesystem::exists(out + "/left/0003.png"));
-  EXPECT_TRUE(std::filesystem::exists(out + "/calib.yml"));
-  EXPECT_TRUE(std::filesystem::exists(out + "/marker.yml"));
-
-  const std::string truth = test::read_text(out + "/truth.csv");
-  const std::string header = "frame,time_s,x_mm,y_mm,z_mm,qw,qx,qy,qz\n";
-  ASSERT_EQ(truth.substr(0, header.size()), header);
-  int frame = -1;
-  double time_s, x, y, z, qw, qx, qy, qz;
-  const char* row = truth.c_str() + header.size();
+  std::vector<SequenceFrame> frames;
+  render_sequence(pool, 3, 1, [&](const SequenceFrame& f) { frames.push_back(f); });
+  ASSERT_EQ(frames.size(), 3u);
   for (int f = 0; f < 3; ++f) {
-    ASSERT_EQ(std::sscanf(row, "%d,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &frame, &time_s, &x, &y, &z, &qw, &qx, &qy, &qz),
-              9);
-    EXPECT_EQ(frame, f);
-    EXPECT_NEAR(time_s, f / 30.0, 1e-6);
-    EXPECT_GE(qw, 0);
-    EXPECT_NEAR(std::sqrt(qw * qw + qx * qx + qy * qy + qz * qz), 1.0, 1e-5);
-    EXPECT_NEAR(z, 650, 40);
-    row = std::strchr(row, '\n') + 1;
+    EXPECT_EQ(frames[f].index, f);
+    EXPECT_DOUBLE_EQ(frames[f].time_s, f / 30.0);
+    EXPECT_NEAR(frames[f].T_cam_marker.translation_mm.z(), 650, 40);
+    EXPECT_EQ(frames[f].images.left.size(), cv::Size(640, 480));
+    EXPECT_EQ(frames[f].images.right.type(), CV_8UC3);
   }
-  EXPECT_EQ(*row, '\0');
-}
 
-TEST(Scenarios, RenderSequenceIntoAnUnwritablePlaceNamesIt) {
-  const test::ScratchDir dir("render-blocked");
-  test::write_text(dir / "file", "not a folder");
-  const std::string out = dir / "file/seq";
-  try {
-    render_sequence(find_render_scenario("pool"), out, 1, 1);
-    FAIL() << "no InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(out), std::string::npos) << e.what();
-  }
+  std::vector<SequenceFrame> alone, other_seed;
+  render_sequence(pool, 1, 1, [&](const SequenceFrame& f) { alone.push_back(f); });
+  render_sequence(pool, 1, 2, [&](const SequenceFrame& f) { other_seed.push_back(f); });
+  EXPECT_EQ(cv::norm(alone[0].images.left, frames[0].images.left, cv::NORM_INF), 0);
+  EXPECT_GT(cv::norm(other_seed[0].images.left, frames[0].images.left, cv::NORM_INF), 0);
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
-// `dualeye render`: a synthetic stereo sequence with its truth, in the layout `track` reads.
+// `dualeye render`: a synthetic stereo sequence with its truth, in the layout `track` reads. The simulator
+// renders the frames; saving them and reporting progress are the CLI's.
 #include <cstdint>
 #include <cstdio>
 #include <limits>
@@ -7,6 +8,8 @@
 
 #include "host/cli/commands.hpp"
 #include "host/io/errors.hpp"
+#include "host/io/progress.hpp"
+#include "host/io/sequence_writer.hpp"
 #include "host/sim/scenarios.hpp"
 
 namespace dualeye::cli {
@@ -28,7 +31,15 @@ int run_render(const RenderOptions& o) {
   const sim::RenderScenario& scenario = sim::find_render_scenario(o.scenario);
   // Not CLI11's required(): --list needs no output folder.
   if (o.out.empty()) throw UsageError("render: --out DIR is required");
-  sim::render_sequence(scenario, o.out, o.frames, o.seed);
+  const int frames = o.frames < 0 ? scenario.frames : o.frames;
+  SequenceWriter writer(o.out, scenario.scene.rig, scenario.scene.marker);
+  Progress progress("render " + scenario.name, frames);
+  sim::render_sequence(scenario, frames, o.seed, [&](const sim::SequenceFrame& f) {
+    writer.write(f.index, f.time_s, f.T_cam_marker, f.images.left, f.images.right);
+    progress.update(f.index + 1);
+  });
+  writer.finish();
+  progress.finish(frames);
   return 0;
 }
 

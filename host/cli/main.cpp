@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 #include <map>
+#include <stdexcept>
 #include <utility>
 
 #include <CLI/CLI.hpp>
@@ -58,6 +59,10 @@ int main(int argc, char** argv) {
     return report(e.what(), 2);
   } catch (const dualeye::InputError& e) {
     return report(e.what(), 3);
+  } catch (const std::invalid_argument& e) {
+    // The engine and the simulator reject a bad parameter (a config value, a scenario or vehicle name, a scene
+    // the renderer cannot draw) with std::invalid_argument naming it: a usage error wherever it comes from.
+    return report(e.what(), 2);
   } catch (const std::exception& e) {
     return report(e.what(), 1);
   }

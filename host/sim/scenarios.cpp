@@ -1,18 +1,9 @@
 #include "host/sim/scenarios.hpp"
 
-#include <cstdio>
-#include <filesystem>
-#include <memory>
 #include <numbers>
+#include <stdexcept>
 
 #include <Eigen/Geometry>
-#include <opencv2/imgcodecs.hpp>
-
-#include "host/io/calibration_file.hpp"
-#include "host/io/errors.hpp"
-#include "host/io/marker_file.hpp"
-#include "host/io/progress.hpp"
-#include "host/sim/renderer.hpp"
 
 namespace dualeye::sim {
 namespace {
@@ -105,28 +96,6 @@ std::string known_names() {
 // from colliding as seed + frame would.
 std::uint64_t frame_seed(std::uint64_t seed, int frame) { return seed * 0x9E3779B97F4A7C15ull + frame; }
 
-void make_dir(const std::filesystem::path& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(dir.string() + ": cannot create: " + ec.message());
-}
-
-void write_png(const std::string& path, const cv::Mat& image) {
-  bool written = false;
-  try {
-    written = cv::imwrite(path, image);
-  } catch (const cv::Exception&) {
-  }
-  if (!written) throw InputError(path + ": cannot write");
-}
-
-void write_truth_row(std::FILE* csv, int frame, double time_s, const Transform& T) {
-  const Eigen::Quaterniond q = canonical(T.rotation);
-  const Eigen::Vector3d& t = T.translation_mm;
-  std::fprintf(csv, "%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", frame, time_s, t.x(), t.y(), t.z(), q.w(), q.x(),
-               q.y(), q.z());
-}
-
 }  // namespace
 
 const std::vector<RenderScenario>& render_scenarios() {
@@ -138,36 +107,20 @@ const std::vector<RenderScenario>& render_scenarios() {
 const RenderScenario& find_render_scenario(const std::string& name) {
   for (const RenderScenario& s : render_scenarios())
     if (s.name == name) return s;
-  throw UsageError("unknown scenario '" + name + "' (known: " + known_names() + ")");
+  throw std::invalid_argument("unknown scenario '" + name + "' (known: " + known_names() + ")");
 }
 
-void render_sequence(const RenderScenario& scenario, const std::string& out_dir, int frames, std::uint64_t seed) {
-  const std::filesystem::path out(out_dir);
-  make_dir(out / "left");
-  make_dir(out / "right");
-  save_calibration(scenario.scene.rig, (out / "calib.yml").string());
-  save_marker(scenario.scene.marker, (out / "marker.yml").string());
-  const std::string truth_path = (out / "truth.csv").string();
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> truth(std::fopen(truth_path.c_str(), "w"), &std::fclose);
-  if (!truth) throw InputError(truth_path + ": cannot write");
-  std::fprintf(truth.get(), "frame,time_s,x_mm,y_mm,z_mm,qw,qx,qy,qz\n");
-
-  const int count = frames < 0 ? scenario.frames : frames;
+void render_sequence(const RenderScenario& scenario, int frames, std::uint64_t seed,
+                     const std::function<void(const SequenceFrame&)>& sink) {
   const StereoRenderer renderer(scenario.scene);
-  Progress progress("render " + scenario.name, count);
-  for (int f = 0; f < count; ++f) {
-    const double time_s = f / scenario.fps;
-    const Transform T = scenario.T_cam_marker(time_s);
-    const StereoFrame frame = renderer.render(T, frame_seed(seed, f));
-    char name[16];
-    std::snprintf(name, sizeof name, "%04d.png", f);
-    write_png((out / "left" / name).string(), frame.left);
-    write_png((out / "right" / name).string(), frame.right);
-    write_truth_row(truth.get(), f, time_s, T);
-    progress.update(f + 1);
+  for (int f = 0; f < frames; ++f) {
+    SequenceFrame frame;
+    frame.index = f;
+    frame.time_s = f / scenario.fps;
+    frame.T_cam_marker = scenario.T_cam_marker(frame.time_s);
+    frame.images = renderer.render(frame.T_cam_marker, frame_seed(seed, f));
+    sink(frame);
   }
-  if (std::fflush(truth.get()) != 0) throw InputError(truth_path + ": cannot write");
-  progress.finish(count);
 }
 
 }  // namespace dualeye::sim

@@ -1,11 +1,14 @@
-// Named synthetic sequences for `dualeye render`: a scene plus a marker trajectory.
+// Named synthetic sequences for `dualeye render`: a scene plus a marker trajectory. The simulator renders them;
+// saving them is the caller's (host/io/sequence_writer.hpp).
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "dualeye/pose.hpp"
+#include "host/sim/renderer.hpp"
 #include "host/sim/scene.hpp"
 
 namespace dualeye::sim {
@@ -21,11 +24,20 @@ struct RenderScenario {
 
 // Built-in scenarios; the first is the default.
 const std::vector<RenderScenario>& render_scenarios();
-// Throws UsageError listing the known names when `name` is not one of them.
+// Throws std::invalid_argument listing the known names when `name` is not one of them.
 const RenderScenario& find_render_scenario(const std::string& name);
 
-// Writes left/%04d.png, right/%04d.png, calib.yml, marker.yml and truth.csv (frame,time_s,x_mm,y_mm,z_mm,
-// qw,qx,qy,qz) into out_dir, creating it. `frames` < 0 keeps the scenario's count. Progress on stderr.
-void render_sequence(const RenderScenario& scenario, const std::string& out_dir, int frames, std::uint64_t seed);
+// One frame of a rendered sequence: its index and time, the truth, both images.
+struct SequenceFrame {
+  int index = 0;
+  double time_s = 0;
+  Transform T_cam_marker;
+  StereoFrame images;
+};
+
+// Renders frames 0 .. frames-1 of the scenario, 1/fps apart, and hands each to `sink` in order. Frame f's sensor
+// noise comes from (seed, f) alone, so a frame is the same whichever frames are rendered around it.
+void render_sequence(const RenderScenario& scenario, int frames, std::uint64_t seed,
+                     const std::function<void(const SequenceFrame&)>& sink);
 
 }  // namespace dualeye::sim

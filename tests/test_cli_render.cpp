@@ -1,0 +1,92 @@
+// `dualeye render` through the binary: the sequence on disk in the layout `track` reads, and its failures as the
+// contract's one line and exit code.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "dualeye/marker.hpp"
+#include "host/io/marker_file.hpp"
+#include "support/test_support.hpp"
+
+namespace dualeye {
+namespace {
+
+using test::expect_failure;
+using test::run_dualeye;
+using test::ScratchDir;
+
+TEST(RenderCli, WritesFramesCalibrationMarkerAndTruth) {
+  const ScratchDir dir("render-cli");
+  const std::string out = dir / "seq";
+  const auto r = run_dualeye("render --scenario pool --frames 3 --out '" + out + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* side : {"left", "right"})
+    for (int f = 0; f < 3; ++f) {
+      char name[32];
+      std::snprintf(name, sizeof name, "%s/%04d.png", side, f);
+      const cv::Mat image = cv::imread(out + "/" + name);
+      ASSERT_FALSE(image.empty()) << name;
+      EXPECT_EQ(image.size(), cv::Size(640, 480)) << name;
+    }
+  EXPECT_FALSE(std::filesystem::exists(out + "/left/0003.png"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/calib.yml"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/marker.yml"));
+
+  const std::string truth = test::read_text(out + "/truth.csv");
+  const std::string header = "frame,time_s,x_mm,y_mm,z_mm,qw,qx,qy,qz\n";
+  ASSERT_EQ(truth.substr(0, header.size()), header);
+  int frame = -1;
+  double time_s, x, y, z, qw, qx, qy, qz;
+  const char* row = truth.c_str() + header.size();
+  for (int f = 0; f < 3; ++f) {
+    ASSERT_EQ(std::sscanf(row, "%d,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &frame, &time_s, &x, &y, &z, &qw, &qx, &qy, &qz),
+              9);
+    EXPECT_EQ(frame, f);
+    EXPECT_NEAR(time_s, f / 30.0, 1e-6);
+    EXPECT_GE(qw, 0);
+    EXPECT_NEAR(std::sqrt(qw * qw + qx * qx + qy * qy + qz * qz), 1.0, 1e-5);
+    EXPECT_NEAR(z, 650, 40);
+    row = std::strchr(row, '\n') + 1;
+  }
+  EXPECT_EQ(*row, '\0');
+}
+
+// The active marker's sequence carries the classes its LEDs are seen in, so `track` on it needs no other file.
+TEST(RenderCli, TheActiveMarkersFileCarriesTheActiveClasses) {
+  const ScratchDir dir("render-cli-active");
+  const auto r = run_dualeye("render --scenario active-dark --frames 1 --out '" + (dir / "seq") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Marker marker = load_marker(dir / "seq/marker.yml");
+  const std::vector<HueClass> expected = active_hue_classes();
+  ASSERT_EQ(marker.classes.size(), expected.size());
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    EXPECT_EQ(marker.classes[k].name, expected[k].name);
+    EXPECT_EQ(marker.classes[k].sat_min, expected[k].sat_min);
+    EXPECT_EQ(marker.classes[k].val_min, expected[k].val_min);
+  }
+}
+
+TEST(RenderCli, AnUnknownScenarioIsAUsageErrorListingTheKnownOnes) {
+  const ScratchDir dir("render-cli-scenario");
+  const auto r = run_dualeye("render --scenario lake --out '" + (dir / "seq") + "'");
+  expect_failure(r, 2, "unknown scenario 'lake'");
+  EXPECT_NE(r.err.find("wide-lens"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "seq"));
+}
+
+TEST(RenderCli, AnUnwritablePlaceIsAnInputErrorNamingIt) {
+  const ScratchDir dir("render-cli-blocked");
+  test::write_text(dir / "file", "not a folder");
+  const std::string out = dir / "file/seq";
+  expect_failure(run_dualeye("render --scenario pool --frames 1 --out '" + out + "'"), 3, out);
+}
+
+}  // namespace
+}  // namespace dualeye
