@@ -6,11 +6,9 @@ foreach(program IN ITEMS bench_fitness bench_pipeline bench_evolution)
   target_link_libraries(${program} PRIVATE dualeye_host benchmark::benchmark)
 endforeach()
 
-# The feature-based baseline (blob centroids, triangulation, rigid fit) the tracker is compared against.
-add_library(dualeye_baseline STATIC baseline/blob_triangulation.cpp)
-target_link_libraries(dualeye_baseline PUBLIC dualeye_host)
+# The tracker against the feature-based baseline (host/baseline/) on rendered sequences: a plain program.
 add_executable(bench_robustness bench_robustness.cpp)
-target_link_libraries(bench_robustness PRIVATE dualeye_baseline)
+target_link_libraries(bench_robustness PRIVATE dualeye_host)
 # The figure of docs/tracking.md's lighting adaptation section (a plain program, like bench_robustness).
 add_executable(adaptation_figure adaptation_figure.cpp)
 target_link_libraries(adaptation_figure PRIVATE dualeye_host)

@@ -1,4 +1,4 @@
-// The tracker against the feature-based baseline (bench/baseline/) on rendered sequences under the conditions of
+// The tracker against the feature-based baseline (host/baseline/) on rendered sequences under the conditions of
 // issue 5: other cameras and markers (the render scenarios, the active marker in dark turbid water), a sphere
 // hidden for a second, 60 bubbles per frame, glare, a light sweep, a dimming and a silt plume. Per condition:
 // the share of frames each method reports a pose for, and its median position error against the rendered truth
@@ -12,12 +12,12 @@
 #include <string>
 #include <vector>
 
-#include "bench/baseline/blob_triangulation.hpp"
 #include "dualeye/tracker.hpp"
+#include "host/baseline/blob_triangulation.hpp"
 #include "host/io/image_view.hpp"
 #include "host/sim/bubbles.hpp"
-#include "host/sim/glare.hpp"
 #include "host/sim/condition_sweeps.hpp"
+#include "host/sim/glare.hpp"
 #include "host/sim/renderer.hpp"
 #include "host/sim/scenarios.hpp"
 

@@ -1,9 +1,34 @@
-# host: files, video, OpenCV, the simulator, the closed docking loop; cli: the binary.
-file(GLOB_RECURSE DUALEYE_HOST_SOURCES CONFIGURE_DEPENDS io/*.cpp sim/*.cpp dock/*.cpp perf/*.cpp analysis/*.cpp)
-add_library(dualeye_host STATIC ${DUALEYE_HOST_SOURCES})
-target_link_libraries(dualeye_host PUBLIC dualeye_internal dualeye_opencv yaml-cpp Threads::Threads)
+# host: everything around the engine that touches files, video, OpenCV or a simulated world, one static library
+# per folder; each links only what it stands on:
+#
+#   dualeye_io        files, video, YAML, writers, plots, the CLI's errors and progress     -> engine internals
+#   dualeye_sim       the simulator (scenes, renderer, vehicle): produces data, saves none     -> engine internals
+#   dualeye_dock      the closed docking loop and its outputs                                  -> sim, io
+#   dualeye_perf      the bench frame and `dualeye bench`'s headline set                       -> sim, io
+#   dualeye_analysis  fullsearch and gasweep                                                   -> sim, io
+#   dualeye_baseline  the blob-triangulation baseline the tracker is measured against          -> engine internals
+#   dualeye           the binary (host/cli)                                     -> io, sim, dock, perf, analysis
+#
+# dualeye_host is all of them but the binary, for the test and bench programs.
+function(dualeye_host_library target folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  add_library(${target} STATIC ${sources})
+  target_link_libraries(${target} PUBLIC ${ARGN})
+endfunction()
+
+dualeye_host_library(dualeye_io io dualeye_internal dualeye_opencv yaml-cpp)
+dualeye_host_library(dualeye_sim sim dualeye_internal dualeye_opencv)
+dualeye_host_library(dualeye_dock dock dualeye_sim dualeye_io Threads::Threads)
+dualeye_host_library(dualeye_perf perf dualeye_sim dualeye_io Threads::Threads)
+dualeye_host_library(dualeye_analysis analysis dualeye_sim dualeye_io)
+dualeye_host_library(dualeye_baseline baseline dualeye_internal dualeye_opencv)
+
+add_library(dualeye_host INTERFACE)
+target_link_libraries(dualeye_host INTERFACE dualeye_io dualeye_sim dualeye_dock dualeye_perf dualeye_analysis
+                                             dualeye_baseline)
 
 file(GLOB DUALEYE_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(dualeye ${DUALEYE_CLI_SOURCES})
-target_link_libraries(dualeye PRIVATE dualeye_host CLI11::CLI11)
+target_link_libraries(dualeye PRIVATE dualeye_io dualeye_sim dualeye_dock dualeye_perf dualeye_analysis
+                                      CLI11::CLI11)
 set_target_properties(dualeye PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

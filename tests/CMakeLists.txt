@@ -15,12 +15,6 @@ foreach(source IN LISTS DUALEYE_TEST_SOURCES)
   if(name MATCHES "^test_cli_")
     add_dependencies(${name} dualeye)
   endif()
-  if(name STREQUAL "test_blob_baseline")
-    if(NOT TARGET dualeye_baseline)
-      message(FATAL_ERROR "test_blob_baseline needs bench/ (DUALEYE_BUILD_BENCH=ON)")
-    endif()
-    target_link_libraries(${name} PRIVATE dualeye_baseline)
-  endif()
   # ctest runs each discovered test in its own process, so a suite fixture that renders a sequence once
   # (SetUpTestSuite) would render it again for every test: such executables run as one ctest test.
   if(name IN_LIST DUALEYE_SHARED_FIXTURE_TESTS)

@@ -1,10 +1,10 @@
-// The feature-based baseline (bench/baseline/) against rendered truth: a millimetre or two on clean frames, as a
+// The feature-based baseline (host/baseline/) against rendered truth: a millimetre or two on clean frames, as a
 // user of blob centroids and triangulation would get, and a clear failure when a sphere is hidden.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 
-#include "bench/baseline/blob_triangulation.hpp"
+#include "host/baseline/blob_triangulation.hpp"
 #include "host/io/image_view.hpp"
 #include "host/sim/renderer.hpp"
 #include "host/sim/scenarios.hpp"

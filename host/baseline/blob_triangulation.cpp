@@ -1,4 +1,4 @@
-#include "bench/baseline/blob_triangulation.hpp"
+#include "host/baseline/blob_triangulation.hpp"
 
 #include <algorithm>
 #include <limits>
