@@ -483,7 +483,7 @@ std::string invalid_message(const ControlParams& params, const std::vector<Thrus
 
 TEST(MakeController, UnknownLawListsTheKnownOnes) {
   ControlParams params = params_for("xyz");
-  EXPECT_EQ(invalid_message(params), "control.law: unknown 'xyz' (known: p, p-onoff, pid, sta, plugin)");
+  EXPECT_EQ(invalid_message(params), "control.law: must be p, p-onoff, pid, sta or plugin, got 'xyz'");
   EXPECT_EQ(controller_names(), (std::vector<std::string>{"p", "p-onoff", "pid", "sta", "plugin"}));
 }
 
@@ -501,7 +501,7 @@ TEST(MakeController, BadValuesNameTheirKey) {
   params.onoff_threshold_mm = 0;
   EXPECT_EQ(invalid_message(params).rfind("control.onoff_threshold_mm:", 0), 0u);
   params = params_for("plugin");
-  EXPECT_EQ(invalid_message(params).rfind("control.plugin_path:", 0), 0u);
+  EXPECT_EQ(invalid_message(params).rfind("control.plugin.path:", 0), 0u);
 }
 
 TEST(MakeController, LinearisationNeedsOneCurvePerThruster) {

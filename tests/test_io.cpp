@@ -470,7 +470,7 @@ rig:     {T_H_cam: {translation_mm: [100, -20, 35], rpy_deg: [0, 0, 0]}}
 
 TEST_F(ConfigFileTest, BackendKeys) {
   EXPECT_EQ(load_config(write("device: 1\n")).tracker.device, "1") << "an index is kept as the selector text";
-  EXPECT_EQ(error("cpu_threads: -1\n"), "cpu_threads: must be >= 0, got -1");
+  EXPECT_EQ(error("cpu_threads: -1\n"), "cpu_threads: must be in 0..256, got -1");
 }
 
 TEST_F(ConfigFileTest, AdaptationRefineAndFilterKeys) {
@@ -545,7 +545,7 @@ TEST_F(ConfigFileTest, WrongTypeIsNamed) {
 
 TEST_F(ConfigFileTest, OutOfRangeValueIsNamed) {
   EXPECT_EQ(error("ga: {selection_rate: 1.5}\n"), "ga.selection_rate: must be in (0, 1), got 1.5");
-  EXPECT_EQ(error("ga: {population: 3}\n"), "ga.population: must be >= 4, got 3");
+  EXPECT_EQ(error("ga: {population: 3}\n"), "ga.population: must be in 4..1048576, got 3");
   EXPECT_EQ(error("ga: {bits: 17}\n"), "ga.bits: must be in 2..16, got 17");
   EXPECT_EQ(error("search: {z_mm: [1200, 200]}\n"), "search.z_mm: must be [lo, hi] with lo < hi, got [1200, 200]");
   EXPECT_EQ(error("search: {e_max: 0.6}\n"), "search.e_max: must be in (0, 0.57735], got 0.6");

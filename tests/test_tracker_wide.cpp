@@ -191,7 +191,7 @@ TEST(TrackerWide, ValidationNamesTheKey) {
   TrackerConfig unknown;
   unknown.ga.search = "wider";
   EXPECT_EQ(message(unknown), "ga.search: must be islands or wide, got 'wider'");
-  EXPECT_EQ(message(wide_config("simd", 3, 10)), "ga.population: must be >= 4, got 3");
+  EXPECT_EQ(message(wide_config("simd", 3, 10)), "ga.population: must be in 4..1048576, got 3");
 }
 
 TEST(TrackerWide, ConfigFileReadsTheSearchKey) {

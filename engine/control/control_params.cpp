@@ -1,55 +1,51 @@
-#include <cmath>
-#include <sstream>
+// The control section's key table and validate(ControlParams).
 #include <stdexcept>
+#include <vector>
 
 #include "dualeye/control.hpp"
+#include "engine/model/config_keys.hpp"
 
 namespace dualeye {
+namespace config {
 namespace {
 
-[[noreturn]] void reject(const std::string& key, const std::string& why) {
-  throw std::invalid_argument("control." + key + ": " + why);
-}
+using C = ControlParams;
+// A negative gain turns the feedback into positive feedback; none of the laws means that.
+const Rule gains{.bounds = at_least(0)};
 
-void check_gains(const char* key, const AxisValues& gains) {
-  for (int axis = 0; axis < kAxes; ++axis) {
-    const double g = gains[axis];
-    // A negative gain turns the feedback into positive feedback; none of the laws means that.
-    if (!std::isfinite(g) || g < 0) {
-      std::ostringstream why;
-      why << "must be finite and >= 0 (got " << g << ")";
-      reject(std::string(key) + "[" + std::to_string(axis) + "]", why.str());
-    }
-  }
-}
-
-std::string known_laws() {
-  std::string out;
-  for (const std::string& name : controller_names()) out += (out.empty() ? "" : ", ") + name;
-  return out;
+std::vector<Key<ControlParams>> make_control_keys() {
+  return {
+      key<&C::law>("control.law", {.words = controller_names()}, "control law (p: the papers' law, docs/docking.md)"),
+      key<&C::kp>("control.kp", gains, "x, y, z (V/mm), yaw (V/deg): the papers' v = kp (x_d - x) + 2.5"),
+      key<&C::ki>("control.ki", gains, "pid: V/(mm s), V/(deg s)"),
+      key<&C::kd>("control.kd", gains, "pid: V/(mm/s), V/(deg/s), on the measurement"),
+      key<&C::onoff_threshold_mm>("control.onoff_threshold_mm", {.bounds = above(0)},
+                                  "p-onoff: the lateral band of the papers' eq. 2, mm"),
+      key<&C::sta_beta>("control.sta_beta", gains, "sta: sliding surface s = de/dt + beta e, 1/s"),
+      key<&C::sta_k1>("control.sta_k1", gains, "sta: effort per (mm/s)^1/2, (deg/s)^1/2"),
+      key<&C::sta_k2>("control.sta_k2", gains, "sta: effort per s"),
+      key<&C::linearise_dead_band>("control.linearise_dead_band", {},
+                                   "map desired thrust through the measured thrust curve (papers' 4.2.1)"),
+      key<&C::plugin_path>("control.plugin.path", {}, "law plugin: the shared library to load"),
+      key<&C::plugin_params>("control.plugin.params", {}, "law plugin: free text passed to the plug-in"),
+  };
 }
 
 }  // namespace
 
+std::span<const Key<ControlParams>> control_keys() {
+  static const std::vector<Key<ControlParams>> keys = make_control_keys();
+  return keys;
+}
+
+}  // namespace config
+
 std::vector<std::string> controller_names() { return {"p", "p-onoff", "pid", "sta", "plugin"}; }
 
 void validate(const ControlParams& params) {
-  bool known = false;
-  for (const std::string& name : controller_names()) known = known || name == params.law;
-  if (!known) reject("law", "unknown '" + params.law + "' (known: " + known_laws() + ")");
+  config::check_all(config::control_keys(), params);
   if (params.law == "plugin" && params.plugin_path.empty())
-    reject("plugin_path", "required when control.law is 'plugin'");
-  check_gains("kp", params.kp);
-  check_gains("ki", params.ki);
-  check_gains("kd", params.kd);
-  check_gains("sta_beta", params.sta_beta);
-  check_gains("sta_k1", params.sta_k1);
-  check_gains("sta_k2", params.sta_k2);
-  if (!std::isfinite(params.onoff_threshold_mm) || params.onoff_threshold_mm <= 0) {
-    std::ostringstream why;
-    why << "must be finite and > 0 (got " << params.onoff_threshold_mm << ")";
-    reject("onoff_threshold_mm", why.str());
-  }
+    throw std::invalid_argument("control.plugin.path: required when control.law is 'plugin'");
 }
 
 }  // namespace dualeye

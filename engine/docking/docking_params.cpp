@@ -1,35 +1,65 @@
-// validate(DockingParams) and the state names as run.csv writes them.
-#include <cmath>
+// The docking section's key table, validate(DockingParams) and the state names as run.csv writes them.
 #include <stdexcept>
 #include <string>
-#include <string_view>
+#include <vector>
 
 #include "dualeye/docking.hpp"
-#include "engine/model/shown.hpp"
+#include "engine/model/config_keys.hpp"
 
 namespace dualeye {
+namespace config {
 namespace {
 
-// Each rule is written so that NaN fails it (and infinities fail the finite check first).
-void require(bool ok, std::string_view key, std::string_view rule, double got) {
-  if (!ok)
-    throw std::invalid_argument("docking." + std::string(key) + ": must be " + std::string(rule) + ", got " +
-                                shown(got));
-}
+constexpr auto servo = &DockingParams::servo;
+using D = DockingParams;
+using S = Setpoint;
+// Thresholds are compared with '<', so 0 would make the state unreachable.
+const Rule threshold{.bounds = above(0)};
+const Rule duration{.bounds = at_least(0)};
 
-void finite(std::string_view key, double value) { require(std::isfinite(value), key, "finite", value); }
-
-void duration(std::string_view key, double value) {
-  finite(key, value);
-  require(value >= 0, key, ">= 0 s", value);
-}
-
-void positive(std::string_view key, double value, std::string_view unit) {
-  finite(key, value);
-  require(value > 0, key, "> 0 " + std::string(unit), value);
+std::vector<Key<DockingParams>> make_docking_keys() {
+  return {
+      key<servo, &S::x_mm>("docking.servo.x_mm", {}, "servo pose, the marker in H: x (the papers' x_d), mm"),
+      key<servo, &S::y_mm>("docking.servo.y_mm", {}, "servo pose: y, mm"),
+      key<servo, &S::z_mm>("docking.servo.z_mm", {}, "servo pose: z (the papers' z_d), mm"),
+      key<servo, &S::yaw_deg>("docking.servo.yaw_deg", {}, "servo pose: yaw, degrees"),
+      key<&D::dock_x_mm>("docking.dock_x_mm", {}, "x_d while docking; below servo.x_mm, mm"),
+      key<&D::approach_mm_per_s>("docking.approach_mm_per_s", duration,
+                                 "x_d moves toward dock_x at this rate (0: one step), mm/s"),
+      key<&D::enter_error_mm>("docking.enter_error_mm", threshold,
+                              "servo -> docking when the y and z errors stay under this ..., mm"),
+      key<&D::enter_hold_s>("docking.enter_hold_s", duration, "... this long (papers: 20 mm, 165 ms), s"),
+      key<&D::not_before_s>("docking.not_before_s", duration, "no docking before this time, s"),
+      key<&D::abort_error_mm>("docking.abort_error_mm", threshold,
+                              "docking -> servo when the y or z error grows past this; >= enter_error_mm, mm"),
+      key<&D::docked_x_error_mm>("docking.docked_x_error_mm", threshold,
+                                 "docking -> docked when |x - dock_x| ..., mm"),
+      key<&D::docked_yz_error_mm>("docking.docked_yz_error_mm", threshold,
+                                  "... and the y, z errors stay under these ..., mm"),
+      key<&D::docked_hold_s>("docking.docked_hold_s", duration, "... this long, s"),
+      key<&D::docking_timeout_s>("docking.docking_timeout_s", duration,
+                                 "docking -> servo (retry) when not docked by then, s"),
+      key<&D::stay_s>("docking.stay_s", duration, "the stay step, s"),
+      key<&D::launched_error_mm>("docking.launched_error_mm", threshold,
+                                 "launch -> done within this of the servo pose, mm"),
+      key<&D::lost_s>("docking.lost_s", duration, "servo -> search after this long without a detection, s"),
+      key<&D::search_yaw_effort>("docking.search_yaw_effort", {.bounds = closed(0, 1)},
+                                 "search: yaw sweep effort (share of the yaw capacity) ..."),
+      key<&D::search_sweep_s>("docking.search_sweep_s", threshold, "... reversed every this many seconds, s"),
+      key<&D::search_timeout_s>("docking.search_timeout_s", duration,
+                                "search -> failsafe (thrusters neutral) when nothing is found, s"),
+      key<&D::stale_pose_s>("docking.stale_pose_s", duration, "failsafe when no frame arrived for this long, s"),
+  };
 }
 
 }  // namespace
+
+std::span<const Key<DockingParams>> docking_keys() {
+  static const std::vector<Key<DockingParams>> keys = make_docking_keys();
+  return keys;
+}
+
+}  // namespace config
 
 const char* to_string(DockState state) {
   switch (state) {
@@ -46,37 +76,13 @@ const char* to_string(DockState state) {
 }
 
 void validate(const DockingParams& p) {
-  finite("servo.x_mm", p.servo.x_mm);
-  finite("servo.y_mm", p.servo.y_mm);
-  finite("servo.z_mm", p.servo.z_mm);
-  finite("servo.yaw_deg", p.servo.yaw_deg);
-  finite("dock_x_mm", p.dock_x_mm);
-  require(p.dock_x_mm < p.servo.x_mm, "dock_x_mm", "< servo.x_mm (" + shown(p.servo.x_mm) + "): docking moves ahead",
-          p.dock_x_mm);
-  finite("approach_mm_per_s", p.approach_mm_per_s);
-  require(p.approach_mm_per_s >= 0, "approach_mm_per_s", ">= 0 (0: step at once)", p.approach_mm_per_s);
-
-  // Thresholds are compared with '<', so 0 would make the state unreachable.
-  positive("enter_error_mm", p.enter_error_mm, "mm");
-  duration("enter_hold_s", p.enter_hold_s);
-  duration("not_before_s", p.not_before_s);
-  positive("abort_error_mm", p.abort_error_mm, "mm");
-  require(p.abort_error_mm >= p.enter_error_mm, "abort_error_mm",
-          ">= enter_error_mm (" + shown(p.enter_error_mm) + "), or docking aborts as soon as it starts",
-          p.abort_error_mm);
-  positive("docked_x_error_mm", p.docked_x_error_mm, "mm");
-  positive("docked_yz_error_mm", p.docked_yz_error_mm, "mm");
-  duration("docked_hold_s", p.docked_hold_s);
-  duration("docking_timeout_s", p.docking_timeout_s);
-  duration("stay_s", p.stay_s);
-  positive("launched_error_mm", p.launched_error_mm, "mm");
-  duration("lost_s", p.lost_s);
-  finite("search_yaw_effort", p.search_yaw_effort);
-  require(p.search_yaw_effort >= 0 && p.search_yaw_effort <= 1, "search_yaw_effort", "in [0, 1]",
-          p.search_yaw_effort);
-  positive("search_sweep_s", p.search_sweep_s, "s");
-  duration("search_timeout_s", p.search_timeout_s);
-  duration("stale_pose_s", p.stale_pose_s);
+  config::check_all(config::docking_keys(), p);
+  if (!(p.dock_x_mm < p.servo.x_mm))
+    throw std::invalid_argument("docking.dock_x_mm: must be < servo.x_mm (" + shown(p.servo.x_mm) +
+                                "): docking moves ahead, got " + shown(p.dock_x_mm));
+  if (!(p.abort_error_mm >= p.enter_error_mm))
+    throw std::invalid_argument("docking.abort_error_mm: must be >= enter_error_mm (" + shown(p.enter_error_mm) +
+                                "), or docking aborts as soon as it starts, got " + shown(p.abort_error_mm));
 }
 
 }  // namespace dualeye

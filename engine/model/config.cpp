@@ -1,87 +1,145 @@
+// The tracker's key table and validate(TrackerConfig): each key's own range from the table, then the rules
+// that tie two keys together.
 #include "dualeye/config.hpp"
 
-#include <algorithm>
-#include <array>
 #include <cmath>
-#include <sstream>
+#include <limits>
 #include <stdexcept>
 #include <string>
-#include <string_view>
+#include <vector>
 
-#include "engine/model/shown.hpp"
+#include "engine/fitness/backend.hpp"
+#include "engine/model/config_keys.hpp"
 
 namespace dualeye {
+namespace config {
 namespace {
 
-// Each rule is written so that NaN fails it.
-void require(bool ok, std::string_view key, std::string_view rule, double got) {
-  if (!ok) throw std::invalid_argument(std::string(key) + ": must be " + std::string(rule) + ", got " + shown(got));
+constexpr auto search = &TrackerConfig::search;
+constexpr auto ga = &TrackerConfig::ga;
+constexpr auto fitness = &TrackerConfig::fitness;
+constexpr auto adaptation = &TrackerConfig::adaptation;
+constexpr auto refine = &TrackerConfig::refine;
+constexpr auto filter = &TrackerConfig::filter;
+using S = SearchBox;
+using G = GaParams;
+using F = FitnessParams;
+using A = AdaptationParams;
+using R = RefineParams;
+using P = FilterParams;
+
+const Rule contract{.contract = true};
+const Rule fraction = {.bounds = closed(0, 1)};
+const Rule gain = {.bounds = open_closed(0, 1)};
+const Rule positive = {.bounds = above(0)};
+const Rule flag{};
+
+std::vector<Key<TrackerConfig>> make_tracker_keys() {
+  // |eps| <= sqrt(3) e_max must stay <= 1 for the quaternion's w to be real.
+  const double e_max_limit = 1.0 / std::sqrt(3.0);
+  return {
+      key<search, &S::x_mm>("search.x_mm", contract, "search box in the left camera frame, mm"),
+      key<search, &S::y_mm>("search.y_mm", contract, "search box in the left camera frame, mm"),
+      key<search, &S::z_mm>("search.z_mm", contract, "search box in the left camera frame (depth), mm"),
+      key<search, &S::e_max>("search.e_max", {.bounds = open_closed(0, e_max_limit), .contract = true},
+                             "largest |quaternion vector part| per component"),
+      key<ga, &G::search>("ga.search", {.words = {"islands", "wide"}},
+                          "islands; wide: one large population (on the Vulkan device when there is one)"),
+      key<ga, &G::population>("ga.population", {.bounds = closed(4, kMaxPopulation), .contract = true},
+                              "genes per island (wide: of the one population)"),
+      key<ga, &G::generations_per_frame>(
+          "ga.generations_per_frame",
+          {.bounds = closed(0, kMaxGenerations), .zero_word = "auto", .contract = true},
+          "auto (0): islands as many as fit frame_budget_ms, wide 10"),
+      key<ga, &G::selection_rate>("ga.selection_rate", {.bounds = open(0, 1), .contract = true},
+                                  "top share kept unchanged (elites), the parents"),
+      key<ga, &G::mutation_rate>("ga.mutation_rate", {.bounds = closed(0, 1), .contract = true},
+                                 "per bit of a child"),
+      key<ga, &G::bits>("ga.bits", {.bounds = closed(2, 16), .contract = true}, "per field of the gene; 6 fields"),
+      key<ga, &G::seed>("ga.seed", {.bounds = closed(0, std::numeric_limits<unsigned>::max()), .contract = true},
+                        "random seed of the GA"),
+      key<ga, &G::frame_budget_ms>("ga.frame_budget_ms", {.bounds = open_closed(0, kMaxFrameBudgetMs)},
+                                   "evolution time per frame of auto, ms"),
+      key<ga, &G::reseed_fraction>("ga.reseed_fraction", fraction,
+                                   "share of non-elites redrawn per frame while the fitness is under detection"),
+      key<ga, &G::islands>("ga.islands", {.bounds = closed(1, kMaxIslands)},
+                           "independent populations; 1: the papers' single population"),
+      key<ga, &G::island_restart_frames>("ga.island_restart_frames", {.bounds = at_least(1)},
+                                         "an exploring island not in the lead by then starts again, frames"),
+      key<ga, &G::leader_generations>("ga.leader_generations", {.bounds = closed(0, kMaxExtraRounds)},
+                                      "extra generations per frame for the island that gives the pose"),
+      key<ga, &G::polish_rounds>("ga.polish_rounds", {.bounds = closed(0, kMaxExtraRounds)},
+                                 "pattern-search rounds on the leader's best gene per frame"),
+      key<ga, &G::pivot_rate>("ga.pivot_rate", fraction,
+                              "share of children made by a pivot move (0: the papers' operators only)"),
+      key<ga, &G::pivot_max_deg>("ga.pivot_max_deg", {.bounds = open_closed(0, 180)},
+                                 "largest turn of a pivot move, degrees"),
+      key<fitness, &F::detect_threshold>("fitness.detect_threshold", {.bounds = closed(0, 1), .contract = true},
+                                         "best fitness at or above this: detected"),
+      key<fitness, &F::ring_scale>("fitness.ring_scale", {.bounds = above(1)},
+                                   "outer radius of the negative ring / projected radius"),
+      key<adaptation, &A::enabled>("adaptation.enabled", flag, "lighting adaptation of each camera's hue classes"),
+      key<adaptation, &A::smoothing>("adaptation.smoothing", gain,
+                                     "share of the way towards the sampled ranges per frame"),
+      key<adaptation, &A::hue_margin_deg>("adaptation.hue_margin_deg", {.bounds = closed(0, 90)},
+                                          "the sampled 5th..95th percentile hue widened by this each side, degrees"),
+      key<adaptation, &A::max_hue_shift_deg>("adaptation.max_hue_shift_deg", {.bounds = closed(0, 90)},
+                                             "an adapted hue bound stays within this of the marker's, degrees"),
+      key<adaptation, &A::sat_floor>("adaptation.sat_floor", fraction,
+                                     "adapted sat_min never goes below this (nor above the marker's)"),
+      key<adaptation, &A::val_floor>("adaptation.val_floor", fraction,
+                                     "adapted val_min never goes below this (nor above the marker's)"),
+      key<adaptation, &A::min_fitness>("adaptation.min_fitness", fraction,
+                                       "learn only from frames whose best fitness reaches this"),
+      key<adaptation, &A::reset_frames>("adaptation.reset_frames", {.bounds = at_least(1)},
+                                        "this many frames in a row undetected: back to the marker's classes"),
+      key<refine, &R::enabled>("refine.enabled", flag, "sub-pixel refinement of the best gene"),
+      key<refine, &R::max_iterations>("refine.max_iterations", {.bounds = closed(0, kMaxRefineIterations)},
+                                      "pattern-search sweeps over the 6 dof on the smooth fitness"),
+      key<refine, &R::step_mm>("refine.step_mm", positive, "initial translation step, mm"),
+      key<refine, &R::step_deg>("refine.step_deg", positive, "initial rotation step, degrees"),
+      key<refine, &R::hold_hidden_rotation>("refine.hold_hidden_rotation", flag,
+                                            "one sphere hidden: keep the angle about the visible pair's axis"),
+      key<refine, &R::hidden_score>("refine.hidden_score", fraction,
+                                    "a sphere scoring under this in both images counts as hidden"),
+      key<filter, &P::enabled>("filter.enabled", flag, "temporal filter; its pose goes to the filt_* columns only"),
+      key<filter, &P::alpha>("filter.alpha", gain, "position gain on the innovation"),
+      // Stable for beta < 4 - 2 alpha, which is >= 2 for every alpha in (0, 1].
+      key<filter, &P::beta>("filter.beta", {.bounds = closed_open(0, 2)}, "velocity gain"),
+      key<filter, &P::rotation_alpha>("filter.rotation_alpha", gain, "slerp share towards each new rotation"),
+      key<filter, &P::gate_mm>("filter.gate_mm", positive, "a jump beyond this restarts the filter, mm"),
+      key<filter, &P::gate_deg>("filter.gate_deg", positive, "a turn beyond this restarts the filter, degrees"),
+      key<&TrackerConfig::backend>("backend", {.words = backend_names(), .contract = true},
+                                   "fitness backend (docs/performance.md)"),
+      key<&TrackerConfig::device>("device", {},
+                                  "Vulkan device: an index or part of its name; \"\": first discrete GPU, else first"),
+      key<&TrackerConfig::cpu_threads>("cpu_threads", {.bounds = closed(0, kMaxCpuThreads)},
+                                       "simd worker threads for large populations; 0: one per hardware thread"),
+  };
 }
 
-void require_range(std::string_view key, const std::array<double, 2>& range) {
-  if (!(range[0] < range[1]))
-    throw std::invalid_argument(std::string(key) + ": must be [lo, hi] with lo < hi, got [" + shown(range[0]) + ", " +
-                                shown(range[1]) + "]");
+[[noreturn]] void refuse(const std::string& name, const std::string& rule, const std::string& got) {
+  throw std::invalid_argument(name + ": must be " + rule + ", got " + got);
 }
 
 }  // namespace
 
-void validate(const TrackerConfig& config) {
-  const SearchBox& box = config.search;
-  require_range("search.x_mm", box.x_mm);
-  require_range("search.y_mm", box.y_mm);
-  require_range("search.z_mm", box.z_mm);
-  // |eps| <= sqrt(3) e_max must stay <= 1 for the quaternion's w to be real.
-  const double e_max_limit = 1.0 / std::sqrt(3.0);
-  require(box.e_max > 0 && box.e_max <= e_max_limit, "search.e_max", "in (0, " + shown(e_max_limit) + "]", box.e_max);
+std::span<const Key<TrackerConfig>> tracker_keys() {
+  static const std::vector<Key<TrackerConfig>> keys = make_tracker_keys();
+  return keys;
+}
 
-  const GaParams& ga = config.ga;
-  if (ga.search != "islands" && ga.search != "wide")
-    throw std::invalid_argument("ga.search: must be islands or wide, got '" + ga.search + "'");
-  require(ga.population >= 4, "ga.population", ">= 4", ga.population);
-  require(ga.generations_per_frame >= 0, "ga.generations_per_frame", ">= 0 (0 or auto: fit the frame budget)",
-          ga.generations_per_frame);
-  require(ga.selection_rate > 0 && ga.selection_rate < 1, "ga.selection_rate", "in (0, 1)", ga.selection_rate);
-  require(ga.mutation_rate >= 0 && ga.mutation_rate <= 1, "ga.mutation_rate", "in [0, 1]", ga.mutation_rate);
-  require(ga.bits >= 2 && ga.bits <= 16, "ga.bits", "in 2..16", ga.bits);
-  require(ga.frame_budget_ms > 0, "ga.frame_budget_ms", "> 0", ga.frame_budget_ms);
-  require(ga.islands >= 1, "ga.islands", ">= 1", ga.islands);
-  require(ga.island_restart_frames >= 1, "ga.island_restart_frames", ">= 1", ga.island_restart_frames);
-  require(ga.leader_generations >= 0, "ga.leader_generations", ">= 0", ga.leader_generations);
-  require(ga.polish_rounds >= 0, "ga.polish_rounds", ">= 0", ga.polish_rounds);
-  require(ga.pivot_rate >= 0 && ga.pivot_rate <= 1, "ga.pivot_rate", "in [0, 1]", ga.pivot_rate);
-  require(ga.pivot_max_deg > 0 && ga.pivot_max_deg <= 180, "ga.pivot_max_deg", "in (0, 180]", ga.pivot_max_deg);
-  require(ga.reseed_fraction >= 0 && ga.reseed_fraction <= 1, "ga.reseed_fraction", "in [0, 1]", ga.reseed_fraction);
+}  // namespace config
 
-  const FitnessParams& fitness = config.fitness;
-  require(fitness.detect_threshold >= 0 && fitness.detect_threshold <= 1, "fitness.detect_threshold", "in [0, 1]",
-          fitness.detect_threshold);
-  require(fitness.ring_scale > 1, "fitness.ring_scale", "> 1", fitness.ring_scale);
-  const AdaptationParams& a = config.adaptation;
-  require(a.smoothing > 0 && a.smoothing <= 1, "adaptation.smoothing", "in (0, 1]", a.smoothing);
-  require(a.hue_margin_deg >= 0 && a.hue_margin_deg <= 90, "adaptation.hue_margin_deg", "in [0, 90]",
-          a.hue_margin_deg);
-  require(a.max_hue_shift_deg >= 0 && a.max_hue_shift_deg <= 90, "adaptation.max_hue_shift_deg", "in [0, 90]",
-          a.max_hue_shift_deg);
-  require(a.sat_floor >= 0 && a.sat_floor <= 1, "adaptation.sat_floor", "in [0, 1]", a.sat_floor);
-  require(a.val_floor >= 0 && a.val_floor <= 1, "adaptation.val_floor", "in [0, 1]", a.val_floor);
-  require(a.min_fitness >= 0 && a.min_fitness <= 1, "adaptation.min_fitness", "in [0, 1]", a.min_fitness);
-  require(a.reset_frames >= 1, "adaptation.reset_frames", ">= 1", a.reset_frames);
-
-  const RefineParams& r = config.refine;
-  require(r.max_iterations >= 0, "refine.max_iterations", ">= 0", r.max_iterations);
-  require(r.step_mm > 0, "refine.step_mm", "> 0", r.step_mm);
-  require(r.step_deg > 0, "refine.step_deg", "> 0", r.step_deg);
-  require(r.hidden_score >= 0 && r.hidden_score <= 1, "refine.hidden_score", "in [0, 1]", r.hidden_score);
-
-  const FilterParams& f = config.filter;
-  require(f.alpha > 0 && f.alpha <= 1, "filter.alpha", "in (0, 1]", f.alpha);
-  const double beta_limit = std::min(2.0, 4 - 2 * f.alpha);
-  require(f.beta >= 0 && f.beta < beta_limit, "filter.beta", "in [0, " + shown(beta_limit) + ")", f.beta);
-  require(f.rotation_alpha > 0 && f.rotation_alpha <= 1, "filter.rotation_alpha", "in (0, 1]", f.rotation_alpha);
-  require(f.gate_mm > 0, "filter.gate_mm", "> 0", f.gate_mm);
-  require(f.gate_deg > 0, "filter.gate_deg", "> 0", f.gate_deg);
-  require(config.cpu_threads >= 0, "cpu_threads", ">= 0", config.cpu_threads);
+void validate(const TrackerConfig& c) {
+  config::check_all(config::tracker_keys(), c);
+  const GaParams& ga = c.ga;
+  // Islands hold population genes each; wide ignores islands.
+  if (ga.search == "islands" && static_cast<long long>(ga.islands) * ga.population > config::kMaxGenes)
+    config::refuse("ga.population", "<= " + std::to_string(config::kMaxGenes / ga.islands) + " with ga.islands " +
+                                        std::to_string(ga.islands) + " (" + std::to_string(config::kMaxGenes) +
+                                        " genes in all)",
+                   std::to_string(ga.population));
 }
 
 }  // namespace dualeye

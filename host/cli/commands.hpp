@@ -18,5 +18,6 @@ Runner add_scenarios_command(CLI::App& app);
 Runner add_bench_command(CLI::App& app);
 Runner add_fullsearch_command(CLI::App& app);
 Runner add_gasweep_command(CLI::App& app);
+Runner add_config_doc_command(CLI::App& app);
 
 }  // namespace dualeye::cli

@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   add(dualeye::cli::add_bench_command);
   add(dualeye::cli::add_fullsearch_command);
   add(dualeye::cli::add_gasweep_command);
+  add(dualeye::cli::add_config_doc_command);
 
   try {
     app.parse(argc, argv);

@@ -1,5 +1,5 @@
-// The tracker config YAML of the contract (search, ga, fitness, backend, rig); every key optional, unknown keys
-// an error so a typo is never silently ignored.
+// The tracker config YAML of the contract (search, ga, fitness, backend, rig) and dualeye's extensions; every
+// key optional, unknown keys an error so a typo is never silently ignored. docs/config.md lists every key.
 #pragma once
 
 #include <optional>
@@ -27,7 +27,10 @@ struct ConfigFile {
   DockConfig dock;                   // `track` ignores these sections
 };
 
-// Throws UsageError naming the file and key ("cfg.yml: ga.populaton: unknown key").
-ConfigFile load_config(const std::string& path);
+// The file's keys over `start` (the defaults, or the papers' preset for gasweep); a `preset` key in the file
+// replaces `start`, wherever it is written. Throws UsageError naming the file and key
+// ("cfg.yml: ga.populaton: unknown key", "cfg.yml: ga.islands: must be in 1..64, got 1000000000").
+ConfigFile load_config(const std::string& path, const TrackerConfig& start);
+ConfigFile load_config(const std::string& path);  // over the defaults
 
 }  // namespace dualeye

@@ -90,7 +90,14 @@ struct TrackerConfig {
   int cpu_threads = 0;  // simd worker threads for large populations; 0: one per hardware thread
 };
 
-// Throws std::invalid_argument naming the key (e.g. "ga.selection_rate") when a value is out of range.
+// Throws std::invalid_argument naming the key when a value is out of range
+// ("ga.selection_rate: must be in (0, 1), got 2"); docs/config.md lists every key's range.
 void validate(const TrackerConfig& config);
+
+// The papers' tracker, the config file's `preset: papers`: one population (islands 1) of 60 genes, 9
+// generations per frame, selection 0.6, mutation 0.01, crossover and mutation only (no leader generations,
+// polish or pivot moves), the GA's best gene reported as it is (refine off) and the marker's fixed hue classes
+// (adaptation off). Every other key is the default's.
+TrackerConfig papers_tracker_config();
 
 }  // namespace dualeye

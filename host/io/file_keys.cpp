@@ -1,0 +1,69 @@
+#include "host/io/file_keys.hpp"
+
+#include "dualeye/camera.hpp"
+#include "engine/model/config_keys.hpp"
+
+namespace dualeye {
+namespace {
+
+using config::Key;
+using config::key;
+
+std::vector<Key<FileKeys>> make_file_keys() {
+  return {
+      key<&FileKeys::preset>("preset", {.words = {"defaults", "papers"}},
+                             "the tracker config the file's other keys go over (see Presets)"),
+      key<&FileKeys::translation_mm>("rig.T_H_cam.translation_mm", {.contract = true},
+                                     "the left camera's position in H, mm"),
+      key<&FileKeys::rpy_deg>("rig.T_H_cam.rpy_deg", {.contract = true},
+                              "roll, pitch, yaw about H's x, y, z on top of the default mount, degrees"),
+  };
+}
+
+std::vector<Key<DockConfig>> make_dock_keys() {
+  return {
+      key<&DockConfig::vehicle>("vehicle", {}, "dock: vehicle profile (docs/vehicle.md); \"\": the scenario's"),
+      key<&DockConfig::driver_path>("control.driver.path", {},
+                                    "a driver plug-in that receives every command (dualeye/controller_plugin.h)"),
+      key<&DockConfig::driver_params>("control.driver.params", {}, "free text passed to the driver"),
+  };
+}
+
+template <class Root>
+void append(std::vector<config::KeyRow>& rows, std::span<const Key<Root>> keys) {
+  const Root defaults;
+  for (const config::KeyRow& row : config::rows(keys, defaults)) rows.push_back(row);
+}
+
+}  // namespace
+
+FileKeys default_file_keys() {
+  FileKeys keys;
+  const Eigen::Vector3d t = default_T_H_cam().translation_mm;
+  keys.translation_mm = {t.x(), t.y(), t.z()};
+  return keys;
+}
+
+std::span<const Key<FileKeys>> file_keys() {
+  static const std::vector<Key<FileKeys>> keys = make_file_keys();
+  return keys;
+}
+
+std::span<const Key<DockConfig>> dock_keys() {
+  static const std::vector<Key<DockConfig>> keys = make_dock_keys();
+  return keys;
+}
+
+std::vector<config::KeyRow> all_key_rows() {
+  // The preset first, the camera mount after the tracker's sections, as the contract lists them.
+  const std::vector<config::KeyRow> file = config::rows(file_keys(), default_file_keys());
+  std::vector<config::KeyRow> rows{file.front()};
+  append(rows, config::tracker_keys());
+  rows.insert(rows.end(), file.begin() + 1, file.end());
+  append(rows, config::control_keys());
+  append(rows, dock_keys());
+  append(rows, config::docking_keys());
+  return rows;
+}
+
+}  // namespace dualeye
