@@ -8,7 +8,6 @@
 #include <string>
 
 #include "dualeye/tracker.hpp"
-#include "host/analysis/ga_sweep.hpp"
 #include "host/io/image_view.hpp"
 #include "host/perf/bench_frame.hpp"
 
@@ -51,13 +50,6 @@ void track_frames(benchmark::State& state, TrackerConfig config, const std::stri
   state.SetLabel(tracker.backend_name());
 }
 
-// The papers' GA at dualeye's default population, rates and seed (60 genes, 0.6, 0.01, seed 1).
-TrackerConfig papers_config() {
-  const GaParams defaults;
-  return analysis::papers_ga(TrackerConfig{}, defaults.population, defaults.selection_rate, defaults.mutation_rate,
-                             defaults.seed);
-}
-
 // The defaults without issue 5's per-frame additions (lighting adaptation, sub-pixel refinement), so one run
 // shows what Steps 3-4 of the tracker cost.
 TrackerConfig unrefined_config() {
@@ -68,9 +60,9 @@ TrackerConfig unrefined_config() {
 }
 
 constexpr double kAny = 1e9;
-BENCHMARK_CAPTURE(track_frames, papers_reference, papers_config(), std::string("reference"), kAny)
+BENCHMARK_CAPTURE(track_frames, papers_reference, papers_tracker_config(), std::string("reference"), kAny)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(track_frames, papers_auto, papers_config(), std::string("auto"), kAny)
+BENCHMARK_CAPTURE(track_frames, papers_auto, papers_tracker_config(), std::string("auto"), kAny)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(track_frames, defaults_reference, TrackerConfig{}, std::string("reference"), 10.0)
     ->Unit(benchmark::kMillisecond);

@@ -8,25 +8,25 @@ out=${1:-out/acquisition}
 frames=${2:-20}
 bin=build/dualeye
 scenes=(pool turbid wide-lens big-marker dim)
+# name|preset|ga keys over the preset (docs/config.md, "Presets")
 configs=(
-  "papers|islands: 1, leader_generations: 0, polish_rounds: 0, pivot_rate: 0"
-  "1 island + pivots|islands: 1, leader_generations: 0, polish_rounds: 0"
-  "6 islands, no pivots|leader_generations: 0, polish_rounds: 0, pivot_rate: 0"
-  "6 islands + pivots|leader_generations: 0, polish_rounds: 0"
-  "defaults|"
+  "papers|papers|"
+  "1 island + pivots|defaults|islands: 1, leader_generations: 0, polish_rounds: 0"
+  "6 islands, no pivots|defaults|leader_generations: 0, polish_rounds: 0, pivot_rate: 0"
+  "6 islands + pivots|defaults|leader_generations: 0, polish_rounds: 0"
+  "defaults|defaults|"
 )
 for scene in "${scenes[@]}"; do
   [ -f "$out/$scene/truth.csv" ] || "$bin" render --scenario "$scene" --frames "$frames" --out "$out/$scene" 2>/dev/null
 done
 for entry in "${configs[@]}"; do
-  name=${entry%%|*}
-  ga=${entry#*|}
+  IFS='|' read -r name preset ga <<<"$entry"
   line="$name:"
   for scene in "${scenes[@]}"; do
     cells=()
     for seed in 1 2 3 4; do
       d="$out/$scene"
-      echo "ga: {seed: $seed${ga:+, $ga}}" >"$d/sweep.yml"
+      printf 'preset: %s\nga: {seed: %s%s}\n' "$preset" "$seed" "${ga:+, $ga}" >"$d/sweep.yml"
       "$bin" track --calib "$d/calib.yml" --marker "$d/marker.yml" --config "$d/sweep.yml" \
         --left "$d/left/%04d.png" --right "$d/right/%04d.png" --out "$d/sweep.csv" 2>/dev/null
       acquired=$("$bin" compare --truth "$d/truth.csv" --poses "$d/sweep.csv" | awk '/^acquired: frame/ {print $3}')

@@ -1,5 +1,5 @@
 // The sweep's definitions on hand-made fitness series: convergence is the first frame from which the
-// fitness stays at or above the threshold to the end, and the papers' GA config switches every extra off.
+// fitness stays at or above the threshold to the end, and a grid point changes only the swept keys.
 #include <gtest/gtest.h>
 
 #include "host/analysis/ga_sweep.hpp"
@@ -14,10 +14,10 @@ TEST(GaSweep, ConvergenceIsTheFirstFrameThatStaysAtOrAboveTheThreshold) {
   EXPECT_EQ(convergence_frame({}, 0.6), -1);
 }
 
-TEST(GaSweep, ThePapersGaIsOneIslandWithoutExtras) {
-  TrackerConfig base;
+TEST(GaSweep, AGridPointSetsOnlyTheSweptKeysOnTheBase) {
+  TrackerConfig base = papers_tracker_config();
   base.ga.generations_per_frame = 7;
-  const TrackerConfig c = papers_ga(base, 40, 0.4, 0.03, 2);
+  const TrackerConfig c = grid_point(base, 40, 0.4, 0.03, 2);
   EXPECT_EQ(c.ga.islands, 1);
   EXPECT_EQ(c.ga.leader_generations, 0);
   EXPECT_EQ(c.ga.polish_rounds, 0);

@@ -34,22 +34,13 @@ void summarise(SweepRow& row) {
 
 }  // namespace
 
-TrackerConfig papers_ga(TrackerConfig base, int population, double selection_rate, double mutation_rate,
-                        unsigned seed) {
+TrackerConfig grid_point(TrackerConfig base, int population, double selection_rate, double mutation_rate,
+                         unsigned seed) {
   GaParams& ga = base.ga;
-  ga.search = "islands";
-  ga.islands = 1;
-  ga.leader_generations = 0;
-  ga.polish_rounds = 0;
-  ga.pivot_rate = 0;
   ga.population = population;
   ga.selection_rate = selection_rate;
   ga.mutation_rate = mutation_rate;
   ga.seed = seed;
-  // The papers' tracker scored the best gene on the pixel fitness with fixed hue classes: what the sweep
-  // measures is that GA, not what issue 5 put after it.
-  base.refine.enabled = false;
-  base.adaptation.enabled = false;
   return base;
 }
 
@@ -95,7 +86,7 @@ std::vector<SweepRow> ga_sweep(const SweepSequence& sequence, const TrackerConfi
         row.mutation_rate = mutation;
         for (int seed = 1; seed <= grid.seeds; ++seed) {
           row.runs.push_back(run_sweep_once(
-              sequence, papers_ga(base, population, selection, mutation, static_cast<unsigned>(seed))));
+              sequence, grid_point(base, population, selection, mutation, static_cast<unsigned>(seed))));
           if (progress) progress(++done, total);
         }
         summarise(row);

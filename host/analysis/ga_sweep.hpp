@@ -56,11 +56,10 @@ struct SweepRow {
   double evaluations_per_frame = 0;  // mean over all seeds
 };
 
-// base with the papers' GA: one island, no leader generations, no polish, no pivot moves, no refinement of the
-// best gene, fixed hue classes, and the given population, rates and seed. Every other key (search box,
-// generations, fitness, backend) is base's.
-TrackerConfig papers_ga(TrackerConfig base, int population, double selection_rate, double mutation_rate,
-                        unsigned seed);
+// base (the papers' preset, papers_tracker_config(), with the --config file's keys over it) at one point of
+// the grid: the given population, rates and seed; every other key is base's.
+TrackerConfig grid_point(TrackerConfig base, int population, double selection_rate, double mutation_rate,
+                         unsigned seed);
 
 // The first frame index from which fitness[i] >= threshold for every later i; -1 when there is none.
 long convergence_frame(const std::vector<double>& fitness, double threshold);

@@ -65,7 +65,7 @@ analysis::SweepGrid sweep_grid(const GaSweepOptions& o) {
 }
 
 TrackerConfig scenario_config(const StereoInputOptions& o) {
-  TrackerConfig config = o.config.empty() ? TrackerConfig{} : load_config(o.config).tracker;
+  TrackerConfig config = o.config.empty() ? o.start : load_config(o.config, o.start).tracker;
   if (!o.backend.empty()) config.backend = o.backend;
   return config;
 }
@@ -111,7 +111,7 @@ int run_gasweep(const GaSweepOptions& o) {
   try {  // a bad config or rate is a usage error before the first run, not a crash in the middle
     for (int p : grid.populations)
       for (double s : grid.selection_rates)
-        for (double m : grid.mutation_rates) validate(analysis::papers_ga(base, p, s, m, 1));
+        for (double m : grid.mutation_rates) validate(analysis::grid_point(base, p, s, m, 1));
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
@@ -148,6 +148,7 @@ int run_gasweep(const GaSweepOptions& o) {
 
 Runner add_gasweep_command(CLI::App& app) {
   auto o = std::make_shared<GaSweepOptions>();
+  o->in.start = papers_tracker_config();  // the sweep is of the papers' GA: a --config's keys go over it
   CLI::App* cmd = app.add_subcommand(
       "gasweep", "the papers' GA over populations x selection x mutation rates: convergence time and steady error");
   add_stereo_input_options(*cmd, o->in);

@@ -11,9 +11,9 @@ namespace dualeye::cli {
 namespace {
 
 TrackerConfig tracker_config(const StereoInputOptions& o, StereoRig& rig) {
-  TrackerConfig config;
+  TrackerConfig config = o.start;
   if (!o.config.empty()) {
-    ConfigFile file = load_config(o.config);
+    ConfigFile file = load_config(o.config, o.start);
     config = file.tracker;
     if (file.T_H_cam) rig.T_H_cam = *file.T_H_cam;
   }

@@ -14,6 +14,7 @@ namespace dualeye::cli {
 
 struct StereoInputOptions {
   std::string calib, marker, config, left, right, sbs, backend;
+  TrackerConfig start;  // what the --config file's keys go over (gasweep: the papers' preset)
 };
 
 // --calib, --marker, --config, --left, --right, --sbs, --backend.
