@@ -1,5 +1,4 @@
 // The docking section's key table, validate(DockingParams) and the state names as run.csv writes them.
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -78,11 +77,12 @@ const char* to_string(DockState state) {
 void validate(const DockingParams& p) {
   config::check_all(config::docking_keys(), p);
   if (!(p.dock_x_mm < p.servo.x_mm))
-    throw std::invalid_argument("docking.dock_x_mm: must be < servo.x_mm (" + shown(p.servo.x_mm) +
-                                "): docking moves ahead, got " + shown(p.dock_x_mm));
+    config::refuse("docking.dock_x_mm", "< servo.x_mm (" + shown(p.servo.x_mm) + "): docking moves ahead",
+                   shown(p.dock_x_mm));
   if (!(p.abort_error_mm >= p.enter_error_mm))
-    throw std::invalid_argument("docking.abort_error_mm: must be >= enter_error_mm (" + shown(p.enter_error_mm) +
-                                "), or docking aborts as soon as it starts, got " + shown(p.abort_error_mm));
+    config::refuse("docking.abort_error_mm",
+                   ">= enter_error_mm (" + shown(p.enter_error_mm) + "), or docking aborts as soon as it starts",
+                   shown(p.abort_error_mm));
 }
 
 }  // namespace dualeye

@@ -1,5 +1,5 @@
-// The tracker's key table and validate(TrackerConfig): each key's own range from the table, then the rules
-// that tie two keys together.
+// The tracker's key table and validate(TrackerConfig): each key's own range from the table, then the rule
+// that ties two keys together.
 #include "dualeye/config.hpp"
 
 #include <cmath>
@@ -116,10 +116,6 @@ std::vector<Key<TrackerConfig>> make_tracker_keys() {
       key<&TrackerConfig::cpu_threads>("cpu_threads", {.bounds = closed(0, kMaxCpuThreads)},
                                        "simd worker threads for large populations; 0: one per hardware thread"),
   };
-}
-
-[[noreturn]] void refuse(const std::string& name, const std::string& rule, const std::string& got) {
-  throw std::invalid_argument(name + ": must be " + rule + ", got " + got);
 }
 
 }  // namespace

@@ -5,13 +5,13 @@
 namespace dualeye::config {
 namespace {
 
-[[noreturn]] void refuse(const std::string& name, const std::string& rule, const std::string& got) {
-  throw std::invalid_argument(name + ": must be " + rule + ", got " + got);
-}
-
 std::string integer_text(double value) { return std::to_string(static_cast<long long>(value)); }
 
 }  // namespace
+
+void refuse(const std::string& name, const std::string& rule, const std::string& got) {
+  throw std::invalid_argument(name + ": must be " + rule + ", got " + got);
+}
 
 bool within(const Bounds& b, double value) {
   const bool above_lo = b.lo_open ? value > b.lo : value >= b.lo;

@@ -93,7 +93,10 @@ Key<detail::root_of<Path...>> key(std::string name, Rule rule, std::string_view 
   return {std::move(name), access, std::move(rule), doc};
 }
 
-// invalid_argument "<name>: must be <rule>, got <value>" naming the first value the rule refuses.
+// invalid_argument "<name>: must be <rule>, got <got>": the one form of every refusal.
+[[noreturn]] void refuse(const std::string& name, const std::string& rule, const std::string& got);
+
+// refuse() unless the value keeps the rule.
 void check_number(const std::string& name, const Bounds& bounds, double value);
 void check_integer(const std::string& name, const Bounds& bounds, long long value);
 void check_word(const std::string& name, const std::vector<std::string>& words, const std::string& value);
