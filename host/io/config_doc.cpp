@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <vector>
 
+#include "dualeye/config.hpp"
+#include "engine/model/config_keys.hpp"
 #include "host/io/errors.hpp"
 #include "host/io/file_keys.hpp"
 
@@ -31,6 +33,19 @@ std::string table(const std::vector<config::KeyRow>& rows, const std::string& se
   return out;
 }
 
+// The keys `preset: papers` sets to other values than the defaults.
+std::string papers_preset_table() {
+  const TrackerConfig defaults;
+  const std::vector<config::KeyRow> papers = config::rows(config::tracker_keys(), papers_tracker_config());
+  const std::vector<config::KeyRow> ours = config::rows(config::tracker_keys(), defaults);
+  std::string out = "#### `preset: papers`\n| key | papers | defaults |\n|---|---|---|\n";
+  for (std::size_t i = 0; i < papers.size(); ++i)
+    if (papers[i].default_value != ours[i].default_value)
+      out += "| `" + papers[i].name + "` | " + cell(papers[i].default_value) + " | " + cell(ours[i].default_value) +
+             " |\n";
+  return out;
+}
+
 struct Span {
   std::size_t begin, end;  // of the text between the markers
 };
@@ -56,7 +71,7 @@ std::string config_key_tables() {
     if (!out.empty()) out += '\n';
     out += table(rows, s);
   }
-  return out;
+  return out + '\n' + papers_preset_table();
 }
 
 std::string generated_part(const std::string& page, const std::string& name) {
