@@ -14,6 +14,7 @@
 #include "host/io/errors.hpp"
 #include "host/io/plot.hpp"
 #include "host/io/plot_axes.hpp"
+#include "support/expect_error.hpp"
 #include "support/test_support.hpp"
 
 namespace dualeye {
@@ -21,8 +22,6 @@ namespace {
 
 using plot::FigureLayout;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-#define EXPECT_CONTAINS(text, part) EXPECT_NE((text).find(part), std::string::npos) << "in: " << (text)
 
 std::vector<double> times(double from, double to, double step) {
   std::vector<double> t;
