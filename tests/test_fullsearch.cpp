@@ -67,7 +67,11 @@ TEST(FullSearch, RotationAxesTurnAboutTheCameraAxesThroughTheMarker) {
   const GridPoint p = on_axes(spec, centre(), turned, 0);
   EXPECT_NEAR(p.value[0], -3, 1e-9);
   EXPECT_DOUBLE_EQ(p.value[1], 700);
-  EXPECT_EQ(gap_text(spec, p, {{0, 700}, 0}), "ry 3.000 deg, z 0.000 mm");
+  EXPECT_EQ(gap_text(spec, p, {{0, 700}, 0}, GapStyle::prose), "ry 3.000 deg, z 0.000 mm");
+  EXPECT_EQ(gap_text(spec, p, {{0, 700}, 0}, GapStyle::key_value), "difference_ry_deg=3.000 difference_z_mm=0.000");
+  spec.axes = parse_axes("x,y");
+  EXPECT_EQ(gap_text(spec, {{3, 4}, 0}, {{0, 0}, 0}, GapStyle::prose), "5.000 mm");
+  EXPECT_EQ(gap_text(spec, {{3, 4}, 0}, {{0, 0}, 0}, GapStyle::key_value), "distance_mm=5.000");
 }
 
 TEST(FullSearch, LargeGridsAreScoredInBatchesWithProgress) {

@@ -96,16 +96,24 @@ GridPoint on_axes(const GridSpec& spec, const Transform& centre, const Transform
   return point;
 }
 
-std::string gap_text(const GridSpec& spec, const GridPoint& a, const GridPoint& b) {
-  char text[96];
-  const int u = spec.axes[0], v = spec.axes[1];
-  if (is_rotation(u) == is_rotation(v))
-    std::snprintf(text, sizeof text, "%.3f %s", std::hypot(a.value[0] - b.value[0], a.value[1] - b.value[1]),
-                  axis_unit(u));
-  else
-    std::snprintf(text, sizeof text, "%s %.3f %s, %s %.3f %s", axis_name(u), std::abs(a.value[0] - b.value[0]),
-                  axis_unit(u), axis_name(v), std::abs(a.value[1] - b.value[1]), axis_unit(v));
-  return text;
+std::string gap_text(const GridSpec& spec, const GridPoint& a, const GridPoint& b, GapStyle style) {
+  const bool key_value = style == GapStyle::key_value;
+  char text[64];
+  if (is_rotation(spec.axes[0]) == is_rotation(spec.axes[1])) {
+    const double distance = std::hypot(a.value[0] - b.value[0], a.value[1] - b.value[1]);
+    const char* unit = axis_unit(spec.axes[0]);
+    if (key_value) std::snprintf(text, sizeof text, "distance_%s=%.3f", unit, distance);
+    else std::snprintf(text, sizeof text, "%.3f %s", distance, unit);
+    return text;
+  }
+  const auto difference = [&](int slot) {
+    const int axis = spec.axes[slot];
+    const double gap = std::abs(a.value[slot] - b.value[slot]);
+    if (key_value) std::snprintf(text, sizeof text, "difference_%s_%s=%.3f", axis_name(axis), axis_unit(axis), gap);
+    else std::snprintf(text, sizeof text, "%s %.3f %s", axis_name(axis), gap, axis_unit(axis));
+    return std::string(text);
+  };
+  return difference(0) + (key_value ? " " : ", ") + difference(1);
 }
 
 }  // namespace dualeye::analysis

@@ -64,8 +64,10 @@ GridResult full_search(const PoseFitness& fitness, const Transform& centre, cons
 
 // Where a pose lies on the grid's two axes; a rotation axis reads the turn from the centre's rotation about it.
 GridPoint on_axes(const GridSpec& spec, const Transform& centre, const Transform& T_cam_marker, double fitness);
-// "0.42 mm" when both axes have one unit (the distance on them), else each axis's difference ("x 0.2 mm,
-// rz 0.5 deg").
-std::string gap_text(const GridSpec& spec, const GridPoint& a, const GridPoint& b);
+// How far b lies from a: the distance on the axes when both have one unit, else each axis's difference. prose,
+// for the heat map's title: "0.420 mm", "x 0.200 mm, rz 0.500 deg"; key_value, for fullsearch's stdout:
+// "distance_mm=0.420", "difference_x_mm=0.200 difference_rz_deg=0.500".
+enum class GapStyle { prose, key_value };
+std::string gap_text(const GridSpec& spec, const GridPoint& a, const GridPoint& b, GapStyle style);
 
 }  // namespace dualeye::analysis

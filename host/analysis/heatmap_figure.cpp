@@ -128,7 +128,7 @@ std::string point_text(const GridResult& grid, const GridPoint& p) {
 void draw_title(cv::Mat& canvas, const FullSearchFigure& figure) {
   const GridResult& grid = figure.grid;
   const std::string line = "full search, frame " + std::to_string(figure.frame) +
-                           ": GA best to grid best " + gap_text(grid.spec, figure.ga_best, grid.best) +
+                           ": GA best to grid best " + gap_text(grid.spec, figure.ga_best, grid.best, GapStyle::prose) +
                            "; dots: GA genes";
   text(canvas, line, {kMapLeftPx, 22}, 0.6);
   const std::string numbers = "GA (cross) " + point_text(grid, figure.ga_best) + "   grid (circle) " +

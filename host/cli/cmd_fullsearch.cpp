@@ -2,7 +2,6 @@
 // while tracking, then score a grid over two pose axes around its best on that frame, with the same backend,
 // and report how far the GA's best is from the grid's.
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <optional>
@@ -112,16 +111,6 @@ void print_point(const char* label, const analysis::GridResult& grid, const anal
               p.value[1], p.fitness);
 }
 
-// distance_mm=… (or distance_deg=…) when both axes have one unit, else each axis's difference.
-void print_gap(const analysis::GridResult& grid, const analysis::GridPoint& a, const analysis::GridPoint& b) {
-  const int u = grid.spec.axes[0], v = grid.spec.axes[1];
-  if (analysis::is_rotation(u) == analysis::is_rotation(v))
-    std::printf("distance_%s=%.3f", analysis::axis_unit(u), std::hypot(a.value[0] - b.value[0], a.value[1] - b.value[1]));
-  else
-    std::printf("difference_%s=%.3f difference_%s=%.3f", key(grid, 0).c_str(), std::abs(a.value[0] - b.value[0]),
-                key(grid, 1).c_str(), std::abs(a.value[1] - b.value[1]));
-}
-
 int run_fullsearch(const FullSearchOptions& o) {
   const analysis::GridSpec spec = grid_spec(o);
   StereoInputs in = open_stereo_inputs(o.in);
@@ -153,8 +142,9 @@ int run_fullsearch(const FullSearchOptions& o) {
 
   print_point("ga_best", grid, figure.ga_best);
   print_point("grid_best", grid, grid.best);
-  print_gap(grid, figure.ga_best, grid.best);
-  std::printf(" frame=%ld backend=%s\n", frame, tracker.backend_name());
+  std::printf("%s frame=%ld backend=%s\n",
+              analysis::gap_text(spec, figure.ga_best, grid.best, analysis::GapStyle::key_value).c_str(), frame,
+              tracker.backend_name());
   return 0;
 }
 
