@@ -2,37 +2,19 @@
 // names the file and the key.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <array>
 #include <string>
 
 #include "dualeye/camera.hpp"
 #include "host/io/config_file.hpp"
-#include "host/io/errors.hpp"
-#include "support/expect_error.hpp"
-#include "support/test_support.hpp"
+#include "support/loader_fixture.hpp"
 
 namespace dualeye {
 namespace {
 
-using test::error_of;
-using test::ScratchDir;
-using test::write_text;
-
-class ConfigFileTest : public ::testing::Test {
+class ConfigFileTest : public test::LoaderTest<&load_config> {
  protected:
-  std::string write(const std::string& text) {
-    const std::string path = dir_ / "cfg.yml";
-    write_text(path, text);
-    return path;
-  }
-  std::string error(const std::string& text) {
-    const std::string path = write(text);
-    const std::string message = error_of<UsageError>([&] { load_config(path); });
-    EXPECT_EQ(message.rfind(path + ": ", 0), 0u) << "names the file first: " << message;
-    return message.substr(std::min(message.size(), path.size() + 2));
-  }
-  ScratchDir dir_{"io-config"};
+  ConfigFileTest() : LoaderTest("io-config", "cfg.yml") {}
 };
 
 TEST_F(ConfigFileTest, ReadsEveryKey) {

@@ -6,17 +6,12 @@
 #include <string>
 #include <vector>
 
-#include "host/io/errors.hpp"
 #include "host/io/marker_file.hpp"
 #include "support/expect_error.hpp"
-#include "support/test_support.hpp"
+#include "support/loader_fixture.hpp"
 
 namespace dualeye {
 namespace {
-
-using test::error_of;
-using test::ScratchDir;
-using test::write_text;
 
 const char* const kContractMarker = R"(name: rgb-three-sphere
 spheres:
@@ -33,20 +28,9 @@ colors:
   red:   {hue_deg: [340, 20], sat_min: 0.35, val_min: 0.15}
 )";
 
-class MarkerFile : public ::testing::Test {
+class MarkerFile : public test::LoaderTest<&load_marker> {
  protected:
-  std::string write(const std::string& text) {
-    const std::string path = dir_ / "marker.yml";
-    write_text(path, text);
-    return path;
-  }
-  std::string error(const std::string& text) {
-    const std::string path = write(text);
-    const std::string message = error_of<UsageError>([&] { load_marker(path); });
-    EXPECT_EQ(message.rfind(path + ": ", 0), 0u) << "names the file first: " << message;
-    return message.substr(std::min(message.size(), path.size() + 2));
-  }
-  ScratchDir dir_{"io-marker"};
+  MarkerFile() : LoaderTest("io-marker", "marker.yml") {}
 };
 
 TEST_F(MarkerFile, ReadsTheContractExample) {
