@@ -14,6 +14,7 @@
 
 #include "bench/baseline/blob_triangulation.hpp"
 #include "dualeye/tracker.hpp"
+#include "engine/stats/quantile.hpp"
 #include "host/io/image_view.hpp"
 #include "host/sim/bubbles.hpp"
 #include "host/sim/glare.hpp"
@@ -38,11 +39,9 @@ struct Score {
   int frames = 0, detected = 0;
   std::vector<double> errors_mm;
   std::string row() const {
-    std::vector<double> e = errors_mm;
-    std::sort(e.begin(), e.end());
     char text[64];
-    if (e.empty()) std::snprintf(text, sizeof text, "%5.1f %% | – ", 100.0 * detected / frames);
-    else std::snprintf(text, sizeof text, "%5.1f %% | %.2f", 100.0 * detected / frames, e[e.size() / 2]);
+    if (errors_mm.empty()) std::snprintf(text, sizeof text, "%5.1f %% | – ", 100.0 * detected / frames);
+    else std::snprintf(text, sizeof text, "%5.1f %% | %.2f", 100.0 * detected / frames, stats::median(errors_mm));
     return text;
   }
 };

@@ -10,6 +10,7 @@
 
 #include "dualeye/tracker.hpp"
 #include "engine/segmentation/hsv.hpp"
+#include "engine/stats/quantile.hpp"
 #include "host/io/image_view.hpp"
 #include "host/sim/condition_sweeps.hpp"
 #include "host/sim/renderer.hpp"
@@ -88,7 +89,7 @@ Rendered* ConditionSweeps::plume_ = nullptr;
 SweepRun expect_lost_fixed_held_adapted(const Rendered& seq, const char* label, double max_median_mm) {
   const sim::RenderScenario& pool = sim::find_render_scenario("pool");
   const SweepRun fixed = track(pool, seq, false), adapted = track(pool, seq, true);
-  const double adapted_median = test::median(adapted.dark_errors_mm);
+  const double adapted_median = stats::median(adapted.dark_errors_mm);
   std::printf("[ %s ] fixed: %d/%d detected; adapted: %d/%d detected, median %.2f mm\n", label,
               fixed.dark_detected, fixed.dark_frames, adapted.dark_detected, adapted.dark_frames, adapted_median);
   EXPECT_GT(fixed.dark_frames, 20);

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "bench/baseline/blob_triangulation.hpp"
+#include "engine/stats/quantile.hpp"
 #include "host/io/image_view.hpp"
 #include "host/sim/renderer.hpp"
 #include "host/sim/scenarios.hpp"
@@ -34,7 +35,7 @@ TEST(BlobBaseline, CleanFramesWithinTwoMillimetres) {
   }
   for (double e : errors) std::printf("baseline position error %.2f mm\n", e);
   for (double e : errors) EXPECT_LT(e, 4.0);
-  EXPECT_LT(test::median(errors), 2.0);
+  EXPECT_LT(stats::median(errors), 2.0);
 }
 
 // Two green spheres: the blobs' assignment is found by the smallest rigid-fit residual.

@@ -14,6 +14,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "engine/stats/quantile.hpp"
 #include "host/io/csv_table.hpp"
 #include "support/test_support.hpp"
 
@@ -78,7 +79,7 @@ TEST_F(TrackCli, TracksTheRenderedSequenceWithinTwoMillimetres) {
     errors.push_back(d.norm());
     EXPECT_EQ(poses.at(i, poses.column("detected")), 1.0) << "frame " << i;
   }
-  EXPECT_LE(test::median(errors), 2.0);
+  EXPECT_LE(stats::median(errors), 2.0);
 }
 
 TEST_F(TrackCli, WritesJsonlAndAnOverlayFolder) {

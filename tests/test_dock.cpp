@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "engine/stats/quantile.hpp"
 #include "host/dock/dock_run.hpp"
 #include "host/sim/renderer.hpp"
 #include "support/plugin_probe.hpp"
@@ -72,11 +73,6 @@ std::vector<double> estimate_errors_mm(const std::vector<DockFrame>& rows, doubl
   return e;
 }
 
-double quantile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  return v.at(static_cast<std::size_t>(q * (v.size() - 1)));
-}
-
 // The red sphere hidden while regulating: the occlusion hold keeps the estimate (it wandered to a p95 of 52 mm
 // before, docs/docking.md), so the hidden windows track as well as the rest and the run docks.
 TEST(DockLoop, RedSphereHiddenKeepsTheEstimateAndDocks) {
@@ -90,10 +86,10 @@ TEST(DockLoop, RedSphereHiddenKeepsTheEstimateAndDocks) {
     hidden.insert(hidden.end(), e.begin(), e.end());
   }
   ASSERT_GT(hidden.size(), 400u) << "detection held while hidden";
-  std::printf("[ occlusion ] while hidden: median %.2f mm, p95 %.2f mm over %zu frames\n", quantile(hidden, 0.5),
-              quantile(hidden, 0.95), hidden.size());
-  EXPECT_LT(quantile(hidden, 0.5), 3.0);
-  EXPECT_LT(quantile(hidden, 0.95), 10.0);
+  std::printf("[ occlusion ] while hidden: median %.2f mm, p95 %.2f mm over %zu frames\n", stats::quantile(hidden, 0.5),
+              stats::quantile(hidden, 0.95), hidden.size());
+  EXPECT_LT(stats::quantile(hidden, 0.5), 3.0);
+  EXPECT_LT(stats::quantile(hidden, 0.95), 10.0);
 }
 
 // The thesis' LED-lit marker where the painted one is not found at all: dark turbid water.
@@ -102,7 +98,7 @@ TEST(DockLoop, TheActiveMarkerDocksInDarkTurbidWater) {
   const std::vector<DockFrame> rows = run(find_dock_scenario("active-dark"), DockSettings{}, &outcome);
   EXPECT_TRUE(outcome.docked) << to_string(outcome.final_state) << ": " << outcome.final_reason;
   EXPECT_LT(outcome.final_error_mm, 31.0);
-  EXPECT_LT(quantile(estimate_errors_mm(rows, 2, 1e9), 0.95), 3.0);
+  EXPECT_LT(stats::quantile(estimate_errors_mm(rows, 2, 1e9), 0.95), 3.0);
 }
 
 TEST(DockLoop, AControllerThatFailsPutsEveryThrusterAtNeutralAndSaysWhy) {

@@ -10,6 +10,7 @@
 
 #include "dualeye/tracker.hpp"
 #include "engine/filter/pose_filter.hpp"
+#include "engine/stats/quantile.hpp"
 #include "host/io/image_view.hpp"
 #include "host/sim/renderer.hpp"
 #include "host/sim/scenarios.hpp"
@@ -124,8 +125,7 @@ TEST(PoseFilter, OnTheRenderedPoolSequenceCutsTheJitter) {
   auto median_norm = [](const std::vector<Eigen::Vector3d>& e) {
     std::vector<double> n;
     for (const Eigen::Vector3d& v : e) n.push_back(v.norm());
-    std::nth_element(n.begin(), n.begin() + n.size() / 2, n.end());
-    return n[n.size() / 2];
+    return stats::median(std::move(n));
   };
   const Eigen::Vector3d j_raw = jitter(raw), j_filt = jitter(filtered);
   std::printf("[ pool ] jitter raw x %.3f y %.3f z %.3f mm, filtered x %.3f y %.3f z %.3f mm; median |error| raw "

@@ -8,6 +8,7 @@
 
 #include "dualeye/tracker.hpp"
 #include "engine/tracker/pose_uncertainty.hpp"
+#include "engine/stats/quantile.hpp"
 #include "host/io/image_view.hpp"
 #include "host/sim/renderer.hpp"
 #include "host/sim/scenarios.hpp"
@@ -65,10 +66,10 @@ TEST(TrackerUncertainty, IsLargerWhileAcquiringThanLockedAndBoundsTheLockedError
     locked_error.push_back(error_mm);
     within += error_mm <= 3 * sigma + 0.5 ? 1 : 0;
   }
-  const double locked_median = test::median(locked_sigma);
+  const double locked_median = stats::median(locked_sigma);
   std::printf("[ pool ] sigma %.2f mm on frame 0, median %.2f mm locked (error median %.2f mm); %d of %d locked "
               "frames within 3 sigma + 0.5 mm\n",
-              acquiring_sigma, locked_median, test::median(locked_error), within, locked);
+              acquiring_sigma, locked_median, stats::median(locked_error), within, locked);
   ASSERT_GE(locked, (frames - locked_from) * 9 / 10);
   EXPECT_GT(acquiring_sigma, 3 * locked_median);
   // The elites sit on one peak and underestimate the error (docs/tracking.md measures by how much): "most".

@@ -15,6 +15,7 @@
 #include "engine/fitness/reference_backend.hpp"
 #include "engine/refine/refine_pose.hpp"
 #include "engine/refine/smooth_fitness.hpp"
+#include "engine/stats/quantile.hpp"
 #include "engine/segmentation/segmented_image.hpp"
 #include "host/io/image_view.hpp"
 #include "host/sim/renderer.hpp"
@@ -51,11 +52,7 @@ struct Sequence {
 double error_mm(const Transform& a, const Transform& b) { return (a.translation_mm - b.translation_mm).norm(); }
 double error_deg(const Transform& a, const Transform& b) { return rotation_angle_deg(a.rotation, b.rotation); }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
+using stats::median;
 
 // `hidden(f)`: the sphere left out of frame f, -1 none.
 Sequence run(const std::string& name, int frames, int (*hidden)(int)) {

@@ -13,6 +13,7 @@
 
 #include "dualeye/tracker.hpp"
 #include "engine/segmentation/hsv.hpp"
+#include "engine/stats/quantile.hpp"
 #include "host/io/image_view.hpp"
 #include "host/io/marker_file.hpp"
 #include "host/sim/glare.hpp"
@@ -297,17 +298,17 @@ TEST_F(ActiveDark, ClearWaterGlowsLessThanTurbid) {
 TEST_F(ActiveDark, TheTrackerFollowsTheActiveMarker) {
   const Tracked active = track(*active_);
   std::printf("active marker: detected %d of %d frames, median error %.2f mm\n", active.detected, active.scored,
-              test::median(active.errors_mm));
+              stats::median(active.errors_mm));
   EXPECT_EQ(active.detected, active.scored);
-  EXPECT_LT(test::median(active.errors_mm), 3.0);
+  EXPECT_LT(stats::median(active.errors_mm), 3.0);
 }
 
 TEST_F(ActiveDark, ThePassiveMarkerIsLostThere) {
   const Tracked passive = track(*passive_);
   std::printf("passive marker: detected %d of %d frames, median error %.1f mm\n", passive.detected, passive.scored,
-              test::median(passive.errors_mm));
+              stats::median(passive.errors_mm));
   EXPECT_EQ(passive.detected, 0);
-  EXPECT_GT(test::median(passive.errors_mm), 20.0);
+  EXPECT_GT(stats::median(passive.errors_mm), 20.0);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dualeye/tracker.hpp"
+#include "engine/stats/quantile.hpp"
 #include "host/sim/renderer.hpp"
 #include "host/sim/scenarios.hpp"
 #include "host/io/image_view.hpp"
@@ -40,8 +41,8 @@ RunAccuracy track_rendered(const sim::RenderScenario& scenario, int frames, cons
     }
   }
   if (!mm.empty()) {
-    acc.median_mm = test::median(mm);
-    acc.median_deg = test::median(deg);
+    acc.median_mm = stats::median(mm);
+    acc.median_deg = stats::median(deg);
   }
   return acc;
 }

@@ -13,6 +13,7 @@
 #include "dualeye/tracker.hpp"
 #include "engine/fitness/fallback_backend.hpp"
 #include "engine/ga/wide_search.hpp"
+#include "engine/stats/quantile.hpp"
 #include "engine/segmentation/segmented_image.hpp"
 #include "engine/vulkan/vulkan_backend.hpp"
 #include "host/io/config_file.hpp"
@@ -55,7 +56,7 @@ int acquired_at(const TrackRun& run, int from = 0) {
 }
 
 double median_from(const std::vector<double>& v, int from) {
-  return test::median(std::vector<double>(v.begin() + from, v.end()));
+  return stats::median(std::vector<double>(v.begin() + from, v.end()));
 }
 
 TrackerConfig wide_config(const std::string& backend, int population, int generations) {

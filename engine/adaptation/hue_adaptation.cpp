@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/adaptation/hue_sampling.hpp"
+#include "engine/stats/quantile.hpp"
 
 namespace dualeye {
 namespace {
@@ -34,12 +35,6 @@ HueFrame hue_frame(const HueClass& c) {
   return {wrap360(c.hue_lo_deg + width / 2), -width / 2, width / 2};
 }
 
-double quantile(std::vector<double> v, double q) {
-  const auto k = static_cast<std::size_t>(q * (v.size() - 1));
-  std::nth_element(v.begin(), v.begin() + k, v.end());
-  return v[k];
-}
-
 // What one camera's spheres of one class say the class should be, or false when they say too little.
 bool target_class(const HueClass& base, const AdaptationParams& p, const std::vector<SphereSamples>& spheres,
                   HueClass& target) {
@@ -64,9 +59,9 @@ bool target_class(const HueClass& base, const AdaptationParams& p, const std::ve
   }
   if (hue_off.size() < kMinSamples) return false;
 
-  const double lo = std::clamp(quantile(hue_off, 0.05) - p.hue_margin_deg, f.lo_off - p.max_hue_shift_deg,
+  const double lo = std::clamp(stats::quantile(hue_off, 0.05) - p.hue_margin_deg, f.lo_off - p.max_hue_shift_deg,
                                f.lo_off + p.max_hue_shift_deg);
-  const double hi = std::clamp(quantile(hue_off, 0.95) + p.hue_margin_deg, f.hi_off - p.max_hue_shift_deg,
+  const double hi = std::clamp(stats::quantile(hue_off, 0.95) + p.hue_margin_deg, f.hi_off - p.max_hue_shift_deg,
                                f.hi_off + p.max_hue_shift_deg);
   if (!(lo < hi)) return false;
   auto in_range = [&](const Hsv& h) {
@@ -76,14 +71,14 @@ bool target_class(const HueClass& base, const AdaptationParams& p, const std::ve
   std::vector<double> ring_sat;
   for (const Hsv* h : ring)
     if (in_range(*h)) ring_sat.push_back(h->s);
-  double sat_min = kFloorFactor * quantile(sat, 0.1);
-  if (!ring_sat.empty()) sat_min = std::max(sat_min, quantile(ring_sat, 0.95) + kGuardSat);
+  double sat_min = kFloorFactor * stats::quantile(sat, 0.1);
+  if (!ring_sat.empty()) sat_min = std::max(sat_min, stats::quantile(ring_sat, 0.95) + kGuardSat);
   sat_min = std::clamp(sat_min, std::min(p.sat_floor, base.sat_min), base.sat_min);
   std::vector<double> ring_val;
   for (const Hsv* h : ring)
     if (in_range(*h) && h->s >= sat_min) ring_val.push_back(h->v);
-  double val_min = kFloorFactor * quantile(val, 0.1);
-  if (!ring_val.empty()) val_min = std::max(val_min, quantile(ring_val, 0.95) + kGuardVal);
+  double val_min = kFloorFactor * stats::quantile(val, 0.1);
+  if (!ring_val.empty()) val_min = std::max(val_min, stats::quantile(ring_val, 0.95) + kGuardVal);
   val_min = std::clamp(val_min, std::min(p.val_floor, base.val_min), base.val_min);
 
   target = base;

@@ -1,21 +1,11 @@
 #include "host/analysis/ga_sweep.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 #include "dualeye/tracker.hpp"
+#include "engine/stats/quantile.hpp"
 #include "host/io/image_view.hpp"
 
 namespace dualeye::analysis {
 namespace {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  const std::size_t k = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + k, v.end());
-  if (v.size() % 2) return v[k];
-  return 0.5 * (v[k] + *std::max_element(v.begin(), v.begin() + k));
-}
 
 void summarise(SweepRow& row) {
   std::vector<double> times, errors;
@@ -27,8 +17,8 @@ void summarise(SweepRow& row) {
     errors.push_back(run.steady_error_mm);
   }
   row.seeds_converged = static_cast<int>(times.size());
-  row.convergence_s = median(times);
-  row.steady_error_mm = median(errors);
+  row.convergence_s = stats::median(times);
+  row.steady_error_mm = stats::median(errors);
   row.evaluations_per_frame = row.runs.empty() ? 0 : evaluations / static_cast<double>(row.runs.size());
 }
 
@@ -75,7 +65,7 @@ SweepRun run_sweep_once(const SweepSequence& sequence, const TrackerConfig& conf
   if (run.convergence_frame >= 0) {
     const auto from = static_cast<std::size_t>(run.convergence_frame);
     run.convergence_s = sequence.frames[from].time_s - sequence.frames.front().time_s;
-    run.steady_error_mm = median({run.error_mm.begin() + static_cast<long>(from), run.error_mm.end()});
+    run.steady_error_mm = stats::median({run.error_mm.begin() + static_cast<long>(from), run.error_mm.end()});
   }
   return run;
 }

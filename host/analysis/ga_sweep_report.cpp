@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "engine/stats/quantile.hpp"
 #include "host/io/errors.hpp"
 #include "host/io/number_format.hpp"
 #include "host/io/plot.hpp"
@@ -32,9 +33,7 @@ std::vector<double> median_per_frame(const SweepRow& row, std::vector<double> Sw
   for (std::size_t f = 0; f < frames; ++f) {
     std::vector<double> values;
     for (const SweepRun& run : row.runs) values.push_back((run.*series)[f]);
-    std::sort(values.begin(), values.end());
-    const std::size_t k = values.size() / 2;
-    out.push_back(values.size() % 2 ? values[k] : 0.5 * (values[k - 1] + values[k]));
+    out.push_back(stats::median(std::move(values)));
   }
   return out;
 }

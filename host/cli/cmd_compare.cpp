@@ -7,12 +7,16 @@
 #include <vector>
 
 #include "dualeye/pose.hpp"
+#include "engine/stats/quantile.hpp"
 #include "host/cli/commands.hpp"
 #include "host/io/csv_table.hpp"
 #include "host/io/errors.hpp"
 
 namespace dualeye::cli {
 namespace {
+
+using stats::median;
+using stats::quantile;
 
 struct CompareOptions {
   std::string truth, poses;
@@ -37,13 +41,6 @@ std::map<long, FramePose> read_poses(const std::string& path) {
                                                            table.at(r, qz))
                                             .normalized()};
   return out;
-}
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return NAN;
-  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(std::lround(p * (v.size() - 1))));
-  std::nth_element(v.begin(), v.begin() + k, v.end());
-  return v[k];
 }
 
 int run_compare(const CompareOptions& o) {
@@ -82,12 +79,12 @@ int run_compare(const CompareOptions& o) {
   else
     std::printf("acquired: never (no frame within %.0f mm and %.0f deg of the truth)\n", kAcquiredMm, kAcquiredDeg);
   std::printf("position error mm: median %.2f  p90 %.2f  max %.2f  (median |dx| %.2f |dy| %.2f |dz| %.2f)\n",
-              percentile(pos, 0.5), percentile(pos, 0.9), percentile(pos, 1.0), percentile(dx, 0.5),
-              percentile(dy, 0.5), percentile(dz, 0.5));
-  std::printf("rotation error deg: median %.2f  p90 %.2f  max %.2f\n", percentile(rot, 0.5), percentile(rot, 0.9),
-              percentile(rot, 1.0));
-  const bool pos_ok = o.require_median_mm <= 0 || (!pos.empty() && percentile(pos, 0.5) <= o.require_median_mm);
-  const bool rot_ok = o.require_median_deg <= 0 || (!rot.empty() && percentile(rot, 0.5) <= o.require_median_deg);
+              median(pos), quantile(pos, 0.9), quantile(pos, 1.0), median(dx), median(dy), median(dz));
+  std::printf("rotation error deg: median %.2f  p90 %.2f  max %.2f\n", median(rot), quantile(rot, 0.9),
+              quantile(rot, 1.0));
+  // No frames compared: the NaN medians fail the requirements.
+  const bool pos_ok = o.require_median_mm <= 0 || median(pos) <= o.require_median_mm;
+  const bool rot_ok = o.require_median_deg <= 0 || median(rot) <= o.require_median_deg;
   if (!pos_ok || !rot_ok) {
     std::printf("FAILED: median error above the required %.2f mm / %.2f deg\n", o.require_median_mm,
                 o.require_median_deg);

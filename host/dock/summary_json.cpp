@@ -1,9 +1,9 @@
 #include "host/dock/summary_json.hpp"
 
-#include <algorithm>
 #include <fstream>
 #include <sstream>
 
+#include "engine/stats/quantile.hpp"
 #include "host/io/errors.hpp"
 #include "host/io/json_text.hpp"
 #include "host/io/number_format.hpp"
@@ -11,12 +11,7 @@
 namespace dualeye::dock {
 namespace {
 
-double median(std::vector<double> v) {
-  if (v.empty()) return -1;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using stats::median;
 
 std::string time_or_null(double time_s) { return time_s < 0 ? "null" : fixed(time_s, 3); }
 
@@ -43,7 +38,7 @@ SummaryStats summary_stats(const std::vector<DockOutcome>& runs) {
     errors.push_back(run.final_error_mm);
   }
   stats.success_rate = runs.empty() ? 0 : static_cast<double>(stats.docked) / runs.size();
-  stats.median_time_to_dock_s = median(times);
+  stats.median_time_to_dock_s = times.empty() ? -1 : median(times);
   stats.median_final_error_mm = errors.empty() ? 0 : median(errors);
   return stats;
 }

@@ -4,7 +4,6 @@
 
 #include <sys/wait.h>
 
-#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <fstream>
@@ -35,11 +34,6 @@ void expect_failure(const CommandResult& r, int code, const std::string& named) 
     if (line.rfind("dualeye: ", 0) == 0) errors.push_back(line);
   ASSERT_EQ(errors.size(), 1u) << "one error line in: " << r.err;
   EXPECT_NE(errors[0].find(named), std::string::npos) << "message: " << errors[0];
-}
-
-double median(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
 }
 
 void write_text(const std::string& path, const std::string& text) {

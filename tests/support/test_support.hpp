@@ -34,9 +34,6 @@ CommandResult run_dualeye(const std::string& args);
 // may precede it), which contains `named` (the option, key, file or frame it must name).
 void expect_failure(const CommandResult& r, int code, const std::string& named);
 
-// The upper median (the element at size/2 once sorted); v must not be empty.
-double median(std::vector<double> v);
-
 void write_text(const std::string& path, const std::string& text);
 std::string read_text(const std::string& path);
 
