@@ -58,6 +58,60 @@ Transform hold_angle(const Transform& start, const Transform& previous, const Ma
   return out;
 }
 
+// The spheres under params.hidden_score in both images; hidden_sphere is the one when there is exactly one.
+void count_hidden(const SphereScores& scores, int spheres, const RefineParams& params, RefineResult& result) {
+  for (int i = 0; i < spheres; ++i) {
+    if (scores[0][i] < params.hidden_score && scores[1][i] < params.hidden_score) {
+      ++result.hidden_count;
+      result.hidden_sphere = i;
+    }
+  }
+  if (result.hidden_count != 1) result.hidden_sphere = -1;
+}
+
+// With one of three spheres hidden: `base` turned so that the hidden sphere keeps its angle from `previous`, and
+// the moves' rotations freed only about the two axes across the visible spheres' line, which they then fix.
+void hold_hidden_rotation(const Marker& marker, const Transform& previous, int h, Transform& base, MoveBasis& basis) {
+  const int a = (h + 1) % 3, b = (h + 2) % 3;
+  base = hold_angle(base, previous, marker, a, b, h);
+  const Eigen::Vector3d A = base.apply(marker.spheres[a].center_marker_mm);
+  const Eigen::Vector3d B = base.apply(marker.spheres[b].center_marker_mm);
+  const Eigen::Vector3d u = (B - A).normalized();
+  basis.pivot = 0.5 * (A + B);  // on the frozen axis, so the two free rotations leave it in place
+  basis.rotation_axes[0] = u.unitOrthogonal();
+  basis.rotation_axes[1] = u.cross(basis.rotation_axes[0]);
+  basis.rotations = 2;
+}
+
+// Coordinate-wise pattern search from `base` over the basis's dofs, starting at fitness `best`; returns the
+// offsets of the best pose found and sets `best` to its fitness.
+std::array<double, 6> pattern_search(const SmoothFitness& fitness, const Transform& base, const MoveBasis& basis,
+                                     const RefineParams& params, double& best, int& evaluations) {
+  std::array<double, 6> x{}, initial{}, step{};
+  for (int i = 0; i < basis.dofs(); ++i) initial[i] = i < 3 ? params.step_mm : params.step_deg * kDegToRad;
+  step = initial;
+  for (int iteration = 0; iteration < params.max_iterations; ++iteration) {
+    for (int i = 0; i < basis.dofs(); ++i) {
+      bool improved = false;
+      for (double sign : {1.0, -1.0}) {
+        std::array<double, 6> trial = x;
+        trial[i] += sign * step[i];
+        const double value = fitness(moved(base, basis, trial));
+        ++evaluations;
+        if (value > best) {
+          best = value, x = trial, improved = true;
+          break;
+        }
+      }
+      step[i] = improved ? std::min(step[i] * kGrow, initial[i] * kMaxStepFactor) : step[i] * kShrink;
+    }
+    bool converged = true;
+    for (int i = 0; i < basis.dofs(); ++i) converged = converged && step[i] < initial[i] * kMinStepFraction;
+    if (converged) break;
+  }
+  return x;
+}
+
 }  // namespace
 
 RefineResult refine_pose(const StereoModel& stereo, const Marker& marker, const SegmentedImage& left,
@@ -70,13 +124,7 @@ RefineResult refine_pose(const StereoModel& stereo, const Marker& marker, const 
   result.smooth_fitness = fitness.evaluate(start_T_cam_marker, &scores);
   result.evaluations = 1;
   const int n = static_cast<int>(marker.spheres.size());
-  for (int i = 0; i < n; ++i) {
-    if (scores[0][i] < params.hidden_score && scores[1][i] < params.hidden_score) {
-      ++result.hidden_count;
-      result.hidden_sphere = i;
-    }
-  }
-  if (result.hidden_count != 1) result.hidden_sphere = -1;
+  count_hidden(scores, n, params, result);
   if (!params.enabled || n == 0) return result;
 
   MoveBasis basis;
@@ -86,44 +134,15 @@ RefineResult refine_pose(const StereoModel& stereo, const Marker& marker, const 
   // The hold needs exactly two visible spheres to define the line; a marker of more spheres keeps its angle
   // observable with one hidden.
   if (params.hold_hidden_rotation && previous_T_cam_marker && result.hidden_sphere >= 0 && n == 3) {
-    const int h = result.hidden_sphere, a = (h + 1) % 3, b = (h + 2) % 3;
-    base = hold_angle(base, *previous_T_cam_marker, marker, a, b, h);
-    const Eigen::Vector3d A = base.apply(marker.spheres[a].center_marker_mm);
-    const Eigen::Vector3d B = base.apply(marker.spheres[b].center_marker_mm);
-    const Eigen::Vector3d u = (B - A).normalized();
-    basis.pivot = 0.5 * (A + B);  // on the frozen axis, so the two free rotations leave it in place
-    basis.rotation_axes[0] = u.unitOrthogonal();
-    basis.rotation_axes[1] = u.cross(basis.rotation_axes[0]);
-    basis.rotations = 2;
+    hold_hidden_rotation(marker, *previous_T_cam_marker, result.hidden_sphere, base, basis);
     result.held_rotation = true;
     result.T_cam_marker = base;
     result.smooth_fitness = fitness(base);
     ++result.evaluations;
   }
 
-  std::array<double, 6> x{}, initial{}, step{};
-  for (int i = 0; i < basis.dofs(); ++i) initial[i] = i < 3 ? params.step_mm : params.step_deg * kDegToRad;
-  step = initial;
   double best = result.smooth_fitness;
-  for (int iteration = 0; iteration < params.max_iterations; ++iteration) {
-    for (int i = 0; i < basis.dofs(); ++i) {
-      bool improved = false;
-      for (double sign : {1.0, -1.0}) {
-        std::array<double, 6> trial = x;
-        trial[i] += sign * step[i];
-        const double value = fitness(moved(base, basis, trial));
-        ++result.evaluations;
-        if (value > best) {
-          best = value, x = trial, improved = true;
-          break;
-        }
-      }
-      step[i] = improved ? std::min(step[i] * kGrow, initial[i] * kMaxStepFactor) : step[i] * kShrink;
-    }
-    bool converged = true;
-    for (int i = 0; i < basis.dofs(); ++i) converged = converged && step[i] < initial[i] * kMinStepFraction;
-    if (converged) break;
-  }
+  const std::array<double, 6> x = pattern_search(fitness, base, basis, params, best, result.evaluations);
   result.T_cam_marker = moved(base, basis, x);
   result.smooth_fitness = best;
   return result;
