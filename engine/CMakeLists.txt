@@ -1,7 +1,7 @@
 # The engine: pure computation, Eigen its only public dependency. One static library per layer; each links
 # only the layers below it, so this file is the engine's dependency graph:
 #
-#   dualeye_core     geometry, segmentation, model, fitness (FitnessBackend, the scalar reference), ga (the CPU
+#   dualeye_core     geometry, segmentation, model, stats, fitness (FitnessBackend, the scalar reference), ga (the CPU
 #                    GAs behind PoseSearch), refine, adaptation, filter
 #   dualeye_simd     fitness/simd: the Highway backend                                     -> core
 #   dualeye_vulkan   vulkan + shaders/: the GPU backend and the device-resident evolution  -> core
@@ -26,7 +26,7 @@ function(dualeye_engine_layer target)
 endfunction()
 
 # Sources are picked up per folder, so a new file lands in the layer its folder belongs to.
-set(DUALEYE_CORE_FOLDERS geometry segmentation model fitness ga refine adaptation filter)
+set(DUALEYE_CORE_FOLDERS geometry segmentation model stats fitness ga refine adaptation filter)
 set(DUALEYE_CORE_GLOBS)
 foreach(folder IN LISTS DUALEYE_CORE_FOLDERS)
   list(APPEND DUALEYE_CORE_GLOBS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)

@@ -12,6 +12,7 @@
 
 #include "dualeye/tracker.hpp"
 #include "engine/segmentation/segmented_image.hpp"
+#include "engine/stats/quantile.hpp"
 #include "engine/tracker/fallback_backend.hpp"
 #include "engine/tracker/make_backend.hpp"
 #include "engine/tracker/wide_search.hpp"
@@ -56,7 +57,7 @@ int acquired_at(const TrackRun& run, int from = 0) {
 }
 
 double median_from(const std::vector<double>& v, int from) {
-  return test::median(std::vector<double>(v.begin() + from, v.end()));
+  return stats::median(std::vector<double>(v.begin() + from, v.end()));
 }
 
 TrackerConfig wide_config(const std::string& backend, int population, int generations) {
