@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "dualeye/camera.hpp"
@@ -35,5 +36,9 @@ struct SphereTrace {
 };
 // traces[(pose * 2 + camera) * spheres + sphere]
 using PoseTraces = std::vector<SphereTrace>;
+
+// The names `backend` takes (TrackerConfig::backend), here in the core so the config's key table can check them;
+// engine/tracker/make_backend.hpp makes each.
+const std::vector<std::string>& backend_names();
 
 }  // namespace dualeye

@@ -35,11 +35,6 @@ bool discrete_gpu_available(const std::string& selector) {
 
 }  // namespace
 
-const std::vector<std::string>& backend_names() {
-  static const std::vector<std::string> names = {"auto", "cpu", "reference", "simd", "vulkan"};
-  return names;
-}
-
 std::unique_ptr<FitnessBackend> make_backend(const std::string& name, const StereoRig& rig, const Marker& marker,
                                              const FitnessParams& params, const BackendOptions& options) {
   if (name == "cpu" || name == "reference") return std::make_unique<ReferenceBackend>(rig, marker, params);
