@@ -243,15 +243,14 @@ void check_image_edge_circles() {
 TEST(SimdBackend, CountsIdenticalAtTheImageEdges) { check_image_edge_circles(); }
 
 // The kernels differ per instruction set (lane counts; the scalar target certifies spans one by one): every
-// target this machine runs must give the reference's counts and fitness. Highway 1.0.3's test mock does not
-// reach every target (here AVX2 and SSSE3 stay on the best one); those that it reaches, the scalar one among
-// them, are checked.
+// target compiled in that this machine runs, the scalar one always among them, must give the reference's counts
+// and fitness.
 TEST(SimdBackend, EveryTargetIdenticalToReference) {
   std::vector<std::string> covered;
   for (const char* target : simd::runnable_targets()) {
     SCOPED_TRACE(target);
     simd::dispatch_to_for_test(target);
-    if (std::string(simd::dispatched_target()) != target) continue;
+    ASSERT_STREQ(simd::dispatched_target(), target);
     covered.push_back(target);
     std::size_t visible = 0;
     expect_identical(near_truth(200, 11), 1, visible);

@@ -86,31 +86,94 @@ HWY_EXPORT(EvaluatePoses);
 HWY_EXPORT(CountOne);
 HWY_EXPORT(TargetName);
 
+namespace {
+
+// Every compiled target's kernels, reached by name rather than through Highway's dispatch, so that a test can run
+// each one: Highway 1.0.3's SetSupportedTargetsForTest does not reach every target (on an AVX2 machine SCALAR and
+// SSE4 stay on AVX2), and the scalar target's spans are certified by code of their own.
+struct TargetKernels {
+  std::int64_t target;
+  decltype(&HWY_STATIC_DISPATCH(EvaluatePoses)) evaluate;
+  decltype(&HWY_STATIC_DISPATCH(CountOne)) count;
+};
+
+#define DUALEYE_TARGET_KERNELS(T) TargetKernels{HWY_##T, &N_##T::EvaluatePoses, &N_##T::CountOne},
+constexpr TargetKernels kCompiled[] = {
+#if HWY_TARGETS & HWY_AVX3_DL
+    DUALEYE_TARGET_KERNELS(AVX3_DL)
+#endif
+#if HWY_TARGETS & HWY_AVX3
+    DUALEYE_TARGET_KERNELS(AVX3)
+#endif
+#if HWY_TARGETS & HWY_AVX2
+    DUALEYE_TARGET_KERNELS(AVX2)
+#endif
+#if HWY_TARGETS & HWY_SSE4
+    DUALEYE_TARGET_KERNELS(SSE4)
+#endif
+#if HWY_TARGETS & HWY_SSSE3
+    DUALEYE_TARGET_KERNELS(SSSE3)
+#endif
+#if HWY_TARGETS & HWY_SVE2_128
+    DUALEYE_TARGET_KERNELS(SVE2_128)
+#endif
+#if HWY_TARGETS & HWY_SVE_256
+    DUALEYE_TARGET_KERNELS(SVE_256)
+#endif
+#if HWY_TARGETS & HWY_SVE2
+    DUALEYE_TARGET_KERNELS(SVE2)
+#endif
+#if HWY_TARGETS & HWY_SVE
+    DUALEYE_TARGET_KERNELS(SVE)
+#endif
+#if HWY_TARGETS & HWY_NEON
+    DUALEYE_TARGET_KERNELS(NEON)
+#endif
+#if HWY_TARGETS & HWY_EMU128
+    DUALEYE_TARGET_KERNELS(EMU128)
+#endif
+#if HWY_TARGETS & HWY_SCALAR
+    DUALEYE_TARGET_KERNELS(SCALAR)
+#endif
+};
+#undef DUALEYE_TARGET_KERNELS
+
+// The target dispatch_to_for_test chose, or null: Highway's run-time choice.
+const TargetKernels* g_forced = nullptr;
+
+bool runs_here(std::int64_t target) {
+  return target == HWY_SCALAR || target == HWY_EMU128 || (hwy::SupportedTargets() & target) != 0;
+}
+
+}  // namespace
+
 void evaluate_poses(const KernelModel& model, const Transform* poses, std::size_t n, double* fitness,
                     SphereTrace* traces) {
   if (n == 0) return;
+  if (g_forced) return g_forced->evaluate(model, poses, n, fitness, traces);
   HWY_DYNAMIC_DISPATCH(EvaluatePoses)(model, poses, n, fitness, traces);
 }
 
 DiskCounts count_circle(const KernelCamera& camera, int class_index, const Circle& circle, double ring_scale) {
+  if (g_forced) return g_forced->count(camera, class_index, circle, ring_scale);
   return HWY_DYNAMIC_DISPATCH(CountOne)(camera, class_index, circle, ring_scale);
 }
 
-const char* dispatched_target() { return HWY_DYNAMIC_DISPATCH(TargetName)(); }
+const char* dispatched_target() {
+  return g_forced ? hwy::TargetName(g_forced->target) : HWY_DYNAMIC_DISPATCH(TargetName)();
+}
 
 std::vector<const char*> runnable_targets() {
   std::vector<const char*> names;
-  for (std::int64_t target : hwy::SupportedAndGeneratedTargets()) names.push_back(hwy::TargetName(target));
+  for (const TargetKernels& k : kCompiled)
+    if (runs_here(k.target)) names.push_back(hwy::TargetName(k.target));
   return names;
 }
 
 void dispatch_to_for_test(const char* target) {
-  std::int64_t mask = 0;
-  for (std::int64_t t : hwy::SupportedAndGeneratedTargets()) {
-    if (target && std::string_view(target) == hwy::TargetName(t)) mask = t;
-  }
-  hwy::SetSupportedTargetsForTest(mask);
-  hwy::GetChosenTarget().Update(hwy::SupportedTargets());
+  g_forced = nullptr;
+  for (const TargetKernels& k : kCompiled)
+    if (target && runs_here(k.target) && std::string_view(target) == hwy::TargetName(k.target)) g_forced = &k;
 }
 
 }  // namespace dualeye::simd

@@ -40,8 +40,9 @@ void evaluate_poses(const KernelModel& model, const Transform* poses, std::size_
 DiskCounts count_circle(const KernelCamera& camera, int class_index, const Circle& circle, double ring_scale);
 // The instruction set evaluate_poses dispatches to.
 const char* dispatched_target();
-// The instruction sets compiled in that this machine runs, by name, and a switch of the dispatch to one of them
-// (nullptr: back to the best), so that tests cover the code of every target. Not thread-safe.
+// The instruction sets compiled in that this machine runs, by name, and a switch of evaluate_poses and
+// count_circle to one of them (nullptr: back to Highway's choice, the best), so that tests cover the code of
+// every target. Not thread-safe: no evaluation may run while it switches.
 std::vector<const char*> runnable_targets();
 void dispatch_to_for_test(const char* target);
 
