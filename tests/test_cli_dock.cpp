@@ -111,7 +111,8 @@ TEST(DockCli, BadConfigKeysAreNamed) {
 
 TEST(DockCli, UnknownBackendIsAUsageError) {
   ScratchDir dir("dock-cli-backend");
-  test::expect_failure(run_dualeye("dock --backend gpu --out '" + (dir / "out") + "'"), 2, "backend: unknown 'gpu'");
+  test::expect_failure(run_dualeye("dock --backend gpu --out '" + (dir / "out") + "'"), 2,
+                       "backend: must be auto, cpu, reference, simd or vulkan, got 'gpu'");
 }
 
 TEST(DockCli, UnknownVehicleIsAUsageError) {
