@@ -14,6 +14,7 @@ configs=(
   "1 island + pivots|defaults|islands: 1, leader_generations: 0, polish_rounds: 0"
   "6 islands, no pivots|defaults|leader_generations: 0, polish_rounds: 0, pivot_rate: 0"
   "6 islands + pivots|defaults|leader_generations: 0, polish_rounds: 0"
+  "defaults without polish|defaults|polish_rounds: 0"
   "defaults|defaults|"
 )
 for scene in "${scenes[@]}"; do

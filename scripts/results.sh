@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the measured tables of docs/results/, one file per table, each stamped with the command that made
 # it, the commit it ran on and the machine, so that design docs quote no number that a command cannot remake.
-# Usage: scripts/results.sh NAME...   (after scripts/build.sh)   NAME: robustness accuracy acquisition docking
+# Usage: scripts/results.sh NAME...   (after scripts/build.sh)
+#   NAME: robustness accuracy polish acquisition docking loop_cost
 #   DOCK_RUNS=N sets the docking sweep's seeds per scenario (default 4; the papers' laws get as many).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,32 +27,56 @@ robustness() {
   build/bench/bench_robustness
 }
 
-# Accuracy after acquisition: 150 rendered frames per scene, GA seeds 1 and 2 (each cell: seed 1, seed 2),
-# statistics from the frame `compare` reports as acquired.
+# One scene tracked with GA seeds 1 and 2, GA_KEYS added to the ga section and OTHER_KEYS to the file (YAML flow
+# entries, either may be empty), as a table row: `compare`'s statistics from the acquisition frame on, each cell
+# "seed 1, seed 2".
+accuracy_row() {
+  local label=$1 scene=$2 ga_keys=$3 other_keys=$4 d="$work/accuracy/$2" cells=()
+  [ -f "$d/truth.csv" ] || "$bin" render --scenario "$scene" --frames 150 --out "$d" 2>/dev/null
+  for seed in 1 2; do
+    echo "{ga: {seed: $seed${ga_keys:+, $ga_keys}}${other_keys:+, $other_keys}}" >"$d/run.yml"
+    "$bin" track --calib "$d/calib.yml" --marker "$d/marker.yml" --config "$d/run.yml" \
+      --left "$d/left/%04d.png" --right "$d/right/%04d.png" --out "$d/poses-$seed.csv" 2>/dev/null
+    cells+=("$("$bin" compare --truth "$d/truth.csv" --poses "$d/poses-$seed.csv" | awk '
+      /^acquired: frame/ {acq = $3} /^acquired: never/ {acq = "never"}
+      /^position error/ {med = $5; p90 = $7; max = $9; dz = $16; sub(/\)/, "", dz)}
+      /^rotation error/ {rmed = $5; rmax = $9}
+      END {print acq, med, p90, max, rmed, rmax, dz}')")
+  done
+  paste -d' ' <(tr ' ' '\n' <<<"${cells[0]}") <(tr ' ' '\n' <<<"${cells[1]}") |
+    awk -v label="$label" '{cell[NR] = $1 ", " $2} END {
+      printf "| %s |", label; for (i = 1; i <= NR; i++) printf " %s |", cell[i]; printf "\n"}'
+}
+
+accuracy_header() {
+  echo "| $1 | acquired (frame) | median position error (mm) | p90 (mm) | max (mm) | median rotation error (°) | max (°) | median \\|dz\\| (mm) |"
+  echo "|---|---|---|---|---|---|---|---|"
+}
+
+# Accuracy after acquisition: 150 rendered frames per scene, the tracker at its defaults.
 accuracy() {
-  local scenes=(pool turbid wide-lens big-marker dim)
   stamp accuracy "Accuracy after acquisition, per scene"
   echo "150 frames at 30 fps per scene, tracker at its defaults; \`dualeye compare\` from the acquisition frame on."
   echo "Each cell: GA seed 1, seed 2."
   echo
-  echo "| scene | acquired (frame) | median position error (mm) | p90 (mm) | max (mm) | median rotation error (°) | max (°) | median \\|dz\\| (mm) |"
-  echo "|---|---|---|---|---|---|---|---|"
-  for scene in "${scenes[@]}"; do
-    local d="$work/accuracy/$scene" cells=()
-    [ -f "$d/truth.csv" ] || "$bin" render --scenario "$scene" --frames 150 --out "$d" 2>/dev/null
-    for seed in 1 2; do
-      echo "ga: {seed: $seed}" >"$d/seed.yml"
-      "$bin" track --calib "$d/calib.yml" --marker "$d/marker.yml" --config "$d/seed.yml" \
-        --left "$d/left/%04d.png" --right "$d/right/%04d.png" --out "$d/poses-$seed.csv" 2>/dev/null
-      cells+=("$("$bin" compare --truth "$d/truth.csv" --poses "$d/poses-$seed.csv" | awk '
-        /^acquired: frame/ {acq = $3} /^acquired: never/ {acq = "never"}
-        /^position error/ {med = $5; p90 = $7; max = $9; dz = $16; sub(/\)/, "", dz)}
-        /^rotation error/ {rmed = $5; rmax = $9}
-        END {print acq, med, p90, max, rmed, rmax, dz}')")
-    done
-    paste -d' ' <(tr ' ' '\n' <<<"${cells[0]}") <(tr ' ' '\n' <<<"${cells[1]}") |
-      awk -v scene="$scene" '{cell[NR] = $1 ", " $2} END {
-        printf "| %s |", scene; for (i = 1; i <= NR; i++) printf " %s |", cell[i]; printf "\n"}'
+  accuracy_header scene
+  for scene in pool turbid wide-lens big-marker dim; do accuracy_row "$scene" "$scene" "" ""; done
+}
+
+# The GA's polish (pattern search on the pixel fitness, inside the GA) against the refinement (pattern search on
+# the smooth fitness, after it): each on and off, on the scene the refinement was developed on (pool) and two it
+# was not (wide-lens, dim).
+polish() {
+  stamp polish "The GA's polish and the sub-pixel refinement, each on and off"
+  echo "150 frames at 30 fps, \`dualeye compare\` from the acquisition frame on; each cell: GA seed 1, seed 2."
+  echo "polish: \`ga.polish_rounds\` 8 (default) or 0; refine: \`refine.enabled\`."
+  for scene in pool wide-lens dim; do
+    echo
+    accuracy_header "$scene"
+    accuracy_row "polish and refine (defaults)" "$scene" "" ""
+    accuracy_row "refine only" "$scene" "polish_rounds: 0" ""
+    accuracy_row "polish only" "$scene" "" "refine: {enabled: false}"
+    accuracy_row "neither" "$scene" "polish_rounds: 0" "refine: {enabled: false}"
   done
 }
 
@@ -112,10 +137,34 @@ EOF
   done
 }
 
-[ $# -gt 0 ] || { echo "usage: scripts/results.sh robustness|accuracy|acquisition|docking ..." >&2; exit 2; }
+# What a frame of the closed loop costs: the default `dualeye dock` run alone (no other runs beside it), means
+# and medians of run.csv's track_ms (the tracker) and frame_ms (tracker and simulated world, run at once).
+loop_cost() {
+  local dir="$work/loop-cost"
+  rm -rf "$dir"
+  "$bin" dock --out "$dir" >/dev/null 2>&1
+  stamp loop_cost "Docking loop: compute per frame"
+  echo "One \`dualeye dock\` run (pool-docking, seed 1) on an otherwise idle machine; run.csv's columns over every frame."
+  echo
+  python3 - "$dir" <<'EOF'
+import csv, json, statistics, sys
+rows = list(csv.DictReader(open(sys.argv[1] + "/run.csv", newline="")))
+summary = json.load(open(sys.argv[1] + "/summary.json"))
+print("| column | mean (ms) | median (ms) | p95 (ms) |")
+print("|---|---|---|---|")
+for column, what in (("track_ms", "tracker"), ("frame_ms", "tracker and world, at once")):
+    v = sorted(float(r[column]) for r in rows)
+    print(f"| `{column}` ({what}) | {statistics.fmean(v):.1f} | {statistics.median(v):.1f} | {v[int(0.95 * (len(v) - 1))]:.1f} |")
+print()
+print(f"{len(rows)} frames of 33.3 ms: {summary['sim_time_s']:.1f} s simulated in {summary['wall_s']:.1f} s of wall time "
+      f"({summary['sim_time_s'] / summary['wall_s']:.2f}x real time).")
+EOF
+}
+
+[ $# -gt 0 ] || { echo "usage: scripts/results.sh robustness|accuracy|polish|acquisition|docking|loop_cost ..." >&2; exit 2; }
 for name in "$@"; do
   case $name in
-    robustness | accuracy | acquisition | docking) "$name" >"$work/$name.md" ;;
+    robustness | accuracy | polish | acquisition | docking | loop_cost) "$name" >"$work/$name.md" ;;
     *) echo "scripts/results.sh: unknown table '$name'" >&2; exit 2 ;;
   esac
   mv "$work/$name.md" "docs/results/$name.md"
