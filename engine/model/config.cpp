@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/fitness/backend.hpp"
@@ -34,7 +35,10 @@ const Rule gain = {.bounds = open_closed(0, 1)};
 const Rule positive = {.bounds = above(0)};
 const Rule flag{};
 
-std::vector<Key<TrackerConfig>> make_tracker_keys() {
+using Keys = std::vector<Key<TrackerConfig>>;
+
+// The search: the box genes are decoded into, and the GA that evolves them.
+Keys search_keys() {
   // |eps| <= sqrt(3) e_max must stay <= 1 for the quaternion's w to be real.
   const double e_max_limit = 1.0 / std::sqrt(3.0);
   return {
@@ -74,6 +78,12 @@ std::vector<Key<TrackerConfig>> make_tracker_keys() {
                               "share of children made by a pivot move (0: the papers' operators only)"),
       key<ga, &G::pivot_max_deg>("ga.pivot_max_deg", {.bounds = open_closed(0, 180)},
                                  "largest turn of a pivot move, degrees"),
+  };
+}
+
+// What an image is scored with, and how its classes follow the lighting.
+Keys image_keys() {
+  return {
       key<fitness, &F::detect_threshold>("fitness.detect_threshold", {.bounds = closed(0, 1), .contract = true},
                                          "best fitness at or above this: detected"),
       key<fitness, &F::ring_scale>("fitness.ring_scale", {.bounds = above(1)},
@@ -93,6 +103,12 @@ std::vector<Key<TrackerConfig>> make_tracker_keys() {
                                        "learn only from frames whose best fitness reaches this"),
       key<adaptation, &A::reset_frames>("adaptation.reset_frames", {.bounds = at_least(1)},
                                         "this many frames in a row undetected: back to the marker's classes"),
+  };
+}
+
+// What happens to the GA's best gene: the refinement and the filter.
+Keys pose_keys() {
+  return {
       key<refine, &R::enabled>("refine.enabled", flag, "sub-pixel refinement of the best gene"),
       key<refine, &R::max_iterations>("refine.max_iterations", {.bounds = closed(0, kMaxRefineIterations)},
                                       "pattern-search sweeps over the 6 dof on the smooth fitness"),
@@ -109,6 +125,12 @@ std::vector<Key<TrackerConfig>> make_tracker_keys() {
       key<filter, &P::rotation_alpha>("filter.rotation_alpha", gain, "slerp share towards each new rotation"),
       key<filter, &P::gate_mm>("filter.gate_mm", positive, "a jump beyond this restarts the filter, mm"),
       key<filter, &P::gate_deg>("filter.gate_deg", positive, "a turn beyond this restarts the filter, degrees"),
+  };
+}
+
+// Where the fitness runs.
+Keys machine_keys() {
+  return {
       key<&TrackerConfig::backend>("backend", {.words = backend_names(), .contract = true},
                                    "fitness backend (docs/performance.md)"),
       key<&TrackerConfig::device>("device", {},
@@ -116,6 +138,13 @@ std::vector<Key<TrackerConfig>> make_tracker_keys() {
       key<&TrackerConfig::cpu_threads>("cpu_threads", {.bounds = closed(0, kMaxCpuThreads)},
                                        "simd worker threads for large populations; 0: one per hardware thread"),
   };
+}
+
+Keys make_tracker_keys() {
+  Keys keys;
+  for (Keys (*section)() : {search_keys, image_keys, pose_keys, machine_keys})
+    for (Key<TrackerConfig>& k : section()) keys.push_back(std::move(k));
+  return keys;
 }
 
 }  // namespace
