@@ -163,7 +163,7 @@ TEST_F(CalibrationFile, MissingOrMalformedFileIsNamed) {
   const std::string broken = dir_ / "broken.yml";
   write_text(broken, "%YAML:1.0\nM1: [this is: not { a matrix\n");
   EXPECT_EQ(error_of<UsageError>([&] { load_calibration(broken); }),
-            broken + ": cannot open/parse: line 2: Missing , between the elements");
+            broken + ": cannot open/parse: line 2, column 19: end of sequence flow not found");
   const std::string empty = dir_ / "empty.yml";
   write_text(empty, "");
   EXPECT_EQ(error_of<UsageError>([&] { load_calibration(empty); }), empty + ": key M1 (or K1) missing");

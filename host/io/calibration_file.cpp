@@ -2,96 +2,130 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
+#include <cctype>
+#include <cmath>
 #include <optional>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #include <opencv2/core.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include "host/io/errors.hpp"
+#include "host/io/storage_xml.hpp"
+#include "host/io/text_file.hpp"
+#include "host/io/yaml_field.hpp"
 
 namespace dualeye {
 namespace {
 
-// OpenCV 4.6 rejects YAML without its "%YAML:1.0" line, which hand-written and other tools' files lack; such
-// text is given the line, so any YAML the contract's keys are written in reads.
-bool lacks_format_line(const std::string& text) {
+// The contract's keys hold matrices of at most 3x3 or 14 coefficients; a file asking for more is not one.
+constexpr int kMaxMatrixSide = 64;
+
+// The file as a YAML tree, whichever of OpenCV's three forms it is in. Read by yaml-cpp (YAML, JSON) and our
+// XML reader, both bounded, never by cv::FileStorage, whose parsers crash on malformed files.
+YAML::Node read_storage(const std::string& file) {
+  std::string text = read_text_file(file);
   const auto first = text.find_first_not_of(" \t\r\n");
-  const char lead = first == std::string::npos ? '\0' : text[first];
-  return lead != '%' && lead != '<' && lead != '{';  // YAML directive, XML, JSON
-}
-
-// OpenCV 4.6 reports a parse error's "(line): reason" where the function name belongs, and the function as the
-// error text; the user needs the line of their file and the reason.
-std::string parse_error_text(const cv::Exception& e, int added_lines) {
-  const std::size_t close = e.func.find("): ");
-  if (e.code != cv::Error::StsParseError || e.func.empty() || e.func.front() != '(' || close == std::string::npos)
-    return e.err;
-  const int line = std::atoi(e.func.substr(1, close - 1).c_str()) - added_lines;
-  return "line " + std::to_string(line) + ": " + e.func.substr(close + 3);
-}
-
-cv::FileStorage open_storage(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!std::filesystem::is_regular_file(file) || !in)
-    throw UsageError(file + ": cannot open/parse: no such file or not readable");
-  std::ostringstream read;
-  read << in.rdbuf();  // an empty file sets failbit here, and is read as a file without keys
-  const bool add_line = lacks_format_line(read.str());
-  try {
-    cv::FileStorage storage((add_line ? "%YAML:1.0\n" : "") + read.str(),
-                            cv::FileStorage::READ | cv::FileStorage::MEMORY);
-    if (storage.isOpened()) return storage;
-  } catch (const cv::Exception& e) {
-    throw UsageError(file + ": cannot open/parse: " + parse_error_text(e, add_line ? 1 : 0));
+  if (first != std::string::npos && text[first] == '<') {
+    try {
+      return parse_storage_xml(text);
+    } catch (const XmlSyntaxError& e) {
+      throw UsageError(file + ": cannot open/parse: line " + std::to_string(e.line) + ": " + e.what());
+    }
   }
-  throw UsageError(file + ": cannot open/parse: not YAML, XML or JSON");
+  // OpenCV writes "%YAML:1.0", which is not a YAML 1.2 directive; as a comment it keeps the line numbers.
+  if (text.starts_with("%YAML:")) text[0] = '#';
+  YAML::Node root = parse_yaml(text, file);
+  if (!root.IsNull() && !root.IsMap()) throw UsageError(file + ": cannot open/parse: the top level is not a map of keys");
+  return root;
 }
+
+// A matrix as row-major doubles.
+struct Matrix {
+  int rows = 0, cols = 0;
+  std::vector<double> values;
+
+  double at(int r, int c) const { return values[static_cast<std::size_t>(r * cols + c)]; }
+  std::size_t total() const { return values.size(); }
+  std::string shape() const { return std::to_string(rows) + "x" + std::to_string(cols); }
+};
 
 // One key's value, with the file it came from for the error message.
 struct Entry {
   std::string file, key;
-  cv::FileNode node;
+  YAML::Node node;
 
   [[noreturn]] void fail(const std::string& what) const { throw UsageError(file + ": key " + key + ": " + what); }
 
-  // A FileStorage matrix, or a plain list or number written by hand, as doubles.
-  cv::Mat matrix() const {
-    cv::Mat value;
-    if (node.isMap()) {
-      try {
-        node >> value;
-      } catch (const cv::Exception&) {
-        fail("not a matrix (expected rows, cols, dt and data)");
-      }
-    } else if (node.isSeq()) {
-      for (const cv::FileNode& element : node) {
-        if (!element.isReal() && !element.isInt()) fail("not a matrix (a list element is not a number)");
-        value.push_back(static_cast<double>(element));
-      }
-      if (!value.empty()) value = value.reshape(1, 1);
-    } else if (node.isReal() || node.isInt()) {
-      value = cv::Mat(1, 1, CV_64F, cv::Scalar(static_cast<double>(node)));
+  // A FileStorage matrix (rows, cols, dt, data), or a plain list or number written by hand.
+  Matrix matrix() const {
+    Matrix m;
+    if (node.IsMap()) {
+      m = storage_matrix();
+    } else if (node.IsSequence()) {
+      m = {1, static_cast<int>(node.size()), {}};
+      if (node.size() > static_cast<std::size_t>(kMaxMatrixSide)) fail("more than " + side_limit() + " values");
+      for (const YAML::Node& element : node) m.values.push_back(number(element, "a list element is not a number"));
+      if (m.values.empty()) m.rows = 0;
+    } else if (node.IsScalar()) {
+      m = {1, 1, {number(node, "not a number")}};
     } else {
       fail("not a matrix");
     }
-    if (value.channels() != 1) fail("expected a matrix of one channel, got " + std::to_string(value.channels()));
-    value.convertTo(value, CV_64F);
-    if (!cv::checkRange(value)) fail("non-finite value");
-    return value;
+    return m;
   }
 
-  cv::Mat matrix_of_shape(int rows, int cols) const {
-    const cv::Mat value = matrix();
-    if (value.rows != rows || value.cols != cols) fail("expected " + shape(rows, cols) + ", got " + shape(value));
-    return value;
+  Matrix matrix_of_shape(int rows, int cols) const {
+    const Matrix m = matrix();
+    if (m.rows != rows || m.cols != cols) fail("expected " + std::to_string(rows) + "x" + std::to_string(cols) + ", got " + m.shape());
+    return m;
   }
 
-  static std::string shape(int rows, int cols) { return std::to_string(rows) + "x" + std::to_string(cols); }
-  static std::string shape(const cv::Mat& m) { return shape(m.rows, m.cols); }
+  int positive_integer(const YAML::Node& value, int max) const {
+    int n = 0;
+    if (!value.IsScalar() || !YAML::convert<int>::decode(value, n) || n <= 0 || n > max) return 0;
+    return n;
+  }
+
+ private:
+  static std::string side_limit() { return std::to_string(kMaxMatrixSide); }
+
+  double number(const YAML::Node& value, const char* what) const {
+    double x = 0;
+    if (!value.IsScalar() || !YAML::convert<double>::decode(value, x)) fail(std::string("not a matrix (") + what + ")");
+    if (!std::isfinite(x)) fail("non-finite value");
+    return x;
+  }
+
+  Matrix storage_matrix() const {
+    const YAML::Node rows = node["rows"], cols = node["cols"], dt = node["dt"], data = node["data"];
+    if (!rows || !cols || !dt || !data) fail("not a matrix (expected rows, cols, dt and data)");
+    Matrix m{positive_integer(rows, kMaxMatrixSide), positive_integer(cols, kMaxMatrixSide), {}};
+    if (m.rows == 0 || m.cols == 0) fail("not a matrix (rows and cols must be integers in [1, " + side_limit() + "])");
+    const int channels = channels_of(dt);
+    if (channels != 1) fail("expected a matrix of one channel, got " + std::to_string(channels));
+    const std::size_t expected = static_cast<std::size_t>(m.rows) * static_cast<std::size_t>(m.cols);
+    const std::size_t given = data.IsSequence() ? data.size() : data.IsScalar() ? 1 : 0;
+    if (given != expected)
+      fail("not a matrix (data has " + std::to_string(given) + " values, " + m.shape() + " needs " + std::to_string(expected) + ")");
+    if (data.IsScalar())
+      m.values.push_back(number(data, "data is not a number"));
+    else
+      for (const YAML::Node& element : data) m.values.push_back(number(element, "a data element is not a number"));
+    return m;
+  }
+
+  // OpenCV's dt: an optional channel count, then one type letter (u c w s i f d h).
+  int channels_of(const YAML::Node& dt) const {
+    const std::string text = dt.IsScalar() ? dt.Scalar() : "";
+    std::size_t digits = 0;
+    while (digits < text.size() && digits < 3 && std::isdigit(static_cast<unsigned char>(text[digits]))) ++digits;
+    const bool valid = digits + 1 == text.size() && std::string_view("ucwsifdh").find(text.back()) != std::string_view::npos;
+    if (!valid) fail("not a matrix (dt '" + text + "' is not one of OpenCV's element types)");
+    return digits == 0 ? 1 : std::stoi(text.substr(0, digits));
+  }
 };
 
 // The keys of one file, or of two (intrinsics, extrinsics) searched in order.
@@ -99,14 +133,16 @@ class CalibrationFiles {
  public:
   explicit CalibrationFiles(const std::string& paths) : paths_(paths) {
     std::stringstream list(paths);
-    for (std::string file; std::getline(list, file, ',');) files_.emplace_back(file, open_storage(file));
+    for (std::string file; std::getline(list, file, ',');) files_.emplace_back(file, read_storage(file));
   }
 
   // The first of `names` any file holds (M1, else K1); nullopt when none.
   std::optional<Entry> find(std::initializer_list<const char*> names) const {
     for (const char* name : names)
-      for (const auto& [file, storage] : files_)
-        if (cv::FileNode node = storage[name]; !node.empty()) return Entry{file, name, node};
+      for (const auto& [file, root] : files_) {
+        if (!root.IsMap()) continue;  // an empty file has no keys
+        if (const YAML::Node node = root[name]; node && !node.IsNull()) return Entry{file, name, node};
+      }
     return std::nullopt;
   }
 
@@ -119,37 +155,37 @@ class CalibrationFiles {
 
  private:
   std::string paths_;
-  std::vector<std::pair<std::string, cv::FileStorage>> files_;
+  std::vector<std::pair<std::string, YAML::Node>> files_;
 };
 
 CameraIntrinsics read_camera(const CalibrationFiles& files, const char* matrix_key, const char* alias_key,
                              const char* distortion_key) {
   const Entry matrix_entry = files.require({matrix_key, alias_key});
-  const cv::Mat M = matrix_entry.matrix_of_shape(3, 3);
+  const Matrix M = matrix_entry.matrix_of_shape(3, 3);
   CameraIntrinsics camera;
-  camera.fx_px = M.at<double>(0, 0);
-  camera.fy_px = M.at<double>(1, 1);
-  camera.cx_px = M.at<double>(0, 2);
-  camera.cy_px = M.at<double>(1, 2);
+  camera.fx_px = M.at(0, 0);
+  camera.fy_px = M.at(1, 1);
+  camera.cx_px = M.at(0, 2);
+  camera.cy_px = M.at(1, 2);
   if (!(camera.fx_px > 0 && camera.fy_px > 0))
     matrix_entry.fail("focal lengths must be > 0, got fx " + std::to_string(camera.fx_px) + ", fy " +
                       std::to_string(camera.fy_px));
 
   const Entry distortion_entry = files.require({distortion_key});
-  const cv::Mat D = distortion_entry.matrix();
+  const Matrix D = distortion_entry.matrix();
   constexpr std::array<int, 5> kLengths{4, 5, 8, 12, 14};  // OpenCV's distortion models
   const bool vector = D.rows == 1 || D.cols == 1;
   if (!vector || std::find(kLengths.begin(), kLengths.end(), static_cast<int>(D.total())) == kLengths.end())
-    distortion_entry.fail("expected 4, 5, 8, 12 or 14 coefficients, got " + Entry::shape(D));
-  camera.distortion.assign(D.begin<double>(), D.end<double>());
+    distortion_entry.fail("expected 4, 5, 8, 12 or 14 coefficients, got " + D.shape());
+  camera.distortion = D.values;
   return camera;
 }
 
 Eigen::Quaterniond read_rotation(const Entry& entry) {
-  const cv::Mat R_cv = entry.matrix_of_shape(3, 3);
+  const Matrix R_file = entry.matrix_of_shape(3, 3);
   Eigen::Matrix3d R;
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) R(r, c) = R_cv.at<double>(r, c);
+    for (int c = 0; c < 3; ++c) R(r, c) = R_file.at(r, c);
   const double error = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   if (error > 1e-3 || R.determinant() < 0)
     entry.fail("not a rotation matrix (|R^T R - I| = " + std::to_string(error) +
@@ -158,14 +194,18 @@ Eigen::Quaterniond read_rotation(const Entry& entry) {
 }
 
 Eigen::Vector3d read_translation(const Entry& entry) {
-  const cv::Mat T = entry.matrix();
-  if (T.total() != 3 || (T.rows != 1 && T.cols != 1)) entry.fail("expected 3x1, got " + Entry::shape(T));
-  return {T.at<double>(0), T.at<double>(1), T.at<double>(2)};
+  const Matrix T = entry.matrix();
+  if (T.total() != 3 || (T.rows != 1 && T.cols != 1)) entry.fail("expected 3x1, got " + T.shape());
+  return {T.values[0], T.values[1], T.values[2]};
 }
 
+// Frames larger than this are no camera's; the bound keeps width x height from overflowing downstream.
+constexpr int kMaxImageSide = 1 << 15;
+
 int read_size(const Entry& entry) {
-  if (!entry.node.isInt() || static_cast<int>(entry.node) <= 0) entry.fail("expected a positive integer");
-  return static_cast<int>(entry.node);
+  const int size = entry.positive_integer(entry.node, kMaxImageSide);
+  if (size == 0) entry.fail("expected a positive integer up to " + std::to_string(kMaxImageSide));
+  return size;
 }
 
 void set_image_size(StereoRig& rig, int width_px, int height_px) {

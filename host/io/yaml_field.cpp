@@ -4,19 +4,20 @@
 #include <cmath>
 
 #include "host/io/errors.hpp"
+#include "host/io/text_file.hpp"
 
 namespace dualeye {
 
-YamlField YamlField::load_file(const std::string& file) {
+YAML::Node parse_yaml(const std::string& text, const std::string& file) {
   try {
-    return YamlField(YAML::LoadFile(file), file, "");
-  } catch (const YAML::BadFile&) {
-    throw UsageError(file + ": cannot open/parse: no such file or not readable");
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw UsageError(file + ": cannot open/parse: line " + std::to_string(e.mark.line + 1) + ", column " +
                      std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
 }
+
+YamlField YamlField::load_file(const std::string& file) { return YamlField(parse_yaml(read_text_file(file), file), file, ""); }
 
 YamlField YamlField::operator[](const std::string& key) const {
   const YAML::Node& node = node_;  // const lookup: a missing key must not be inserted

@@ -14,9 +14,14 @@
 
 namespace dualeye {
 
+// `text` (read from `file`) as a YAML or JSON document; UsageError "<file>: cannot open/parse: line L, column C:
+// <reason>" when it is not one.
+YAML::Node parse_yaml(const std::string& text, const std::string& file);
+
 class YamlField {
  public:
-  // The document's root; UsageError "<file>: cannot open/parse: ..." when it cannot be read.
+  // The document's root, read through read_text_file; UsageError "<file>: cannot open/parse: ..." when it cannot
+  // be read.
   static YamlField load_file(const std::string& file);
 
   bool present() const { return node_.IsDefined() && !node_.IsNull(); }
