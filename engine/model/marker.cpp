@@ -1,6 +1,50 @@
 #include "dualeye/marker.hpp"
 
+#include <stdexcept>
+#include <string>
+
+#include "engine/model/shown.hpp"
+
 namespace dualeye {
+namespace {
+
+std::string sphere_name(std::size_t i) { return "spheres[" + std::to_string(i) + "]"; }
+
+void check_sphere(const Marker& marker, std::size_t i) {
+  const Sphere& s = marker.spheres[i];
+  const std::string name = sphere_name(i);
+  if (s.class_index < 0 || s.class_index >= static_cast<int>(marker.classes.size()))
+    throw std::invalid_argument(name + ".color '" + s.color + "' has no hue class");
+  if (!(s.diameter_mm > 0 && s.diameter_mm <= kMaxSphereDiameterMm))
+    throw std::invalid_argument(name + ".diameter_mm must be in (0, " + shown(kMaxSphereDiameterMm) + "], got " +
+                                shown(s.diameter_mm));
+  if (!(s.center_marker_mm.allFinite() && s.center_marker_mm.norm() <= kMaxMarkerExtentMm))
+    throw std::invalid_argument(name + ".center_mm must lie within " + shown(kMaxMarkerExtentMm) +
+                                " mm of the marker's origin");
+}
+
+// Two spheres that overlap (or share a centre) cannot both show their disks; the tracker would never detect them.
+void check_apart(const Marker& marker, std::size_t i, std::size_t j) {
+  const Sphere &a = marker.spheres[i], &b = marker.spheres[j];
+  const double distance = (a.center_marker_mm - b.center_marker_mm).norm();
+  const double touching = (a.diameter_mm + b.diameter_mm) / 2;
+  if (distance < touching)
+    throw std::invalid_argument(sphere_name(i) + " and " + sphere_name(j) + " overlap: centres " + shown(distance) +
+                                " mm apart, radii " + shown(a.diameter_mm / 2) + " + " + shown(b.diameter_mm / 2) +
+                                " mm");
+}
+
+}  // namespace
+
+void validate(const Marker& marker) {
+  const std::size_t count = marker.spheres.size();
+  if (count < 2 || count > static_cast<std::size_t>(kMaxSpheres))
+    throw std::invalid_argument("spheres: expected 2 to " + std::to_string(kMaxSpheres) + " spheres, got " +
+                                std::to_string(count));
+  for (std::size_t i = 0; i < count; ++i) check_sphere(marker, i);
+  for (std::size_t i = 0; i < count; ++i)
+    for (std::size_t j = i + 1; j < count; ++j) check_apart(marker, i, j);
+}
 
 std::vector<HueClass> builtin_hue_classes() {
   return {

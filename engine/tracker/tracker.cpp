@@ -37,15 +37,12 @@ void check_view(const ImageViewBGR& view, const CameraIntrinsics& camera, const 
                                 std::to_string(camera.width_px) + "x" + std::to_string(camera.height_px));
 }
 
+// The marker's own checks (validate), named as the marker's for a caller who built it in code.
 void check_marker(const Marker& marker) {
-  if (marker.spheres.size() < 2) throw std::invalid_argument("marker: needs two or more spheres");
-  for (std::size_t i = 0; i < marker.spheres.size(); ++i) {
-    const Sphere& s = marker.spheres[i];
-    if (s.class_index < 0 || s.class_index >= static_cast<int>(marker.classes.size()))
-      throw std::invalid_argument("marker: spheres[" + std::to_string(i) + "].color '" + s.color +
-                                  "' has no hue class");
-    if (!(s.diameter_mm > 0))
-      throw std::invalid_argument("marker: spheres[" + std::to_string(i) + "].diameter_mm must be > 0");
+  try {
+    validate(marker);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("marker: ") + e.what());
   }
 }
 

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include <yaml-cpp/yaml.h>
 
@@ -91,7 +92,14 @@ Marker load_marker(const std::string& path) {
   const YamlField spheres = root["spheres"];
   const std::size_t count = spheres.sequence_size();
   if (count < 2) spheres.fail("expected two or more spheres, got " + std::to_string(count));
+  if (count > static_cast<std::size_t>(kMaxSpheres))
+    spheres.fail("expected at most " + std::to_string(kMaxSpheres) + " spheres, got " + std::to_string(count));
   for (std::size_t i = 0; i < count; ++i) marker.spheres.push_back(read_sphere(spheres[i], marker.classes));
+  try {
+    validate(marker);  // the geometry: sizes, extent, spheres apart
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(path + ": " + e.what());
+  }
   return marker;
 }
 

@@ -36,6 +36,14 @@ std::vector<HueClass> builtin_hue_classes();
 // pixels (the glowing core), so that the dimmer glow the water scatters round a sphere is not counted as sphere.
 std::vector<HueClass> active_hue_classes();
 
+// std::invalid_argument naming the sphere ("spheres[1] and spheres[2] overlap: ...") unless the marker has 2 to
+// kMaxSpheres spheres, each of a known hue class, a finite diameter in (0, kMaxSphereDiameterMm] and a centre
+// within kMaxMarkerExtentMm of the marker's origin, no two of them overlapping (coincident centres included).
+inline constexpr int kMaxSpheres = 16;
+inline constexpr double kMaxSphereDiameterMm = 2000;
+inline constexpr double kMaxMarkerExtentMm = 10000;
+void validate(const Marker& marker);
+
 // The marker of the contract's example (red, green, blue; 40 mm), the default for render and tests.
 Marker default_marker();
 
