@@ -90,7 +90,7 @@ TEST_F(GaSweepCli, BadListsAreExit2NamingTheOptionAndValue) {
   const std::string out = " --out '" + (*tmp_ / "bad") + "'";
   expect_failure(run_dualeye("gasweep --populations ''" + out), 2, "--populations '': empty list");
   expect_failure(run_dualeye("gasweep --populations 20,x" + out), 2, "--populations '20,x': 'x' is not a number");
-  expect_failure(run_dualeye("gasweep --populations 20,2" + out), 2, "--populations '20,2': 2 is under 4");
+  expect_failure(run_dualeye("gasweep --populations 20,2" + out), 2, "--populations '20,2': 2 is not in 4..1048576");
   expect_failure(run_dualeye("gasweep --selection 0.6,1" + out), 2, "--selection '0.6,1'");
   expect_failure(run_dualeye("gasweep --selection 0" + out), 2, "--selection '0'");
   expect_failure(run_dualeye("gasweep --mutation 1.5" + out), 2, "--mutation '1.5'");

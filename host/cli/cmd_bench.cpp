@@ -6,7 +6,9 @@
 #include <vector>
 
 #include "engine/tracker/make_backend.hpp"
+#include "engine/model/config_keys.hpp"
 #include "host/cli/commands.hpp"
+#include "host/cli/option_checks.hpp"
 #include "host/io/errors.hpp"
 #include "host/perf/headline.hpp"
 #include "host/perf/headline_json.hpp"
@@ -26,8 +28,9 @@ void check(const BenchOptions& o) {
     if (!known) throw UsageError("--backends: unknown backend '" + name + "'");
   }
   for (int n : o.headline.populations)
-    if (n < 1) throw UsageError("--populations: " + std::to_string(n) + " is not a positive population");
-  if (!(o.headline.min_time_s > 0)) throw UsageError("--min-time: must be positive");
+    if (n < 1 || n > config::kMaxPopulation)
+      throw UsageError("--populations: " + std::to_string(n) + " is not a population in 1.." +
+                       std::to_string(config::kMaxPopulation));
   // Found out now, not after minutes of measuring.
   if (!o.json.empty() && !std::ofstream(o.json)) throw InputError(o.json + ": cannot create");
 }
@@ -51,9 +54,11 @@ Runner add_bench_command(CLI::App& app) {
       ->delimiter(',');
   cmd->add_option("--populations", o->headline.populations, "population sizes (default: 60 1024 16384 65536)")
       ->delimiter(',');
-  cmd->add_option("--min-time", o->headline.min_time_s, "seconds of calls per row (default 0.5)");
+  cmd->add_option("--min-time", o->headline.min_time_s, "seconds of calls per row (default 0.5)")
+      ->check(positive_up_to(600));
   cmd->add_option("--device", o->headline.device, "Vulkan device: index or part of its name");
-  cmd->add_option("--threads", o->headline.threads, "simd threads (default: one per hardware thread)");
+  cmd->add_option("--threads", o->headline.threads, "simd threads (default: one per hardware thread)")
+      ->check(CLI::Range(1, config::kMaxCpuThreads));
   return [o] {
     check(*o);
     std::printf("%-16s %10s %14s %14s %10s   %s\n", "backend", "population", "evals/s", "evals/33ms",

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "host/cli/commands.hpp"
+#include "host/cli/option_checks.hpp"
 #include "host/dock/dock_run.hpp"
 #include "host/dock/report.hpp"
 #include "host/dock/run_csv.hpp"
@@ -192,7 +193,7 @@ Runner add_dock_command(CLI::App& app) {
   cmd->add_option("--law", o->law, "control law (p | p-onoff | pid | sta | plugin); default: the scenario's");
   cmd->add_option("--threads", o->threads, "parallel runs for --runs (default: all cores)")->check(CLI::Range(1, 256));
   cmd->add_option("--duration", o->duration_s, "longest run in seconds (default: the scenario's)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_up_to(kMaxDockDurationS));
   cmd->add_flag("--video", o->video, "also write video.avi: the stereo view with the estimated model drawn");
   return [o] { return run_dock(*o); };
 }

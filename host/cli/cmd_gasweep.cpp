@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "dualeye/tracker.hpp"
+#include "engine/model/config_keys.hpp"
 #include "host/analysis/ga_sweep.hpp"
 #include "host/analysis/ga_sweep_report.hpp"
 #include "host/analysis/ga_sweep_sequence.hpp"
@@ -51,15 +52,19 @@ analysis::SweepGrid sweep_grid(const GaSweepOptions& o) {
   analysis::SweepGrid grid;
   grid.populations = parse_list<int>("--populations", o.populations);
   for (int p : grid.populations)
-    if (p < 4) throw UsageError("--populations '" + o.populations + "': " + std::to_string(p) + " is under 4");
+    if (p < 4 || p > config::kMaxPopulation)
+      throw UsageError("--populations '" + o.populations + "': " + std::to_string(p) + " is not in 4.." +
+                       std::to_string(config::kMaxPopulation));
   grid.selection_rates = parse_list<double>("--selection", o.selection);
   for (double s : grid.selection_rates)
     if (!(s > 0 && s < 1)) throw UsageError("--selection '" + o.selection + "': rates must lie in (0, 1)");
   grid.mutation_rates = parse_list<double>("--mutation", o.mutation);
   for (double m : grid.mutation_rates)
     if (!(m >= 0 && m <= 1)) throw UsageError("--mutation '" + o.mutation + "': rates must lie in [0, 1]");
-  if (o.seeds < 1) throw UsageError("--seeds " + std::to_string(o.seeds) + ": must be at least 1");
-  if (o.frames < 2) throw UsageError("--frames " + std::to_string(o.frames) + ": must be at least 2");
+  // A sweep of more runs or longer runs than these would take days: a typo.
+  if (o.seeds < 1 || o.seeds > 1000) throw UsageError("--seeds " + std::to_string(o.seeds) + ": must be in 1..1000");
+  if (o.frames < 2 || o.frames > 100000)
+    throw UsageError("--frames " + std::to_string(o.frames) + ": must be in 2..100000");
   grid.seeds = o.seeds;
   return grid;
 }

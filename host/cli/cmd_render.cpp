@@ -2,7 +2,6 @@
 // renders the frames; saving them and reporting progress are the CLI's.
 #include <cstdint>
 #include <cstdio>
-#include <limits>
 #include <memory>
 #include <string>
 
@@ -52,7 +51,7 @@ Runner add_render_command(CLI::App& app) {
   cmd->add_option("--scenario", o->scenario, "scenario name (see --list)")->capture_default_str();
   cmd->add_option("--out", o->out, "output folder, created if missing");
   cmd->add_option("--frames", o->frames, "number of frames (default: the scenario's)")
-      ->check(CLI::Range(0, std::numeric_limits<int>::max()));
+      ->check(CLI::Range(1, 1000000));
   cmd->add_option("--seed", o->seed, "sensor noise seed")->capture_default_str();
   cmd->add_flag("--list", o->list, "list the scenarios with one line each");
   return [o] { return run_render(*o); };

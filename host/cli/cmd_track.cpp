@@ -4,6 +4,7 @@
 
 #include "dualeye/tracker.hpp"
 #include "host/cli/commands.hpp"
+#include "host/cli/option_checks.hpp"
 #include "host/cli/stereo_inputs.hpp"
 #include "host/io/overlay_writer.hpp"
 #include "host/io/pose_writer.hpp"
@@ -52,8 +53,9 @@ Runner add_track_command(CLI::App& app) {
   add_stereo_input_options(*cmd, o->in);
   cmd->add_option("--out", o->out, "pose output: .csv or .jsonl")->required();
   cmd->add_option("--overlay", o->overlay, "write frames with the model drawn: a video (.avi/.mp4) or a folder");
-  cmd->add_option("--frames", o->frames, "stop after N frames");
-  cmd->add_option("--fps", o->fps, "frame rate for time_s when the source does not give one (default 30)");
+  cmd->add_option("--frames", o->frames, "stop after N frames")->check(CLI::Range(1L, kMaxFrames));
+  cmd->add_option("--fps", o->fps, "frame rate for time_s when the source does not give one (default 30)")
+      ->check(positive_up_to(1000));
   return [o] { return run_track(*o); };
 }
 

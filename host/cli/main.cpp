@@ -1,6 +1,9 @@
 // dualeye: stereo model-based pose tracking of a 3D marker. Subcommands register themselves in commands.hpp;
 // here every failure becomes one line on stderr and the contract's exit code (2 usage/config, 3 input).
+#include <algorithm>
 #include <cstdio>
+#include <new>
+#include <string>
 #include <exception>
 #include <map>
 #include <stdexcept>
@@ -14,8 +17,11 @@
 
 namespace {
 
+// One line whatever the message holds: a third-party text may carry its own line breaks.
 int report(const char* what, int code) {
-  std::fprintf(stderr, "dualeye: %s\n", what);
+  std::string line = what;
+  std::replace(line.begin(), line.end(), '\n', ' ');
+  std::fprintf(stderr, "dualeye: %s\n", line.c_str());
   return code;
 }
 
@@ -64,7 +70,14 @@ int main(int argc, char** argv) {
     // The engine and the simulator reject a bad parameter (a config value, a scenario or vehicle name, a scene
     // the renderer cannot draw) with std::invalid_argument naming it: a usage error wherever it comes from.
     return report(e.what(), 2);
+  } catch (const std::bad_alloc&) {
+    // The contract has no code for "too big": the input or a setting asked for it, so it is the input's.
+    return report("out of memory: an input or a setting asks for more memory than this machine has", 3);
   } catch (const std::exception& e) {
-    return report(e.what(), 1);
+    // Anything else (a library's own exception on a file it could not take) happened while reading or
+    // processing the input: exit 1 is not in the contract.
+    return report(e.what(), 3);
+  } catch (...) {
+    return report("failed with an exception of unknown type", 3);
   }
 }
