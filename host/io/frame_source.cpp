@@ -4,8 +4,13 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <array>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <limits>
 #include <optional>
+#include <string_view>
 #include <regex>
 #include <utility>
 
@@ -14,12 +19,16 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "host/io/captured_stderr.hpp"
 #include "host/io/errors.hpp"
 
 namespace dualeye {
 namespace {
 
 std::string size_text(const cv::Mat& image) { return std::to_string(image.cols) + "x" + std::to_string(image.rows); }
+
+// A library's complaint as the end of our message: ": libpng error: Read Error".
+std::string reason(const std::string& library_line) { return library_line.empty() ? "" : ": " + library_line; }
 
 // One camera's stream. Reading is split into grab and retrieve so that two unsynchronised cameras are grabbed
 // as close together in time as possible, as OpenCV recommends, before either frame is decoded.
@@ -46,25 +55,55 @@ class MonoSource {
   std::string name_;
 };
 
+// Longer paths than the system's own limit cannot name a file; checked before any pattern is matched.
+constexpr std::size_t kMaxSourceLength = 4096;
+
+// Frames larger than this (8192 x 8192) are no camera's; OpenCV's own default limit (2^30 pixels) would let a
+// 20 kB PNG header ask for gigabytes before its data is found to be missing.
+constexpr const char* kMaxImagePixels = "67108864";
+
+// The image formats a camera or a renderer writes. Anything else is refused by its first bytes, so a file of
+// another kind never reaches one of the many decoders imread would try.
+bool is_known_image(const std::string& path) {
+  std::array<char, 4> head{};
+  std::ifstream(path, std::ios::binary).read(head.data(), head.size());
+  const std::string_view h(head.data(), head.size());
+  return h.starts_with("\x89PNG") || h.starts_with("\xff\xd8\xff") || h.starts_with("BM") ||
+         h.starts_with(std::string_view("II*\0", 4)) || h.starts_with(std::string_view("MM\0*", 4)) ||
+         (h[0] == 'P' && h[1] >= '1' && h[1] <= '6');  // PBM, PGM, PPM
+}
+
 // A printf pattern of image files read with imread, rather than OpenCV's CAP_IMAGES, which ends silently at
-// a missing or corrupt file; here a missing file ends the stream only when the other side ends too.
+// a missing or corrupt file. The stream ends after the last file of the pattern in its folder: a missing file
+// before it is a gap, an error, and a missing file on one side only is one too.
 class ImageSequence final : public MonoSource {
  public:
   // `first`: the index to start at (the other side's, so the two stay paired); else 0 or 1, as OpenCV finds it.
   ImageSequence(const std::string& pattern, std::optional<long> first) : MonoSource(pattern) {
-    static const std::regex one_integer("([^%]|%%)*%0?[0-9]*d([^%]|%%)*");
-    if (!std::regex_match(pattern, one_integer))
-      throw InputError(pattern + ": cannot open: an image sequence needs one integer field such as %04d");
+    static const std::regex one_integer("([^%]|%%)*%0?[0-9]?[0-9]?d([^%]|%%)*");
+    if (pattern.size() > kMaxSourceLength || !std::regex_match(pattern, one_integer))
+      throw InputError(pattern.substr(0, 64) + (pattern.size() > 64 ? "...": "") +
+                       ": cannot open: an image sequence needs one integer field such as %04d (width up to 99), "
+                       "in a path of up to " + std::to_string(kMaxSourceLength) + " characters");
     if (!exists(0) && !exists(1))
       throw InputError(pattern + ": cannot open: neither " + file(0) + " nor " + file(1) + " exists");
     first_ = first.value_or(exists(0) ? 0 : 1);
     while (exists(first_ + count_)) ++count_;
+    last_ = last_index();
+    ::setenv("OPENCV_IO_MAX_IMAGE_PIXELS", kMaxImagePixels, 0);  // read by OpenCV at its first decode
   }
 
-  bool grab(long frame) override { return exists(first_ + frame); }
+  bool grab(long frame) override {
+    if (exists(first_ + frame)) return true;
+    if (first_ + frame < last_) fail(frame, "missing, but " + file(last_) + " exists: the sequence has a gap");
+    return false;
+  }
   cv::Mat retrieve(long frame) override {
-    cv::Mat image = cv::imread(file(first_ + frame), cv::IMREAD_COLOR);  // always 8-bit BGR
-    if (image.empty()) fail(frame, "cannot be decoded");
+    const std::string path = file(first_ + frame);
+    if (!is_known_image(path)) fail(frame, "is not a PNG, JPEG, BMP, TIFF or PNM image");
+    CapturedStderr library_lines;  // libpng and imread print their own complaints
+    cv::Mat image = cv::imread(path, cv::IMREAD_COLOR);  // always 8-bit BGR
+    if (image.empty()) fail(frame, "cannot be decoded" + reason(library_lines.first_line()));
     return image;
   }
   double fps() const override { return 0; }
@@ -79,9 +118,37 @@ class ImageSequence final : public MonoSource {
     std::snprintf(path.data(), path.size() + 1, name().c_str(), static_cast<int>(index));
     return path;
   }
-  bool exists(long index) const { return std::filesystem::is_regular_file(file(index)); }
+  bool exists(long index) const {
+    std::error_code error;
+    return std::filesystem::is_regular_file(file(index), error);
+  }
 
-  long first_ = 0, count_ = 0;
+  // The largest index whose file exists in the pattern's folder (the field in the file name); -1 when the
+  // field is in a folder's name, and then a sequence ends at its first missing file.
+  long last_index() const {
+    const std::filesystem::path pattern(name());
+    const std::string leaf = pattern.filename().string();
+    if (leaf.find('%') == std::string::npos) return -1;
+    const std::filesystem::path folder = pattern.parent_path().empty() ? "." : pattern.parent_path();
+    long last = -1;
+    std::error_code error;
+    for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
+      const std::string entry_name = entry.path().filename().string();
+      const std::size_t digit = entry_name.find_first_of("0123456789");
+      if (digit == std::string::npos) continue;
+      long index = 0;
+      const char* begin = entry_name.data() + digit;
+      const auto [end, parsed] = std::from_chars(begin, entry_name.data() + entry_name.size(), index);
+      // The first run of digits is the field only if the pattern prints exactly this name for it.
+      if (parsed == std::errc() && index > last && index <= std::numeric_limits<int>::max() &&
+          std::filesystem::path(file(index)).filename() == entry_name)
+        last = index;
+      (void)end;
+    }
+    return last;
+  }
+
+  long first_ = 0, count_ = 0, last_ = -1;
 };
 
 // A camera index is a text of digits only (no sign) that fits an int.
@@ -110,7 +177,11 @@ class QuietOpenCvLog {
 class Capture final : public MonoSource {
  public:
   explicit Capture(const std::string& source) : MonoSource(source) {
+    if (source.size() > kMaxSourceLength)
+      throw InputError(source.substr(0, 64) + "...: cannot open: longer than " + std::to_string(kMaxSourceLength) +
+                       " characters");
     const QuietOpenCvLog quiet;
+    const CapturedStderr library_lines;  // GStreamer, GLib and FFmpeg print their own errors
     if (source.find("appsink") != std::string::npos) {
       capture_.open(source, cv::CAP_GSTREAMER);
     } else if (const std::optional<int> index = camera_index(source)) {
@@ -118,13 +189,19 @@ class Capture final : public MonoSource {
     } else if (std::filesystem::is_regular_file(source)) {  // not worth trying every backend on a missing file
       capture_.open(source);
     }
+    // What the backends printed is theirs (OpenCV's own log lines among it), not a reason a user can act on.
     if (!capture_.isOpened()) throw InputError(source + ": cannot open");
   }
 
-  bool grab(long) override { return capture_.grab(); }
+  bool grab(long) override {
+    const CapturedStderr library_lines;
+    return capture_.grab();
+  }
   cv::Mat retrieve(long frame) override {
     cv::Mat image;
-    if (!capture_.retrieve(image) || image.empty()) fail(frame, "cannot be decoded");
+    CapturedStderr library_lines;
+    if (!capture_.retrieve(image) || image.empty())
+      fail(frame, "cannot be decoded" + reason(library_lines.first_line()));
     return to_bgr8(image, frame);
   }
   double fps() const override {
