@@ -5,9 +5,12 @@
 #include <cmath>
 #include <future>
 #include <optional>
+#include <stdexcept>
+#include <string>
 
 #include <Eigen/Geometry>
 
+#include "engine/model/shown.hpp"
 #include "host/dock/dock_setup.hpp"
 #include "host/dock/dock_world.hpp"
 #include "host/io/image_view.hpp"
@@ -58,13 +61,13 @@ struct DockRun::Impl {
   std::optional<DockWorld> world;
   std::string controller_name;
 
-  Impl(const DockScenario& sc, const DockSettings& se)
+  Impl(const DockScenario& sc, const DockSettings& se, DockParts parts)
       : scenario(sc),
         settings(se),
         R_facing(default_T_H_cam().rotation),
         profile(dock_vehicle(sc, se)),
-        controller(dock_controller(sc, se, profile.thrusters)),
-        driver(dock_driver(se, profile.thrusters)),
+        controller(parts.controller ? std::move(parts.controller) : dock_controller(sc, se, profile.thrusters)),
+        driver(parts.driver ? std::move(parts.driver) : dock_driver(se, profile.thrusters)),
         tracker(dock_tracker(sc, se)),
         strategy(dock_docking_params(sc, se)),
         controller_name(controller->name()) {
@@ -80,13 +83,14 @@ struct DockRun::Impl {
   }
 
   DockDecision control(const WorldFrame& world, double dt, DockFrame& row, Loop& loop);
+  DockDecision fail_safe(const std::string& what, DockFrame& row, Loop& loop);
   void track(const WorldFrame& world, DockFrame& row);
   void command(const DockDecision& decision, const DockFrame& row, double dt, Loop& loop);
   void conclude(DockOutcome& outcome, int frames, double dt, const AxisPose& truth, const Loop& loop) const;
 };
 
 // Track, decide the docking step, compute the thruster commands into loop.volts and send them. A throw anywhere
-// latches the fail-safe: every thruster to neutral, the reason in the state.
+// (a non-finite command counts as one) goes to fail_safe in the same frame; nothing escapes.
 DockDecision DockRun::Impl::control(const WorldFrame& world, double dt, DockFrame& row, Loop& loop) {
   const double t = row.time_s;
   try {
@@ -96,9 +100,36 @@ DockDecision DockRun::Impl::control(const WorldFrame& world, double dt, DockFram
     if (driver) driver->send(t, loop.volts);
     return decision;
   } catch (const std::exception& e) {
-    strategy.fail(t, e.what());
-    const DockDecision decision = strategy.update({t, true, false, row.estimate, row.fitness});
-    std::fill(loop.volts.begin(), loop.volts.end(), kNeutralVolts);
+    return fail_safe(e.what(), row, loop);
+  } catch (...) {
+    return fail_safe("unknown exception", row, loop);
+  }
+}
+
+// This frame's command becomes neutral and goes to the driver now, not a frame later: one try, as the driver may
+// be what threw. Then the strategy latches its fail-safe with `what` (plus the driver's refusal, if any) as the
+// reason; an already latched one keeps its first reason, and row.fault records this frame's.
+DockDecision DockRun::Impl::fail_safe(const std::string& what, DockFrame& row, Loop& loop) {
+  const double t = row.time_s;
+  std::fill(loop.volts.begin(), loop.volts.end(), kNeutralVolts);
+  std::string refused;
+  if (driver) {
+    try {
+      driver->send(t, loop.volts);
+    } catch (const std::exception& e) {
+      refused = e.what();
+    } catch (...) {
+      refused = "unknown exception";
+    }
+  }
+  try {
+    row.fault = refused.empty() ? what : what + "; neutral not sent: " + refused;
+    strategy.fail(t, row.fault);
+    return strategy.update({t, true, false, row.estimate, row.fitness});
+  } catch (...) {  // only an allocation can fail here; the thrusters are neutral whatever the strategy says
+    DockDecision decision;
+    decision.state = DockState::failsafe;
+    decision.neutral = true;
     return decision;
   }
 }
@@ -128,6 +159,11 @@ void DockRun::Impl::command(const DockDecision& decision, const DockFrame& row, 
   in.setpoint = decision.setpoint;
   in.feedforward = decision.feedforward;
   controller->command(in, loop.volts);
+  // A NaN or infinity would reach the driver as a voltage: the controller's arithmetic broke, so it is a fault.
+  for (std::size_t i = 0; i < loop.volts.size(); ++i)
+    if (!std::isfinite(loop.volts[i]))
+      throw std::runtime_error(controller_name + ": non-finite command " + shown(loop.volts[i]) +
+                               " V for thruster '" + profile.thrusters[i].name + "'");
   if (decision.mode == ControlMode::regulate) loop.last_setpoint = decision.setpoint;
 }
 
@@ -145,8 +181,8 @@ void DockRun::Impl::conclude(DockOutcome& outcome, int frames, double dt, const 
                                                       truth.z_mm - last.z_mm);
 }
 
-DockRun::DockRun(const DockScenario& scenario, const DockSettings& settings)
-    : impl_(std::make_unique<Impl>(scenario, settings)) {}
+DockRun::DockRun(const DockScenario& scenario, const DockSettings& settings, DockParts parts)
+    : impl_(std::make_unique<Impl>(scenario, settings, std::move(parts))) {}
 DockRun::~DockRun() = default;
 
 const std::vector<ThrusterSpec>& DockRun::thrusters() const { return impl_->profile.thrusters; }
@@ -183,7 +219,7 @@ DockOutcome DockRun::run(const FrameSink& sink) {
     row.truth = world.truth;
     const DockDecision decision = m.control(world, dt, row, loop);
     row.state = decision.state;
-    if (decision.changed) row.event = decision.reason;
+    row.event = decision.changed ? decision.reason : row.fault;
     row.setpoint = loop.last_setpoint;
     row.volts = loop.volts;
 

@@ -35,7 +35,11 @@ struct DockFrame {
   int frame = 0;
   double time_s = 0;
   DockState state = DockState::search;
-  std::string event;  // the reason, on the frame the state changed; else empty
+  // The reason, on the frame the state changed; else what threw in this frame's loop (fault); else empty.
+  std::string event;
+  // What threw in this frame's loop (tracker, strategy, controller, a non-finite command, the driver), with
+  // "; neutral not sent: ..." when the driver refused the neutral command too; empty when nothing threw.
+  std::string fault;
   double fitness = 0;
   bool detected = false;
   AxisPose estimate;  // marker in H, from the tracker (mm, deg)
@@ -63,13 +67,20 @@ struct DockOutcome {
   double wall_s = 0;
 };
 
+// Stand-ins for the controller and the driver the settings would make (tests, a program that embeds the loop):
+// a null member keeps what the settings make.
+struct DockParts {
+  std::unique_ptr<ThrusterController> controller;
+  std::unique_ptr<ThrusterDriver> driver;
+};
+
 using FrameSink = std::function<void(const DockFrame& row, const sim::StereoFrame& images, const Tracker& tracker)>;
 
 class DockRun {
  public:
   // Throws UsageError for an unusable setting, naming the key: a plug-in that does not load or start is one
   // ("<config_file>: control.plugin.path: <path>: cannot load: ...").
-  DockRun(const DockScenario& scenario, const DockSettings& settings);
+  DockRun(const DockScenario& scenario, const DockSettings& settings, DockParts parts = {});
   ~DockRun();
   const std::vector<ThrusterSpec>& thrusters() const;
   const std::string& controller_name() const;
