@@ -1,12 +1,14 @@
 // The closed docking loop against the simulator's ground truth: a disturbed run still docks and the pushes are
 // the size the papers' experiments used; a hidden sphere does not drag the estimate; the active marker docks in
-// dark turbid water; anything in the loop that throws puts every thruster at neutral; a driver plug-in receives
-// every command.
+// dark turbid water; anything in the loop that throws puts every thruster at neutral, and the driver plug-in gets
+// that neutral command in the same frame; a driver plug-in receives every command.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "engine/stats/quantile.hpp"
@@ -131,6 +133,59 @@ TEST(DockLoop, ADriverPlugInReceivesEveryCommand) {
   settings.duration_s = 0.5;
   const std::vector<DockFrame> rows = run(find_dock_scenario("pool-docking"), settings, nullptr);
   EXPECT_EQ(sends() - before, rows.size());
+}
+
+// A plug-in controller that works for 10 frames and then fails: the driver plug-in gets the neutral command at
+// that frame (not one frame later) and at every frame after, and before it got the controller's commands.
+TEST(DockLoop, AControllerThatFailsMidRunSendsNeutralToTheDriverInThatFrame) {
+  test::Probe probe(DUALEYE_EXAMPLE_DRIVER);
+  ASSERT_TRUE(probe.ok());
+  const auto sends = probe.fn<std::uint32_t (*)()>("example_driver_sends");
+  const auto last_time = probe.fn<double (*)()>("example_driver_last_time");
+  const auto last_count = probe.fn<std::uint32_t (*)()>("example_driver_last_count");
+  const auto last_volt = probe.fn<double (*)(std::uint32_t)>("example_driver_last_volt");
+  ASSERT_TRUE(sends && last_time && last_count && last_volt);
+  DockSettings settings;
+  settings.control.law = "plugin";
+  settings.control.plugin_path = DUALEYE_EXAMPLE_CONTROLLER;
+  settings.control.plugin_params = "fail_after=10";
+  settings.driver_path = DUALEYE_EXAMPLE_DRIVER;
+  settings.duration_s = 1.0;
+  struct Sent {
+    std::uint32_t sends;
+    double time_s;
+    std::vector<double> volts;
+  };
+  std::vector<Sent> sent;  // what the driver held when each frame's sink ran (after that frame's send)
+  std::vector<DockFrame> rows;
+  DockRun dock(find_dock_scenario("pool-docking"), settings);
+  dock.run([&](const DockFrame& row, const sim::StereoFrame&, const Tracker&) {
+    rows.push_back(row);
+    Sent s{sends(), last_time(), {}};
+    for (std::uint32_t i = 0; i < last_count(); ++i) s.volts.push_back(last_volt(i));
+    sent.push_back(s);
+  });
+  ASSERT_EQ(rows.size(), 30u);
+  bool commanded = false;  // some frame before the failure sent a non-neutral command
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    SCOPED_TRACE("frame " + std::to_string(k));
+    ASSERT_EQ(sent[k].sends, sent[0].sends + k) << "one send per frame";
+    EXPECT_EQ(sent[k].time_s, rows[k].time_s) << "this frame's command, not the previous one's";
+    ASSERT_EQ(sent[k].volts.size(), rows[k].volts.size());
+    EXPECT_EQ(sent[k].volts, rows[k].volts);
+    if (k < 10) {
+      EXPECT_NE(rows[k].state, DockState::failsafe);
+      for (double v : rows[k].volts) commanded = commanded || v != kNeutralVolts;
+      EXPECT_TRUE(rows[k].fault.empty());
+    } else {
+      EXPECT_EQ(rows[k].state, DockState::failsafe);
+      for (double v : sent[k].volts) EXPECT_EQ(v, kNeutralVolts);
+    }
+  }
+  EXPECT_TRUE(commanded);
+  EXPECT_NE(rows[10].event.find("returned 4"), std::string::npos) << rows[10].event;
+  EXPECT_EQ(rows[10].fault, rows[10].event);
+  for (std::size_t k = 11; k < rows.size(); ++k) EXPECT_TRUE(rows[k].event.empty()) << k;
 }
 
 }  // namespace

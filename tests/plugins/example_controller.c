@@ -1,6 +1,7 @@
 /* A controller plug-in for test_plugin: the papers' surge P law (eq. 1) on every thruster, v = kp (x_d - x) + 2.5,
  * left unclamped so that the host's clamping shows. It records what it was given, for the test to query.
- * params: "kp=<V/mm>" (default 0.02), "fail=<n>" (command returns n), "nan" (writes NaN), "null" (create fails). */
+ * params: "kp=<V/mm>" (default 0.02), "fail=<n>" (command returns n), "fail_after=<k>" (the first k commands
+ * succeed, the later ones return 4), "nan" (writes NaN), "null" (create fails). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,6 +12,8 @@ typedef struct example_controller {
   double kp;
   int fail;
   int nan;
+  long fail_after; /* < 0: never */
+  long commands;
   uint32_t thruster_count;
 } example_controller;
 
@@ -35,6 +38,8 @@ void* dualeye_controller_create(const dualeye_thruster* thrusters, uint32_t thru
   self = calloc(1, sizeof *self);
   if (!self) return NULL;
   self->kp = 0.02;
+  self->fail_after = -1;
+  if ((value = find_value(params, "fail_after="))) self->fail_after = strtol(value, NULL, 10);
   if ((value = find_value(params, "kp="))) self->kp = strtod(value, NULL);
   if ((value = find_value(params, "fail="))) self->fail = atoi(value);
   self->nan = strstr(params, "nan") != NULL;
@@ -50,12 +55,13 @@ void* dualeye_controller_create(const dualeye_thruster* thrusters, uint32_t thru
 }
 
 int dualeye_controller_command(void* handle, const dualeye_control_input* in, double* volts) {
-  const example_controller* self = handle;
+  example_controller* self = handle;
   uint32_t i;
   double v = 2.5;
   ++calls;
   last_input = *in;
   if (self->fail) return self->fail;
+  if (self->fail_after >= 0 && self->commands++ >= self->fail_after) return 4;
   if (in->pose_valid && !in->open_loop) v = self->kp * (in->setpoint[0] - in->pose[0]) + 2.5;
   for (i = 0; i < in->thruster_count; ++i) volts[i] = v;
   if (self->nan) volts[in->thruster_count - 1] = NAN;
