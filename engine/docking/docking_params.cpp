@@ -46,7 +46,8 @@ std::vector<Key<DockingParams>> make_docking_keys() {
                                  "search: yaw sweep effort (share of the yaw capacity) ..."),
       key<&D::search_sweep_s>("docking.search_sweep_s", threshold, "... reversed every this many seconds, s"),
       key<&D::search_timeout_s>("docking.search_timeout_s", duration,
-                                "search -> failsafe (thrusters neutral) when nothing is found, s"),
+                                "search -> failsafe (thrusters neutral) after this long in search "
+                                "(0: at once); not latched, a detection resumes servo, s"),
       key<&D::stale_pose_s>("docking.stale_pose_s", duration, "failsafe when no frame arrived for this long, s"),
   };
 }
