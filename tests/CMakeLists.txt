@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One executable per test file, so a failing area is visible by name in ctest's summary.
-set(DUALEYE_SHARED_FIXTURE_TESTS test_adaptation test_cli_fullsearch test_cli_gasweep test_cli_track test_refine
+set(DUALEYE_SHARED_FIXTURE_TESTS test_adaptation test_cli_bad_inputs test_cli_fullsearch test_cli_gasweep test_cli_track test_refine
                                   test_render_effects test_renderer)
 file(GLOB DUALEYE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source IN LISTS DUALEYE_TEST_SOURCES)

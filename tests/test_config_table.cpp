@@ -29,13 +29,6 @@ namespace {
 namespace fs = std::filesystem;
 using test::ScratchDir;
 
-// This folder. __FILE__ is relative to the build folder under Ninja (where the binary is built), absolute
-// under Make.
-fs::path tests_dir() {
-  const fs::path file(__FILE__);
-  return (file.is_relative() ? fs::path(DUALEYE_BINARY).parent_path() / file : file).parent_path();
-}
-
 // "a.b.c" and "v" as the YAML "a: {b: {c: v}}" (one key per file).
 std::string nested(const std::string& dotted, const std::string& value) {
   const auto dot = dotted.find('.');
@@ -413,7 +406,7 @@ TEST_F(ConfigTable, ThePapersPresetAndItsOverrides) {
 }
 
 TEST(ConfigDoc, TheKeyTablesOfDocsConfigMdAreTheGeneratedOnes) {
-  const std::string page = test::read_text((tests_dir().parent_path() / "docs" / "config.md").string());
+  const std::string page = test::read_text((test::tests_dir().parent_path() / "docs" / "config.md").string());
   EXPECT_EQ(generated_part(page, "docs/config.md"), config_key_tables())
       << "regenerate: build/dualeye config-doc --update docs/config.md";
 }
@@ -471,7 +464,7 @@ TEST_F(ConfigCli, ReproducersAreRefusedAtOnce) {
            {"config-leader-1e9.yml", "ga.leader_generations: must be in 0..1000, got 1000000000"},
            {"config-population-1e9.yml", "ga.population: must be in 4..1048576, got 1000000000"}}) {
     const auto start = std::chrono::steady_clock::now();
-    const test::CommandResult r = track((tests_dir() / "data" / "repro" / file).string());
+    const test::CommandResult r = track((test::tests_dir() / "data" / "repro" / file).string());
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     test::expect_failure(r, 2, file + ": " + named);
     EXPECT_LT(seconds, 10) << file;

@@ -49,10 +49,13 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
-CommandResult run_dualeye(const std::string& args) {
+CommandResult run_dualeye(const std::string& args) { return run_dualeye(args, 0); }
+
+CommandResult run_dualeye(const std::string& args, int timeout_s) {
   ScratchDir capture("capture");
   const std::string out = capture / "stdout", err = capture / "stderr";
-  const std::string command = std::string("'") + DUALEYE_BINARY + "' " + args + " >'" + out + "' 2>'" + err +
+  const std::string limit = timeout_s > 0 ? "timeout -k 5 " + std::to_string(timeout_s) + " " : "";
+  const std::string command = limit + "'" + DUALEYE_BINARY + "' " + args + " >'" + out + "' 2>'" + err +
                               "' </dev/null";
   const int status = std::system(command.c_str());
   CommandResult result;
@@ -60,6 +63,13 @@ CommandResult run_dualeye(const std::string& args) {
   result.out = read_text(out);
   result.err = read_text(err);
   return result;
+}
+
+// __FILE__ is relative to the build folder under Ninja (where the binary is built), absolute under Make.
+std::filesystem::path tests_dir() {
+  const std::filesystem::path file(__FILE__);
+  const auto absolute = file.is_relative() ? std::filesystem::path(DUALEYE_BINARY).parent_path() / file : file;
+  return absolute.parent_path().parent_path();  // support/ -> tests/
 }
 
 }  // namespace dualeye::test

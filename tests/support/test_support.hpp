@@ -27,8 +27,13 @@ struct CommandResult {
   std::string err;  // stderr
 };
 
-// Runs the built `dualeye` binary with the given argument string (shell-quoted by the caller).
+// Runs the built `dualeye` binary with the given argument string (shell-quoted by the caller); with a
+// timeout, a run still going after `timeout_s` is killed and its exit code is 124 or 137.
 CommandResult run_dualeye(const std::string& args);
+CommandResult run_dualeye(const std::string& args, int timeout_s);
+
+// The source folder tests/ (its data/ holds checked-in inputs).
+std::filesystem::path tests_dir();
 
 // A failed run through the binary: exit code `code` and exactly one "dualeye: " line on stderr (progress lines
 // may precede it), which contains `named` (the option, key, file or frame it must name).
