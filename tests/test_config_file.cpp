@@ -66,7 +66,7 @@ TEST_F(ConfigFileTest, OutOfRangeValueIsNamed) {
   EXPECT_EQ(error("ga: {bits: 17}\n"), "ga.bits: must be in 2..16, got 17");
   EXPECT_EQ(error("search: {z_mm: [1200, 200]}\n"), "search.z_mm: must be [lo, hi] with lo < hi, got [1200, 200]");
   EXPECT_EQ(error("search: {e_max: 0.6}\n"), "search.e_max: must be in (0, 0.57735], got 0.6");
-  EXPECT_EQ(error("fitness: {ring_scale: 1}\n"), "fitness.ring_scale: must be > 1, got 1");
+  EXPECT_EQ(error("fitness: {ring_scale: 1}\n"), "fitness.ring_scale: must be in (1, 4], got 1");
   EXPECT_EQ(error("fitness: {detect_threshold: .nan}\n"), "fitness.detect_threshold: non-finite value '.nan'");
 }
 

@@ -86,7 +86,8 @@ Keys image_keys() {
   return {
       key<fitness, &F::detect_threshold>("fitness.detect_threshold", {.bounds = closed(0, 1), .contract = true},
                                          "best fitness at or above this: detected"),
-      key<fitness, &F::ring_scale>("fitness.ring_scale", {.bounds = above(1)},
+      // Each evaluation counts the ring's rows: a ring 4 radii out already covers 16 disks' area.
+      key<fitness, &F::ring_scale>("fitness.ring_scale", {.bounds = open_closed(1, 4)},
                                    "outer radius of the negative ring / projected radius"),
       key<adaptation, &A::enabled>("adaptation.enabled", flag, "lighting adaptation of each camera's hue classes"),
       key<adaptation, &A::smoothing>("adaptation.smoothing", gain,

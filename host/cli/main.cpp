@@ -49,6 +49,12 @@ int main(int argc, char** argv) {
   add(dualeye::cli::add_gasweep_command);
   add(dualeye::cli::add_config_doc_command);
 
+  // CLI11 would say only "A subcommand is required" of a misspelt one.
+  const auto is_subcommand = [&](const char* word) {
+    return std::any_of(runners.begin(), runners.end(), [&](const auto& entry) { return entry.first->check_name(word); });
+  };
+  if (argc > 1 && argv[1][0] != '-' && !is_subcommand(argv[1]))
+    return report(("unknown subcommand '" + std::string(argv[1]) + "' (see --help)").c_str(), 2);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
