@@ -49,7 +49,7 @@ TEST(CliBench, BadOptionsAreUsageErrors) {
   EXPECT_EQ(r.err, "dualeye: --backends: unknown backend 'cuda'\n");
   r = run_dualeye("bench --populations 60,0");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "dualeye: --populations: 0 is not a positive population\n");
+  EXPECT_EQ(r.err, "dualeye: --populations: 0 is not a population in 1..1048576\n");
 }
 
 TEST(CliBench, UnwritableJsonNamesTheFile) {

@@ -77,7 +77,23 @@ TEST_F(FrameSource, MissingRightFrameInTheMiddleIsNamed) {
   ASSERT_TRUE(source->read(left, right));
   ASSERT_TRUE(source->read(left, right));
   EXPECT_EQ(error_of<InputError>([&] { source->read(left, right); }),
-            pattern("right") + ": frame 2 missing (" + file("right", 2) + ")");
+            pattern("right") + ": frame 2 missing, but " + file("right", 3) + " exists: the sequence has a gap (" +
+                file("right", 2) + ")");
+}
+
+// Cutting the sequence at a gap on both sides would drop the frames after it without a word.
+TEST_F(FrameSource, GapOnBothSidesIsNamedNotTheEnd) {
+  write_frames("left", 5);
+  write_frames("right", 5);
+  fs::remove(file("left", 2));
+  fs::remove(file("right", 2));
+  const auto source = open_stereo_pair(pattern("left"), pattern("right"));
+  cv::Mat left, right;
+  ASSERT_TRUE(source->read(left, right));
+  ASSERT_TRUE(source->read(left, right));
+  EXPECT_EQ(error_of<InputError>([&] { source->read(left, right); }),
+            pattern("left") + ": frame 2 missing, but " + file("left", 4) + " exists: the sequence has a gap (" +
+                file("left", 2) + ")");
 }
 
 TEST_F(FrameSource, RightSequenceStartingLaterIsNotPairedOffByOne) {
@@ -104,7 +120,12 @@ TEST_F(FrameSource, CorruptImageIsNamed) {
   cv::Mat left, right;
   ASSERT_TRUE(source->read(left, right));
   EXPECT_EQ(error_of<InputError>([&] { source->read(left, right); }),
-            pattern("left") + ": frame 1 cannot be decoded (" + file("left", 1) + ")");
+            pattern("left") + ": frame 1 is not a PNG, JPEG, BMP, TIFF or PNM image (" + file("left", 1) + ")");
+  // A PNG cut in half: libpng's own complaint is the reason, and it is not printed beside ours.
+  const std::string png = test::read_text(file("left", 0));
+  write_text(file("left", 1), png.substr(0, png.size() / 2));
+  EXPECT_EQ(error_of<InputError>([&] { source->read(left, right); }),
+            pattern("left") + ": frame 1 cannot be decoded: libpng error: Read Error (" + file("left", 1) + ")");
 }
 
 TEST_F(FrameSource, SourceThatDoesNotOpenIsNamed) {
