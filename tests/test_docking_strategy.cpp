@@ -28,11 +28,13 @@ class Script {
   double time() const { return t0_ + static_cast<double>(tick_) / kHz; }
   int tick() const { return tick_; }  // the tick the next call makes
 
-  const DockDecision& seen(const AxisPose& pose) { return step(true, true, pose); }
-  const DockDecision& unseen() { return step(true, false, {}); }    // a frame without detection
-  const DockDecision& no_frame() { return step(false, false, {}); }  // the camera delivered nothing
+  // Each returns a copy of the decision: a reference into `log` would dangle once a later tick reallocates it
+  // (a test that keeps the first decision and reads it after many more ticks read freed memory).
+  DockDecision seen(const AxisPose& pose) { return step(true, true, pose); }
+  DockDecision unseen() { return step(true, false, {}); }    // a frame without detection
+  DockDecision no_frame() { return step(false, false, {}); }  // the camera delivered nothing
   // A detected pose that follows the previous decision's setpoint exactly (one tick of lag), y/z/x offsets added.
-  const DockDecision& follow(double dy = 0, double dz = 0) {
+  DockDecision follow(double dy = 0, double dz = 0) {
     const Setpoint s = log.empty() ? params.servo : log.back().setpoint;
     return seen(AxisPose{s.x_mm, s.y_mm + dy, s.z_mm + dz, s.yaw_deg});
   }
@@ -51,7 +53,7 @@ class Script {
   std::vector<DockDecision> log;
 
  private:
-  const DockDecision& step(bool fresh, bool detected, const AxisPose& pose) {
+  DockDecision step(bool fresh, bool detected, const AxisPose& pose) {
     DockObservation o;
     o.time_s = time();
     o.frame_fresh = fresh;
