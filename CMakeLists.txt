@@ -10,6 +10,7 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(DualeyeSanitize)  # DUALEYE_SANITIZE, DUALEYE_FUZZ: before any target, so every layer is instrumented
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)

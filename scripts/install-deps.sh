@@ -11,6 +11,11 @@ packages=(
   # GPU) and glslang, which compiles shaders/ to SPIR-V at build time.
   libvulkan-dev mesa-vulkan-drivers glslang-tools
 )
+# `install-deps.sh sanitize`: also clang, its sanitizer and libFuzzer runtimes (libclang-rt-dev:
+# libclang_rt.asan/ubsan/fuzzer) and llvm (llvm-symbolizer, for the stacks), for scripts/sanitize.sh and fuzz.sh.
+if [ "${1:-}" = "sanitize" ]; then
+  packages+=(clang libclang-rt-dev llvm)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

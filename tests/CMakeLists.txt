@@ -1,6 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Timeouts are DUALEYE_TEST_TIMEOUT_FACTOR (cmake/DualeyeSanitize.cmake: 1, more in a sanitizer build) times these.
+math(EXPR DUALEYE_TEST_TIMEOUT "600 * ${DUALEYE_TEST_TIMEOUT_FACTOR}")
+math(EXPR DUALEYE_DISCOVERY_TIMEOUT "60 * ${DUALEYE_TEST_TIMEOUT_FACTOR}")
+set(DUALEYE_DISCOVERED_TEST_LISTS "")
+
 # One executable per test file, so a failing area is visible by name in ctest's summary.
 set(DUALEYE_SHARED_FIXTURE_TESTS test_adaptation test_cli_fullsearch test_cli_gasweep test_cli_track test_refine
                                   test_render_effects test_renderer)
@@ -19,11 +24,27 @@ foreach(source IN LISTS DUALEYE_TEST_SOURCES)
   # (SetUpTestSuite) would render it again for every test: such executables run as one ctest test.
   if(name IN_LIST DUALEYE_SHARED_FIXTURE_TESTS)
     add_test(NAME ${name} COMMAND ${name})
-    set_tests_properties(${name} PROPERTIES TIMEOUT 600)
+    set_tests_properties(${name} PROPERTIES TIMEOUT ${DUALEYE_TEST_TIMEOUT})
+    if(DUALEYE_TEST_ENVIRONMENT)
+      set_tests_properties(${name} PROPERTIES ENVIRONMENT "${DUALEYE_TEST_ENVIRONMENT}")
+    endif()
   else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT ${DUALEYE_DISCOVERY_TIMEOUT} TEST_LIST ${name}_TESTS
+                         PROPERTIES TIMEOUT ${DUALEYE_TEST_TIMEOUT})
+    list(APPEND DUALEYE_DISCOVERED_TEST_LISTS ${name}_TESTS)
   endif()
 endforeach()
+
+# The sanitizers' options on every discovered test: ctest includes this after the discovered tests' files, whose
+# TEST_LIST variables name them (a list-valued ENVIRONMENT does not survive gtest_discover_tests' PROPERTIES).
+if(DUALEYE_TEST_ENVIRONMENT)
+  set(environment_script ${CMAKE_CURRENT_BINARY_DIR}/dualeye_test_environment.cmake)
+  file(WRITE ${environment_script} "set(environment [==[${DUALEYE_TEST_ENVIRONMENT}]==])\n")
+  foreach(list IN LISTS DUALEYE_DISCOVERED_TEST_LISTS)
+    file(APPEND ${environment_script}
+         "if(${list})\n  set_tests_properties(\${${list}} PROPERTIES ENVIRONMENT \"\${environment}\")\nendif()\n")
+  endforeach()
+endif()
 
 # ---- Plug-ins for test_plugin, test_dock and test_cli_dock_plugins: small C shared libraries loaded at run time
 # (dualeye/controller_plugin.h), so the ABI is exercised from C exactly as a vehicle integrator would build against it.
@@ -46,4 +67,9 @@ if(TARGET test_plugin AND TARGET test_dock AND TARGET test_cli_dock_plugins)
       DUALEYE_BAD_ABI_CONTROLLER="$<TARGET_FILE:plugin_bad_abi_controller>"
       DUALEYE_NOT_A_PLUGIN="$<TARGET_FILE:plugin_not_a_plugin>")
   endforeach()
+endif()
+
+# Last, so it runs after every gtest_discover_tests include file.
+if(DUALEYE_TEST_ENVIRONMENT)
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${environment_script})
 endif()
