@@ -69,6 +69,9 @@ if(TARGET test_plugin AND TARGET test_dock AND TARGET test_cli_dock_plugins)
   endforeach()
 endif()
 
+# Fuzz targets' replay executables (every build) and, with DUALEYE_FUZZ, the libFuzzer targets.
+add_subdirectory(fuzz)
+
 # Last, so it runs after every gtest_discover_tests include file.
 if(DUALEYE_TEST_ENVIRONMENT)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${environment_script})
