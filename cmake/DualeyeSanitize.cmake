@@ -11,16 +11,18 @@
 set(DUALEYE_SANITIZE "" CACHE STRING "Sanitizers for -fsanitize= (e.g. address,undefined); empty: none")
 option(DUALEYE_FUZZ "Build the libFuzzer targets in tests/fuzz (clang and DUALEYE_SANITIZE)" OFF)
 
-set(DUALEYE_TEST_TIMEOUT_FACTOR 1)
 set(DUALEYE_TEST_ENVIRONMENT "")
-if(DUALEYE_SANITIZE)
+if(NOT DUALEYE_SANITIZE)
+  set(DUALEYE_TEST_TIMEOUT_FACTOR 1)
+else()
   add_compile_options(-fsanitize=${DUALEYE_SANITIZE} -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${DUALEYE_SANITIZE})
   if(DUALEYE_SANITIZE MATCHES "undefined")
     add_compile_options(-fno-sanitize-recover=all)
     add_link_options(-fno-sanitize-recover=all)
   endif()
-  # The sanitized suite runs some 2-10x slower; the timeouts grow with it rather than dropping a test.
+  # The sanitized suite runs some 2-10x slower; the timeouts grow with it rather than dropping a test. (No
+  # plain variable of this name is set first: it would hide the cache entry.)
   set(DUALEYE_TEST_TIMEOUT_FACTOR 4 CACHE STRING "Test timeouts are multiplied by this in a sanitizer build")
   # The same options scripts/sanitize.sh exports, so a plain `ctest --test-dir build-sanitize` behaves alike.
   set(DUALEYE_LSAN_SUPPRESSIONS ${PROJECT_SOURCE_DIR}/scripts/sanitizers/lsan.supp)
