@@ -8,7 +8,8 @@
 # What a target finds (crash-*, leak-*, timeout-*, oom-*) is saved in fuzz-out/<target>/, with its log; copy a
 # file into tests/fuzz/corpus/<target>/ to have ctest replay it from then on (replay_<target> FILE reproduces it).
 # KEEP_CORPUS=1 merges the inputs that found new coverage into tests/fuzz/corpus/<target>/ (libFuzzer -merge=1).
-# FUZZ_FLAGS adds libFuzzer flags (e.g. FUZZ_FLAGS="-jobs=2 -workers=2"). JOBS: build parallelism.
+# FUZZ_FLAGS adds libFuzzer flags (e.g. FUZZ_FLAGS="-jobs=2 -workers=2"). JOBS: build parallelism; SKIP_BUILD=1
+# runs the targets as built (while another build of build-sanitize/ is under way, say).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -24,8 +25,10 @@ done
 set -e
 bash scripts/install-deps.sh sanitize
 source scripts/sanitizers/env.sh
-source scripts/sanitizers/configure.sh
-cmake --build build-sanitize -j"${JOBS:-$(nproc)}" --target "${targets[@]/#/fuzz_}" "${targets[@]/#/replay_}"
+if [ "${SKIP_BUILD:-0}" != 1 ]; then
+  source scripts/sanitizers/configure.sh
+  cmake --build build-sanitize -j"${JOBS:-$(nproc)}" --target "${targets[@]/#/fuzz_}" "${targets[@]/#/replay_}"
+fi
 set +e
 
 # libFuzzer reports leaks itself, once per input; an ASan error halts it, which is what we want.
