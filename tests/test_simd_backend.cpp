@@ -279,8 +279,11 @@ TEST(SimdBackend, RejectsFramesAsTheReferenceDoes) {
     }
     return std::string("no throw");
   };
-  for (const auto& [left, right] : {std::pair{&small, &f.right}, std::pair{&f.left, &small},
-                                    std::pair{&one_class, &f.right}, std::pair{&f.left, &one_class}}) {
+  for (const auto& frames : {std::pair{&small, &f.right}, std::pair{&f.left, &small},
+                             std::pair{&one_class, &f.right}, std::pair{&f.left, &one_class}}) {
+    // Plain names, not a structured binding: clang before 16 cannot capture a binding in a lambda.
+    const auto* left = frames.first;
+    const auto* right = frames.second;
     const std::string want = message([&] { reference.set_frame(*left, *right); });
     EXPECT_NE(want, "no throw");
     EXPECT_EQ(message([&] { simd.set_frame(*left, *right); }), want);
