@@ -26,10 +26,18 @@ else()
   set(DUALEYE_TEST_TIMEOUT_FACTOR 4 CACHE STRING "Test timeouts are multiplied by this in a sanitizer build")
   # The same options scripts/sanitize.sh exports, so a plain `ctest --test-dir build-sanitize` behaves alike.
   set(DUALEYE_LSAN_SUPPRESSIONS ${PROJECT_SOURCE_DIR}/scripts/sanitizers/lsan.supp)
+  # The Vulkan loader unloads Mesa's lavapipe at vkDestroyInstance, and a block lavapipe still points to from its
+  # globals then shows as a leak from an "<unknown module>" that no suppression can name. Preloaded, the driver
+  # stays mapped: LSan scans its globals, and its frames keep their names (lsan.supp).
+  find_file(DUALEYE_LAVAPIPE libvulkan_lvp.so PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE} /usr/lib64 /usr/lib
+            NO_DEFAULT_PATH)
   set(DUALEYE_TEST_ENVIRONMENT
       "ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=0:detect_stack_use_after_return=1:strict_init_order=1:check_initialization_order=1"
       "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1"
       "LSAN_OPTIONS=suppressions=${DUALEYE_LSAN_SUPPRESSIONS}:print_suppressions=0")
+  if(DUALEYE_LAVAPIPE)
+    list(APPEND DUALEYE_TEST_ENVIRONMENT "LD_PRELOAD=${DUALEYE_LAVAPIPE}")
+  endif()
 endif()
 
 if(DUALEYE_FUZZ)
