@@ -32,6 +32,8 @@ fi
 set +e
 
 # libFuzzer reports leaks itself, once per input; an ASan error halts it, which is what we want.
+# The reproducers from outside (tests/data/repro) seed the loader their name says.
+declare -A repro_prefix=([calibration]=calib [marker]=marker [config]=config [dock_config]=config [frame_source]=frame)
 status=0
 summary=()
 for t in "${targets[@]}"; do
@@ -39,6 +41,7 @@ for t in "${targets[@]}"; do
   mkdir -p "$out"
   scratch=$(mktemp -d "${TMPDIR:-/tmp}/dualeye-fuzz-$t.XXXXXX")
   cp -r "tests/fuzz/corpus/$t/." "$scratch/"
+  find tests/data/repro -name "${repro_prefix[$t]}-*" -exec cp {} "$scratch/" \;
   # -max_len: twice the largest seed, at least 4 KiB (a PNG frame, a calibration, a config all fit).
   largest=$(find "$scratch" -type f -printf '%s\n' | sort -n | tail -1)
   max_len=$(( 2 * ${largest:-0} > 4096 ? 2 * ${largest:-0} : 4096 ))

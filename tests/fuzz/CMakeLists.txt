@@ -23,12 +23,21 @@ foreach(target IN ITEMS marker config dock_config)
 endforeach()
 file(MAKE_DIRECTORY ${generated}/frame_source)
 
+# The reproducers found from outside (tests/data/repro, kept once for this and the bad-input matrix) seed the
+# corpus of the loader their name says.
+set(repro_prefix_calibration calib)
+set(repro_prefix_marker marker)
+set(repro_prefix_config config)
+set(repro_prefix_dock_config config)
+set(repro_prefix_frame_source frame)
+
 math(EXPR replay_timeout "120 * ${DUALEYE_TEST_TIMEOUT_FACTOR}")
 foreach(target IN LISTS DUALEYE_FUZZ_TARGETS)
   add_executable(replay_${target} fuzz_${target}.cpp replay_main.cpp)
   target_link_libraries(replay_${target} PRIVATE dualeye_fuzz_support)
+  file(GLOB repro CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/data/repro/${repro_prefix_${target}}-*)
   add_test(NAME fuzz_replay_${target}
-           COMMAND replay_${target} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target} ${generated}/${target})
+           COMMAND replay_${target} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target} ${generated}/${target} ${repro})
   set_tests_properties(fuzz_replay_${target} PROPERTIES TIMEOUT ${replay_timeout} LABELS fuzz)
   if(DUALEYE_TEST_ENVIRONMENT)
     set_tests_properties(fuzz_replay_${target} PROPERTIES ENVIRONMENT "${DUALEYE_TEST_ENVIRONMENT}")

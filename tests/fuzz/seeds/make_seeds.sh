@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Regenerates the valid seeds of tests/fuzz/corpus/ (docs/reliability.md); REPRO=DIR also copies the reproducers
-# found outside the project (calib-*, config-*, marker-*, as in ../shared/repro/loaders) into their corpora.
+# Regenerates the valid seeds of tests/fuzz/corpus/ (docs/reliability.md). The reproducers found outside the
+# project are not copied: they stay in tests/data/repro, which the replay tests and scripts/fuzz.sh add by name.
 # Needs a built dualeye (default build/dualeye) and OpenCV's headers.
-# Usage: [REPRO=DIR] tests/fuzz/seeds/make_seeds.sh [DUALEYE_BINARY]
+# Usage: tests/fuzz/seeds/make_seeds.sh [DUALEYE_BINARY]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../../.." && pwd)
@@ -35,10 +35,4 @@ done
 printf 'preset: papers\nvehicle: papers-rov\ncontrol: {law: p}\ndocking: {servo: {x_mm: 700}, not_before_s: 5}\n' \
   > "$corpus/dock_config/papers.yml"
 
-# Reproducers: calib-* to calibration, config-* to config and dock_config, marker-* to marker.
-if [ -n "${REPRO:-}" ]; then
-  for f in "$REPRO"/calib-*; do install -m 644 "$f" "$corpus/calibration/"; done
-  for f in "$REPRO"/config-*; do install -m 644 "$f" "$corpus/config/"; install -m 644 "$f" "$corpus/dock_config/"; done
-  for f in "$REPRO"/marker-*; do install -m 644 "$f" "$corpus/marker/"; done
-fi
 ls -l "$corpus"/*
