@@ -39,6 +39,18 @@ class FrameSource : public ::testing::Test {
   }
   std::string pattern(const std::string& side) const { return dir_ / side + "/%04d.png"; }
 
+  // What reading frame 2 of `frames` frames says, with frame 2 removed on `sides`; frames 0 and 1 read.
+  std::string error_at_frame_2(int frames, std::initializer_list<const char*> sides) {
+    write_frames("left", frames);
+    write_frames("right", frames);
+    for (const char* side : sides) fs::remove(file(side, 2));
+    const auto source = open_stereo_pair(pattern("left"), pattern("right"));
+    cv::Mat left, right;
+    EXPECT_TRUE(source->read(left, right));
+    EXPECT_TRUE(source->read(left, right));
+    return error_of<InputError>([&] { source->read(left, right); });
+  }
+
   ScratchDir dir_{"io-frames"};
 };
 
@@ -69,31 +81,15 @@ TEST_F(FrameSource, SequenceMayStartAtOne) {
 }
 
 TEST_F(FrameSource, MissingRightFrameInTheMiddleIsNamed) {
-  write_frames("left", 4);
-  write_frames("right", 4);
-  fs::remove(file("right", 2));
-  const auto source = open_stereo_pair(pattern("left"), pattern("right"));
-  cv::Mat left, right;
-  ASSERT_TRUE(source->read(left, right));
-  ASSERT_TRUE(source->read(left, right));
-  EXPECT_EQ(error_of<InputError>([&] { source->read(left, right); }),
-            pattern("right") + ": frame 2 missing, but " + file("right", 3) + " exists: the sequence has a gap (" +
-                file("right", 2) + ")");
+  EXPECT_EQ(error_at_frame_2(4, {"right"}), pattern("right") + ": frame 2 missing, but " + file("right", 3) +
+                                                       " exists: the sequence has a gap (" + file("right", 2) + ")");
 }
 
 // Cutting the sequence at a gap on both sides would drop the frames after it without a word.
 TEST_F(FrameSource, GapOnBothSidesIsNamedNotTheEnd) {
-  write_frames("left", 5);
-  write_frames("right", 5);
-  fs::remove(file("left", 2));
-  fs::remove(file("right", 2));
-  const auto source = open_stereo_pair(pattern("left"), pattern("right"));
-  cv::Mat left, right;
-  ASSERT_TRUE(source->read(left, right));
-  ASSERT_TRUE(source->read(left, right));
-  EXPECT_EQ(error_of<InputError>([&] { source->read(left, right); }),
-            pattern("left") + ": frame 2 missing, but " + file("left", 4) + " exists: the sequence has a gap (" +
-                file("left", 2) + ")");
+  EXPECT_EQ(error_at_frame_2(5, {"left", "right"}), pattern("left") + ": frame 2 missing, but " +
+                                                               file("left", 4) + " exists: the sequence has a gap (" +
+                                                               file("left", 2) + ")");
 }
 
 TEST_F(FrameSource, RightSequenceStartingLaterIsNotPairedOffByOne) {

@@ -19,7 +19,7 @@
 #include "host/dock/report.hpp"
 #include "host/dock/run_csv.hpp"
 #include "host/dock/summary_json.hpp"
-#include "host/io/config_file.hpp"
+#include "host/dock/dock_setup.hpp"
 #include "host/io/errors.hpp"
 #include "host/io/overlay_writer.hpp"
 #include "host/io/progress.hpp"
@@ -38,17 +38,7 @@ struct DockOptions {
 
 dock::DockSettings settings_from(const DockOptions& o) {
   dock::DockSettings settings;
-  if (!o.config.empty()) {
-    const ConfigFile file = load_config(o.config);
-    settings.tracker = file.tracker;
-    settings.control = file.dock.control;
-    settings.law_from_user = file.dock.law_given;
-    settings.docking = file.dock.docking;
-    settings.vehicle = file.dock.vehicle;
-    settings.driver_path = file.dock.driver_path;
-    settings.driver_params = file.dock.driver_params;
-    settings.config_file = o.config;
-  }
+  if (!o.config.empty()) dock::apply_config_file(settings, o.config);
   if (!o.backend.empty()) settings.tracker.backend = o.backend;
   if (!o.vehicle.empty()) settings.vehicle = o.vehicle;
   if (!o.law.empty()) {

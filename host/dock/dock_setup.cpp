@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "host/io/config_file.hpp"
 #include "host/io/errors.hpp"
 
 namespace dualeye::dock {
@@ -17,6 +18,18 @@ namespace {
 }
 
 }  // namespace
+
+void apply_config_file(DockSettings& settings, const std::string& path) {
+  const ConfigFile file = load_config(path);
+  settings.tracker = file.tracker;
+  settings.control = file.dock.control;
+  settings.law_from_user = file.dock.law_given;
+  settings.docking = file.dock.docking;
+  settings.vehicle = file.dock.vehicle;
+  settings.driver_path = file.dock.driver_path;
+  settings.driver_params = file.dock.driver_params;
+  settings.config_file = path;
+}
 
 sim::VehicleProfile dock_vehicle(const DockScenario& scenario, const DockSettings& settings) {
   try {

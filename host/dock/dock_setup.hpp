@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "dualeye/control.hpp"
@@ -13,6 +14,10 @@
 #include "host/sim/vehicle.hpp"
 
 namespace dualeye::dock {
+
+// The tracker, control, docking, vehicle and driver keys of the config file at `path` (load_config's
+// UsageError when it is unusable), over the settings' defaults.
+void apply_config_file(DockSettings& settings, const std::string& path);
 
 sim::VehicleProfile dock_vehicle(const DockScenario& scenario, const DockSettings& settings);
 Tracker dock_tracker(const DockScenario& scenario, const DockSettings& settings);

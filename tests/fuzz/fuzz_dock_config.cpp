@@ -10,23 +10,14 @@
 #include "host/dock/dock_run.hpp"
 #include "host/dock/dock_scenario.hpp"
 #include "host/dock/dock_setup.hpp"
-#include "host/io/config_file.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace dualeye;
   const std::string path = fuzz::write_input("dock.yml", fuzz::bytes_of(data, size));
   fuzz::expect_bad_input([&] {
-    const ConfigFile file = load_config(path);
     dock::DockSettings settings;
-    settings.tracker = file.tracker;
-    settings.control = file.dock.control;
-    settings.law_from_user = file.dock.law_given;
-    settings.docking = file.dock.docking;
-    settings.vehicle = file.dock.vehicle;
-    settings.driver_path = file.dock.driver_path;
-    settings.driver_params = file.dock.driver_params;
-    settings.config_file = path;
+    dock::apply_config_file(settings, path);
     const dock::DockScenario& scenario = dock::dock_scenarios().front();
     const sim::VehicleProfile profile = dock::dock_vehicle(scenario, settings);
     const DockingStrategy strategy(dock::dock_docking_params(scenario, settings));
