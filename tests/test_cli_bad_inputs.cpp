@@ -103,6 +103,7 @@ class BadInputs : public ::testing::Test {
     sequence("flipped", {0}, {0}, flipped);
     sequence("header-20000", {0}, {0}, png_claiming(20000, 20000, png));
     sequence("not-an-image", {0}, {0}, std::string(500, 'x'));
+    sequence("dicom-at-128", {0}, {0}, bytes_of((test::tests_dir() / "data/repro/frame-timeout-dicom-at-128.png").string()));
     test::write_text(t / "half.png", png);
     cv::imwrite(t / "small.png", cv::Mat(240, 320, CV_8UC3, cv::Scalar(40, 80, 120)));
     sequence("small", {0, 1, 2}, {0, 1, 2}, bytes_of(t / "small.png"));
@@ -210,6 +211,8 @@ std::vector<Row> rows() {
   r.push_back({"bit-flipped PNG", with_sources(pair_of("flipped")), 3, "frame 0 cannot be decoded"});
   r.push_back({"PNG header of 20000x20000", with_sources(pair_of("header-20000")), 3, "frame 0 cannot be decoded"});
   r.push_back({"not an image", with_sources(pair_of("not-an-image")), 3, "is not a PNG, JPEG, BMP, TIFF or PNM"});
+  r.push_back({"fuzzed PNG that OpenCV took for DICOM", with_sources(pair_of("dicom-at-128")), 3,
+               "is not a PNG, JPEG, BMP, TIFF or PNM"});
   r.push_back({"random bytes as video", with_sources("--left '{tmp}/random.avi' --right '{tmp}/random.avi'"), 3,
                "random.avi: cannot open"});
   r.push_back({"bad GStreamer pipeline", with_sources("--left 'videotestsrc ! no_such_element ! appsink' --right x"), 3,

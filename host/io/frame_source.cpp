@@ -63,14 +63,18 @@ constexpr std::size_t kMaxSourceLength = 4096;
 constexpr const char* kMaxImagePixels = "67108864";
 
 // The image formats a camera or a renderer writes. Anything else is refused by its first bytes, so a file of
-// another kind never reaches one of the many decoders imread would try.
+// another kind never reaches one of the many decoders imread would try (a fuzzed file with "DICM" at byte 128
+// kept OpenCV's DICOM decoder busy for over 10 s). The signatures are whole, as OpenCV's decoders for these
+// formats check them, and those come before the others in its search, so imread picks one of these.
 bool is_known_image(const std::string& path) {
-  std::array<char, 4> head{};
+  std::array<char, 8> head{};
   std::ifstream(path, std::ios::binary).read(head.data(), head.size());
   const std::string_view h(head.data(), head.size());
-  return h.starts_with("\x89PNG") || h.starts_with("\xff\xd8\xff") || h.starts_with("BM") ||
-         h.starts_with(std::string_view("II*\0", 4)) || h.starts_with(std::string_view("MM\0*", 4)) ||
-         (h[0] == 'P' && h[1] >= '1' && h[1] <= '6');  // PBM, PGM, PPM
+  const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  return h.starts_with(std::string_view("\x89PNG\r\n\x1a\n", 8)) || h.starts_with("\xff\xd8\xff") ||
+         h.starts_with("BM") || h.starts_with(std::string_view("II*\0", 4)) ||
+         h.starts_with(std::string_view("MM\0*", 4)) ||
+         (h[0] == 'P' && h[1] >= '1' && h[1] <= '6' && space(h[2]));  // PBM, PGM, PPM
 }
 
 // A printf pattern of image files read with imread, rather than OpenCV's CAP_IMAGES, which ends silently at
