@@ -42,6 +42,13 @@ YAML::Node read_storage(const std::string& file) {
   return root;
 }
 
+// The integer in 1..max `value` holds; 0 when it holds none.
+int positive_integer(const YAML::Node& value, int max) {
+  int n = 0;
+  if (!value.IsScalar() || !YAML::convert<int>::decode(value, n) || n <= 0 || n > max) return 0;
+  return n;
+}
+
 // A matrix as row-major doubles.
 struct Matrix {
   int rows = 0, cols = 0;
@@ -81,12 +88,6 @@ struct Entry {
     const Matrix m = matrix();
     if (m.rows != rows || m.cols != cols) fail("expected " + std::to_string(rows) + "x" + std::to_string(cols) + ", got " + m.shape());
     return m;
-  }
-
-  int positive_integer(const YAML::Node& value, int max) const {
-    int n = 0;
-    if (!value.IsScalar() || !YAML::convert<int>::decode(value, n) || n <= 0 || n > max) return 0;
-    return n;
   }
 
  private:
@@ -203,7 +204,7 @@ Eigen::Vector3d read_translation(const Entry& entry) {
 constexpr int kMaxImageSide = 1 << 15;
 
 int read_size(const Entry& entry) {
-  const int size = entry.positive_integer(entry.node, kMaxImageSide);
+  const int size = positive_integer(entry.node, kMaxImageSide);
   if (size == 0) entry.fail("expected a positive integer up to " + std::to_string(kMaxImageSide));
   return size;
 }

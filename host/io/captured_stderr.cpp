@@ -19,17 +19,31 @@ void flush_all() {
   std::fflush(stderr);
 }
 
+// One temporary file for the process, emptied at each capture: a capture runs around every frame a source
+// decodes, and making and unlinking a file each time would cost two filesystem calls per frame.
+int capture_file() {
+  static const int file = [] {
+    std::error_code error;
+    std::filesystem::path folder = std::filesystem::temp_directory_path(error);
+    if (error) folder = "/tmp";
+    std::string name = (folder / "dualeye-stderr-XXXXXX").string();
+    const int fd = ::mkstemp(name.data());
+    if (fd >= 0) ::unlink(name.c_str());
+    return fd;
+  }();
+  return file;
+}
+
 }  // namespace
 
 CapturedStderr::CapturedStderr() : lock_(capture_mutex()) {
   flush_all();
-  std::error_code error;
-  std::filesystem::path folder = std::filesystem::temp_directory_path(error);
-  if (error) folder = "/tmp";
-  std::string name = (folder / "dualeye-stderr-XXXXXX").string();
-  file_ = ::mkstemp(name.data());
-  if (file_ < 0) return;  // nothing captured: the library's lines then show, which is no worse than before
-  ::unlink(name.c_str());
+  file_ = capture_file();
+  // Without a file nothing is captured: the library's lines then show, which is no worse than before.
+  if (file_ < 0 || ::ftruncate(file_, 0) != 0 || ::lseek(file_, 0, SEEK_SET) != 0) {
+    file_ = -1;
+    return;
+  }
   saved_ = ::dup(STDERR_FILENO);
   if (saved_ < 0 || ::dup2(file_, STDERR_FILENO) < 0) {
     if (saved_ >= 0) ::close(saved_);
@@ -43,7 +57,6 @@ CapturedStderr::~CapturedStderr() {
     ::dup2(saved_, STDERR_FILENO);
     ::close(saved_);
   }
-  if (file_ >= 0) ::close(file_);
 }
 
 std::string CapturedStderr::first_line() {

@@ -141,13 +141,11 @@ class ImageSequence final : public MonoSource {
       const std::size_t digit = entry_name.find_first_of("0123456789");
       if (digit == std::string::npos) continue;
       long index = 0;
-      const char* begin = entry_name.data() + digit;
-      const auto [end, parsed] = std::from_chars(begin, entry_name.data() + entry_name.size(), index);
+      const auto parsed = std::from_chars(entry_name.data() + digit, entry_name.data() + entry_name.size(), index).ec;
       // The first run of digits is the field only if the pattern prints exactly this name for it.
       if (parsed == std::errc() && index > last && index <= std::numeric_limits<int>::max() &&
           std::filesystem::path(file(index)).filename() == entry_name)
         last = index;
-      (void)end;
     }
     return last;
   }
