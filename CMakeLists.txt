@@ -25,6 +25,7 @@ find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
 add_subdirectory(shaders)
 add_subdirectory(engine)
 add_subdirectory(host)
+add_subdirectory(plugins)
 
 option(DUALEYE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 if(DUALEYE_BUILD_BENCH)

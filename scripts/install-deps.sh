@@ -10,6 +10,9 @@ packages=(
   # Vulkan loader and headers, Mesa's lavapipe (a CPU Vulkan device, so the Vulkan backend is tested without a
   # GPU) and glslang, which compiles shaders/ to SPIR-V at build time.
   libvulkan-dev mesa-vulkan-drivers glslang-tools
+  # GStreamer's base and good plug-ins (appsrc/appsink, videotestsrc, RTP raw video over UDP) and its tools:
+  # `dualeye servo` reads live pipelines, and its tests stream a rendered vehicle over 127.0.0.1.
+  gstreamer1.0-plugins-base gstreamer1.0-plugins-good gstreamer1.0-tools
 )
 # `install-deps.sh sanitize`: also clang, its sanitizer and libFuzzer runtimes (libclang-rt-dev:
 # libclang_rt.asan/ubsan/fuzzer) and llvm (llvm-symbolizer, for the stacks), for scripts/sanitize.sh and fuzz.sh.

@@ -57,6 +57,13 @@ if(TARGET test_plugin AND TARGET test_dock AND TARGET test_cli_dock_plugins)
     set_target_properties(plugin_${plugin} PROPERTIES OUTPUT_NAME ${plugin} PREFIX "" C_STANDARD 11
                                                       C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
   endforeach()
+  # The same driver built against ABI version 1, which must keep loading.
+  add_library(plugin_example_driver_v1 MODULE plugins/example_driver.c)
+  target_include_directories(plugin_example_driver_v1 PRIVATE ${PROJECT_SOURCE_DIR}/include)
+  target_compile_definitions(plugin_example_driver_v1 PRIVATE EXAMPLE_DRIVER_ABI=1)
+  set_target_properties(plugin_example_driver_v1 PROPERTIES OUTPUT_NAME example_driver_v1 PREFIX "" C_STANDARD 11
+                                                           C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  list(APPEND DUALEYE_TEST_PLUGINS example_driver_v1)
   foreach(consumer IN ITEMS test_plugin test_dock test_cli_dock_plugins)
     foreach(plugin IN LISTS DUALEYE_TEST_PLUGINS)
       add_dependencies(${consumer} plugin_${plugin})
@@ -64,6 +71,7 @@ if(TARGET test_plugin AND TARGET test_dock AND TARGET test_cli_dock_plugins)
     target_compile_definitions(${consumer} PRIVATE
       DUALEYE_EXAMPLE_CONTROLLER="$<TARGET_FILE:plugin_example_controller>"
       DUALEYE_EXAMPLE_DRIVER="$<TARGET_FILE:plugin_example_driver>"
+      DUALEYE_EXAMPLE_DRIVER_V1="$<TARGET_FILE:plugin_example_driver_v1>"
       DUALEYE_BAD_ABI_CONTROLLER="$<TARGET_FILE:plugin_bad_abi_controller>"
       DUALEYE_NOT_A_PLUGIN="$<TARGET_FILE:plugin_not_a_plugin>")
   endforeach()

@@ -47,7 +47,7 @@ class DockPluginCli : public ::testing::Test {
     std::vector<Case> cases = {{kMissingFile, "", "cannot load: "},
                                {text_file(), "", "cannot load: "},
                                {DUALEYE_NOT_A_PLUGIN, "", "missing symbol dualeye_plugin_abi_version"},
-                               {DUALEYE_BAD_ABI_CONTROLLER, "", "ABI version 7, expected 1"}};
+                               {DUALEYE_BAD_ABI_CONTROLLER, "", "ABI version 7, expected 1 to 2"}};
     cases.insert(cases.end(), kind_cases.begin(), kind_cases.end());
     for (const Case& c : cases) {
       SCOPED_TRACE(c.path + " " + c.params);

@@ -143,6 +143,7 @@ class ScriptedController final : public ThrusterController {
   ScriptedController(int bad_call, Bad bad, int* calls) : bad_call_(bad_call), bad_(bad), calls_(calls) {}
   std::string name() const override { return "scripted"; }
   void reset() override {}
+  AxisValues last_effort() const override { return {}; }
   void command(const ControlInput&, std::span<double> volts) override {
     const int call = (*calls_)++;
     std::fill(volts.begin(), volts.end(), 2.0);
@@ -173,8 +174,11 @@ class RecordingDriver final : public ThrusterDriver {
  public:
   RecordingDriver(std::vector<Sent>* log, double fail_from_s = 1e9, bool refuse_neutral = false)
       : log_(log), fail_from_s_(fail_from_s), refuse_neutral_(refuse_neutral) {}
-  void send(double time_s, std::span<const double> volts) override {
+  void send(const DriverCommand& command) override {
+    const std::span<const double> volts = command.volts;
+    const double time_s = command.time_s;
     const bool neutral = std::all_of(volts.begin(), volts.end(), [](double v) { return v == kNeutralVolts; });
+    if (command.neutral) EXPECT_TRUE(neutral) << "a neutral command with other volts at " << time_s << " s";
     const bool refuse = time_s >= fail_from_s_ - 1e-9 && (refuse_neutral_ || !neutral);
     log_->push_back({time_s, {volts.begin(), volts.end()}, !refuse});
     if (refuse) throw std::runtime_error("recording driver: bus down");

@@ -68,6 +68,13 @@ TEST(ControllerPlugin, LoadsIsCalledAndItsVoltsComeOut) {
     controller->command(at_x(700), volts);
     EXPECT_EQ(calls(), calls_before + 1);
     for (double v : volts) EXPECT_NEAR(v, 0.5, 1e-12);
+    // Its effort, read back through the linear map: 0.5 V is 80 % of each thruster's forward thrust, so 80 % of
+    // every axis's capacity, and the two horizontal thrusters' equal moments cancel in yaw.
+    const AxisValues effort = controller->last_effort();
+    EXPECT_NEAR(effort[kAxisX], 0.8, 1e-12);
+    EXPECT_NEAR(effort[kAxisY], 0.8, 1e-12);
+    EXPECT_NEAR(effort[kAxisZ], 0.8, 1e-12);
+    EXPECT_NEAR(effort[kAxisYaw], 0.0, 1e-12);
 
     // The input arrived field by field.
     const dualeye_control_input& in = *last();
@@ -142,7 +149,7 @@ TEST(ControllerPlugin, MissingSymbol) {
 
 TEST(ControllerPlugin, BadAbiVersion) {
   EXPECT_EQ(runtime_message(plugin_params(DUALEYE_BAD_ABI_CONTROLLER, "")),
-            std::string(DUALEYE_BAD_ABI_CONTROLLER) + ": ABI version 7, expected 1");
+            std::string(DUALEYE_BAD_ABI_CONTROLLER) + ": ABI version 7, expected 1 to 2");
 }
 
 TEST(ControllerPlugin, CreateReturningNull) {
@@ -162,23 +169,51 @@ TEST(DriverPlugin, ReceivesEveryCommand) {
     const auto driver = load_driver(DUALEYE_EXAMPLE_DRIVER, "", test::papers_rov_thrusters());
     EXPECT_EQ(live(), 1u);
     const std::vector<double> volts{0.5, 1.0, 2.5, 4.75};
-    driver->send(3.25, volts);
+    driver->send({3.25, volts, {0.5, -0.25, 1.0, -1.0}, false});
     EXPECT_EQ(sends(), before + 1);
     EXPECT_EQ(probe.fn<double (*)()>("example_driver_last_time")(), 3.25);
     EXPECT_EQ(probe.fn<std::uint32_t (*)()>("example_driver_last_count")(), 4u);
     for (std::uint32_t i = 0; i < 4; ++i) EXPECT_EQ(volt(i), volts[i]);
-    EXPECT_THROW(driver->send(3.5, std::vector<double>(3, 2.5)), std::invalid_argument);
+    // Version 2: the axis efforts and the neutral flag arrive as sent.
+    const auto effort = probe.fn<double (*)(std::uint32_t)>("example_driver_last_effort");
+    ASSERT_TRUE(effort);
+    EXPECT_EQ(effort(0), 0.5);
+    EXPECT_EQ(effort(1), -0.25);
+    EXPECT_EQ(effort(2), 1.0);
+    EXPECT_EQ(effort(3), -1.0);
+    EXPECT_EQ(probe.fn<std::int32_t (*)()>("example_driver_last_neutral")(), 0);
+    std::vector<double> neutral(4, 0.0);
+    driver->send(neutral_command(4.0, neutral));
+    EXPECT_EQ(probe.fn<std::int32_t (*)()>("example_driver_last_neutral")(), 1);
+    EXPECT_EQ(effort(0), 0.0);
+    for (std::uint32_t i = 0; i < 4; ++i) EXPECT_EQ(volt(i), kNeutralVolts);
+    EXPECT_THROW(driver->send({3.5, std::vector<double>(3, 2.5)}), std::invalid_argument);
   }
   EXPECT_EQ(live(), 0u);
+}
+
+// A driver built against ABI version 1 still loads and gets the volts; the efforts never reach it.
+TEST(DriverPlugin, VersionOneStillLoads) {
+  Probe probe(DUALEYE_EXAMPLE_DRIVER_V1);
+  ASSERT_TRUE(probe.ok());
+  const auto volt = probe.fn<double (*)(std::uint32_t)>("example_driver_last_volt");
+  ASSERT_TRUE(volt);
+  const auto driver = load_driver(DUALEYE_EXAMPLE_DRIVER_V1, "", test::papers_rov_thrusters());
+  const std::vector<double> volts{1.5, 2.0, 3.0, 3.5};
+  driver->send({7.0, volts, {1, 1, 1, 1}, false});
+  EXPECT_EQ(probe.fn<double (*)()>("example_driver_last_time")(), 7.0);
+  for (std::uint32_t i = 0; i < 4; ++i) EXPECT_EQ(volt(i), volts[i]);
+  EXPECT_EQ(probe.fn<std::int32_t (*)()>("example_driver_last_neutral")(), -1);
+  EXPECT_EQ(probe.fn<double (*)(std::uint32_t)>("example_driver_last_effort")(0), 0.0);
 }
 
 TEST(DriverPlugin, FailureAndLoadErrors) {
   const auto failing = load_driver(DUALEYE_EXAMPLE_DRIVER, "fail=2", test::papers_rov_thrusters());
   try {
-    failing->send(0, std::vector<double>(4, 2.5));
+    failing->send({0, std::vector<double>(4, 2.5)});
     FAIL() << "no throw";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), std::string(DUALEYE_EXAMPLE_DRIVER) + ": dualeye_driver_send returned 2");
+    EXPECT_EQ(std::string(e.what()), std::string(DUALEYE_EXAMPLE_DRIVER) + ": dualeye_driver_send_v2 returned 2");
   }
   const auto message = [](const std::string& path) {
     try {
@@ -189,10 +224,10 @@ TEST(DriverPlugin, FailureAndLoadErrors) {
     return std::string();
   };
   EXPECT_EQ(message(DUALEYE_EXAMPLE_CONTROLLER),
-            std::string(DUALEYE_EXAMPLE_CONTROLLER) + ": missing symbol dualeye_driver_send");
+            std::string(DUALEYE_EXAMPLE_CONTROLLER) + ": missing symbol dualeye_driver_send_v2");
   EXPECT_EQ(message("/nonexistent/driver.so").rfind("/nonexistent/driver.so: cannot load: ", 0), 0u);
   EXPECT_EQ(message(DUALEYE_BAD_ABI_CONTROLLER),
-            std::string(DUALEYE_BAD_ABI_CONTROLLER) + ": ABI version 7, expected 1");
+            std::string(DUALEYE_BAD_ABI_CONTROLLER) + ": ABI version 7, expected 1 to 2");
 }
 
 }  // namespace

@@ -69,6 +69,19 @@ AxisValues Allocation::wrench(const AxisValues& effort) const {
   return w;
 }
 
+AxisValues Allocation::effort_of(std::span<const double> thrusts_n) const {
+  if (thrusts_n.size() != thruster_count())
+    throw std::invalid_argument("Allocation::effort_of: " + std::to_string(thrusts_n.size()) + " thrusts for " +
+                                std::to_string(thruster_count()) + " thrusters");
+  const Eigen::Vector4d w = effect_ * Eigen::Map<const Eigen::VectorXd>(thrusts_n.data(), thrusts_n.size());
+  AxisValues effort{};
+  for (int axis = 0; axis < kAxes; ++axis) {
+    const double capacity = w[axis] >= 0 ? capacity_positive_[axis] : capacity_negative_[axis];
+    effort[axis] = capacity > 0 ? std::clamp(w[axis] / capacity, -1.0, 1.0) : 0.0;
+  }
+  return effort;
+}
+
 void Allocation::thrusts(const AxisValues& wrench, std::span<double> thrusts_n) const {
   if (thrusts_n.size() != thruster_count())
     throw std::invalid_argument("Allocation::thrusts: wrong thruster count");

@@ -27,6 +27,10 @@ class Allocation {
   // effort[axis] in -1..1 (clamped) times that direction's capacity.
   AxisValues wrench(const AxisValues& effort) const;
 
+  // The inverse of wrench(): the effort the thrusts (N, one per thruster) produce, per axis, clamped to -1..1;
+  // 0 on an axis without capacity.
+  AxisValues effort_of(std::span<const double> thrusts_n) const;
+
   // Least-squares (minimum-norm) thrusts for the wrench, scaled down uniformly when any thruster would pass
   // its limit. thrusts_n.size() must equal thruster_count().
   void thrusts(const AxisValues& wrench, std::span<double> thrusts_n) const;

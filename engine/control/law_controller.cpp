@@ -52,7 +52,8 @@ void LawController::command(const ControlInput& in, std::span<double> volts) {
   if (volts.size() != thrusters_.size())
     throw std::invalid_argument("LawController::command: " + std::to_string(volts.size()) + " volts for " +
                                 std::to_string(thrusters_.size()) + " thrusters");
-  allocation_.thrusts(allocation_.wrench(effort(in)), thrusts_);
+  last_effort_ = effort(in);
+  allocation_.thrusts(allocation_.wrench(last_effort_), thrusts_);
   for (std::size_t i = 0; i < volts.size(); ++i)
     volts[i] = curves_.empty() ? linear_volts(thrusts_[i], thrusters_[i]) : curves_[i].volts(thrusts_[i]);
 }

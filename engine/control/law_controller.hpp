@@ -21,6 +21,7 @@ class LawController final : public ThrusterController {
   std::string name() const override { return law_->name(); }
   void reset() override { law_->reset(); }
   void command(const ControlInput& in, std::span<double> volts) override;
+  AxisValues last_effort() const override { return last_effort_; }
 
   // The axis effort command() allocates: regulate = law + feedforward, open loop = feedforward; clamped to
   // -1..1. Without a usable pose a regulating law gives 0 (the feedforward still applies). A non-finite
@@ -34,6 +35,7 @@ class LawController final : public ThrusterController {
   Allocation allocation_;
   std::vector<ThrustLinearisation> curves_;
   std::vector<double> thrusts_;
+  AxisValues last_effort_{};
 };
 
 }  // namespace dualeye

@@ -5,7 +5,9 @@
 #include <limits>
 #include <stdexcept>
 
+#include "engine/control/allocation.hpp"
 #include "engine/control/plugin_library.hpp"
+#include "engine/control/thrust_linearisation.hpp"
 
 namespace dualeye {
 namespace {
@@ -22,7 +24,9 @@ class PluginController final : public ThrusterController {
         destroy_(library_.function<PluginDestroyFn>("dualeye_controller_destroy")),
         params_(params),
         thrusters_(thrusters),
-        buffer_(thrusters.size()) {
+        allocation_(thrusters),
+        buffer_(thrusters.size()),
+        thrusts_(thrusters.size()) {
     self_ = create();
   }
   ~PluginController() override { destroy_(self_); }
@@ -40,6 +44,9 @@ class PluginController final : public ThrusterController {
   }
 
   void command(const ControlInput& in, std::span<double> volts) override;
+  // The plug-in gives volts only: its effort is read back through the thrusters' linear map and the
+  // allocation's wrench, so a driver that wants efforts (MANUAL_CONTROL) can drive a plug-in's vehicle too.
+  AxisValues last_effort() const override { return last_effort_; }
 
  private:
   void* create() const { return create_instance(library_, create_, kCreate, thrusters_, params_); }
@@ -54,7 +61,9 @@ class PluginController final : public ThrusterController {
   PluginDestroyFn destroy_;
   std::string params_;
   std::vector<ThrusterSpec> thrusters_;
-  std::vector<double> buffer_;
+  Allocation allocation_;
+  std::vector<double> buffer_, thrusts_;
+  AxisValues last_effort_{};
   void* self_ = nullptr;
 };
 
@@ -63,7 +72,7 @@ void PluginController::command(const ControlInput& in, std::span<double> volts) 
     throw std::invalid_argument(name() + ": " + std::to_string(volts.size()) + " volts for " +
                                 std::to_string(thrusters_.size()) + " thrusters");
   dualeye_control_input c{};
-  c.abi_version = DUALEYE_PLUGIN_ABI_VERSION;
+  c.abi_version = library_.abi_version();
   c.thruster_count = static_cast<std::uint32_t>(thrusters_.size());
   c.time_s = in.time_s;
   c.dt_s = in.dt_s;
@@ -85,7 +94,9 @@ void PluginController::command(const ControlInput& in, std::span<double> volts) 
     if (!std::isfinite(buffer_[i]))
       fail(volts, "dualeye_controller_command gave a non-finite voltage for thruster '" + thrusters_[i].name + "'");
     volts[i] = std::clamp(buffer_[i], 0.0, kMaxVolts);
+    thrusts_[i] = linear_thrust(volts[i], thrusters_[i]);
   }
+  last_effort_ = allocation_.effort_of(thrusts_);
 }
 
 }  // namespace

@@ -16,9 +16,10 @@ PluginLibrary::PluginLibrary(std::string path) : path_(std::move(path)) {
     throw std::runtime_error(path_ + ": cannot load: " + (why ? why : "unknown error"));
   }
   try {
-    const auto version = function<std::uint32_t (*)()>("dualeye_plugin_abi_version")();
-    if (version != DUALEYE_PLUGIN_ABI_VERSION)
-      throw std::runtime_error(path_ + ": ABI version " + std::to_string(version) + ", expected " +
+    abi_version_ = function<std::uint32_t (*)()>("dualeye_plugin_abi_version")();
+    if (abi_version_ < DUALEYE_PLUGIN_ABI_OLDEST || abi_version_ > DUALEYE_PLUGIN_ABI_VERSION)
+      throw std::runtime_error(path_ + ": ABI version " + std::to_string(abi_version_) + ", expected " +
+                               std::to_string(DUALEYE_PLUGIN_ABI_OLDEST) + " to " +
                                std::to_string(DUALEYE_PLUGIN_ABI_VERSION));
   } catch (...) {
     // No destructor runs for a throwing constructor.

@@ -15,7 +15,7 @@ class PluginLibrary {
  public:
   // Loads the file and checks dualeye_plugin_abi_version(). Throws std::runtime_error:
   // "<path>: cannot load: <dlerror>", "<path>: missing symbol dualeye_plugin_abi_version",
-  // "<path>: ABI version 7, expected 1".
+  // "<path>: ABI version 7, expected 1 to 2".
   explicit PluginLibrary(std::string path);
   ~PluginLibrary();
   PluginLibrary(const PluginLibrary&) = delete;
@@ -24,6 +24,7 @@ class PluginLibrary {
   PluginLibrary& operator=(PluginLibrary&& other) noexcept;
 
   const std::string& path() const { return path_; }
+  std::uint32_t abi_version() const { return abi_version_; }  // what the library reported, 1 or 2
 
   // Throws std::runtime_error "<path>: missing symbol <name>".
   void* symbol(const char* name) const;
@@ -37,6 +38,7 @@ class PluginLibrary {
  private:
   std::string path_;
   void* handle_ = nullptr;
+  std::uint32_t abi_version_ = 0;
 };
 
 // dualeye_controller_create and dualeye_driver_create.

@@ -11,6 +11,11 @@ double linear_volts(double thrust_n, const ThrusterSpec& spec) {
   return std::clamp(kNeutralVolts - kNeutralVolts * thrust_n / full, 0.0, kMaxVolts);
 }
 
+double linear_thrust(double volts, const ThrusterSpec& spec) {
+  const double v = std::clamp(volts, 0.0, kMaxVolts);
+  return (kNeutralVolts - v) / kNeutralVolts * (v <= kNeutralVolts ? spec.max_thrust_n : spec.max_reverse_thrust_n);
+}
+
 ThrustLinearisation::ThrustLinearisation(const ThrustCurve& curve, const std::string& thruster_name)
     : volts_(curve.volts), thrust_(curve.thrust_n) {
   const std::string who = "thrust curve of '" + thruster_name + "': ";

@@ -11,6 +11,8 @@ namespace dualeye {
 // Without a measured curve: thrust proportional to the distance from 2.5 V, full thrust at 0 V, full reverse
 // at 5 V; clamped to 0..5 V.
 double linear_volts(double thrust_n, const ThrusterSpec& spec);
+// Its inverse on 0..5 V: the thrust that linear_volts maps to `volts`.
+double linear_thrust(double volts, const ThrusterSpec& spec);
 
 // The papers' dead-band removal (4.2.1): the measured curve inverted, so that any non-zero thrust request
 // jumps straight over the dead band instead of being swallowed by it.

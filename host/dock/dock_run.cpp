@@ -97,7 +97,10 @@ DockDecision DockRun::Impl::control(const WorldFrame& world, double dt, DockFram
     track(world, row);
     const DockDecision decision = strategy.update({t, true, row.detected, row.estimate, row.fitness});
     command(decision, row, dt, loop);
-    if (driver) driver->send(t, loop.volts);
+    if (driver) {
+      const AxisValues effort = decision.neutral ? AxisValues{} : controller->last_effort();
+      driver->send({t, loop.volts, effort, decision.neutral});
+    }
     return decision;
   } catch (const std::exception& e) {
     return fail_safe(e.what(), row, loop);
@@ -111,11 +114,11 @@ DockDecision DockRun::Impl::control(const WorldFrame& world, double dt, DockFram
 // reason; an already latched one keeps its first reason, and row.fault records this frame's.
 DockDecision DockRun::Impl::fail_safe(const std::string& what, DockFrame& row, Loop& loop) {
   const double t = row.time_s;
-  std::fill(loop.volts.begin(), loop.volts.end(), kNeutralVolts);
+  std::fill(loop.volts.begin(), loop.volts.end(), kNeutralVolts);  // also when there is no driver
   std::string refused;
   if (driver) {
     try {
-      driver->send(t, loop.volts);
+      driver->send(neutral_command(t, loop.volts));
     } catch (const std::exception& e) {
       refused = e.what();
     } catch (...) {

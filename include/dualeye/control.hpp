@@ -87,6 +87,9 @@ class ThrusterController {
   // volts.size() equals the thruster count the controller was made for; each entry ends up in 0..5 V.
   // Throws std::runtime_error when it cannot produce a command (the loop then goes fail-safe).
   virtual void command(const ControlInput& in, std::span<double> volts) = 0;
+  // The axis effort (x, y, z, yaw, -1..1 of each axis's capacity) behind the last command: what a vehicle that
+  // does its own mixing is sent instead of the volts. All 0 before the first command.
+  virtual AxisValues last_effort() const = 0;
 };
 
 // Gains of the built-in laws. Axis order x, y, z, yaw; x, y, z errors in mm, yaw in degrees.
@@ -122,13 +125,24 @@ std::unique_ptr<ThrusterController> make_controller(const ControlParams& params,
                                                     const std::vector<ThrusterSpec>& thrusters,
                                                     const std::vector<ThrustCurve>& curves);
 
+// One command as the loop hands it to a driver.
+struct DriverCommand {
+  double time_s = 0;
+  std::span<const double> volts;  // per thruster, 0..5 V
+  AxisValues effort{};            // the axis effort volts came from (ThrusterController::last_effort); 0 at neutral
+  bool neutral = false;           // every thruster at 2.5 V: before the first pose, a fail-safe, the end
+};
+
 // Receives every command the loop produces (what would drive the hardware); loaded from a plug-in.
 class ThrusterDriver {
  public:
   virtual ~ThrusterDriver() = default;
   // Throws std::runtime_error when the driver reports a failure (the loop then goes fail-safe).
-  virtual void send(double time_s, std::span<const double> volts) = 0;
+  virtual void send(const DriverCommand& command) = 0;
 };
+
+// The neutral command for `volts.size()` thrusters, which it fills with 2.5 V.
+DriverCommand neutral_command(double time_s, std::span<double> volts);
 
 // Loads a driver plug-in (dualeye/controller_plugin.h). Throws std::runtime_error naming the file and what is
 // missing (the library, a symbol, a mismatched ABI version, a NULL from create).

@@ -18,9 +18,16 @@
  *   void dualeye_controller_destroy(void* self);
  * A driver plug-in (what would send the commands to the hardware) exports the version function and:
  *   void* dualeye_driver_create(const dualeye_thruster* thrusters, uint32_t thruster_count, const char* params);
- *   int dualeye_driver_send(void* self, double time_s, const double* volts, uint32_t thruster_count);
+ *   version 1: int dualeye_driver_send(void* self, double time_s, const double* volts, uint32_t thruster_count);
+ *   version 2: int dualeye_driver_send_v2(void* self, const dualeye_driver_command* command);
+ *              (the volts and the four axis efforts they were allocated from, for a vehicle that does its own
+ *              mixing, such as ArduSub's MANUAL_CONTROL)
  *   void dualeye_driver_destroy(void* self);
+ *   Both return 0, or non-zero on failure (the loop then puts every thruster at neutral and says why).
  * The pointers passed in are valid only during the call; copy what you keep.
+ *
+ * Versions: dualeye loads plug-ins that report version 1 or 2. A controller's functions are the same in both;
+ * dualeye_control_input.abi_version carries the version the plug-in reported. Only drivers differ.
  */
 #ifndef DUALEYE_CONTROLLER_PLUGIN_H
 #define DUALEYE_CONTROLLER_PLUGIN_H
@@ -31,7 +38,9 @@
 extern "C" {
 #endif
 
-#define DUALEYE_PLUGIN_ABI_VERSION 1u
+/* The version this header describes; DUALEYE_PLUGIN_ABI_OLDEST is the oldest one dualeye still loads. */
+#define DUALEYE_PLUGIN_ABI_VERSION 2u
+#define DUALEYE_PLUGIN_ABI_OLDEST 1u
 
 typedef struct dualeye_thruster {
   const char* name;
@@ -42,7 +51,7 @@ typedef struct dualeye_thruster {
 } dualeye_thruster;
 
 typedef struct dualeye_control_input {
-  uint32_t abi_version;    /* DUALEYE_PLUGIN_ABI_VERSION */
+  uint32_t abi_version;    /* the version the plug-in reported (1 or 2) */
   uint32_t thruster_count; /* length of the volts array to fill */
   double time_s;
   double dt_s;             /* since the previous call; 0 on the first */
@@ -53,6 +62,17 @@ typedef struct dualeye_control_input {
   double setpoint[4];      /* desired marker pose in H: x_mm, y_mm, z_mm, yaw_deg */
   double feedforward[4];   /* axis effort, -1..1 of each axis's capacity */
 } dualeye_control_input;
+
+/* Version 2: one command to a driver. */
+typedef struct dualeye_driver_command {
+  uint32_t abi_version;    /* 2 */
+  uint32_t thruster_count; /* length of volts */
+  double time_s;
+  const double* volts;     /* per thruster, 0..5 V, 2.5 V neutral */
+  double effort[4];        /* axis effort x, y, z, yaw, -1..1 of each axis's capacity, that volts came from;
+                              all 0 when neutral */
+  int32_t neutral;         /* 1: every thruster at neutral (before the first pose, a fail-safe, the end) */
+} dualeye_driver_command;
 
 #ifdef __cplusplus
 }
