@@ -89,5 +89,27 @@ TEST(Tracker, SameSeedGivesTheSameTrack) {
   }
 }
 
+// A live loop's deadline lever: fewer generations per frame take effect on the next frame, the leader's extra
+// generations in proportion (18 of 9 per frame: 6 of 3), fewer evaluations are spent; out of range is refused.
+TEST(Tracker, GenerationsPerFrameCanBeLoweredAndRaisedBetweenFrames) {
+  const sim::RenderScenario& scenario = sim::find_render_scenario("pool");
+  const sim::StereoRenderer renderer(scenario.scene);
+  const sim::StereoFrame frame = renderer.render(scenario.T_cam_marker(0), 3);
+  TrackerConfig config;  // 9 per frame, 18 for the leader
+  ASSERT_EQ(config.ga.generations_per_frame, 9);
+  ASSERT_EQ(config.ga.leader_generations, 18);
+  Tracker tracker(scenario.scene.rig, scenario.scene.marker, config);
+  const TrackResult full = tracker.track(view_of(frame.left), view_of(frame.right));
+  EXPECT_EQ(full.generations, 9 + 18);
+  tracker.set_generations_per_frame(3);
+  const TrackResult low = tracker.track(view_of(frame.left), view_of(frame.right));
+  EXPECT_EQ(low.generations, 3 + 6);
+  EXPECT_LT(low.evaluations, full.evaluations);
+  tracker.set_generations_per_frame(9);
+  EXPECT_EQ(tracker.track(view_of(frame.left), view_of(frame.right)).generations, 9 + 18);
+  EXPECT_THROW(tracker.set_generations_per_frame(0), std::invalid_argument);
+  EXPECT_THROW(tracker.set_generations_per_frame(10), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace dualeye

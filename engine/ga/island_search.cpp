@@ -35,6 +35,11 @@ void IslandSearch::reset() {
   leader_ = 0;
 }
 
+void IslandSearch::set_generations(int per_frame, int leader) {
+  for (RmGa& island : islands_) island.set_generations_per_frame(per_frame);
+  leader_generations_ = leader;
+}
+
 EvolveStats IslandSearch::evolve_frame(FitnessBackend& backend, double detect_threshold) {
   EvolveStats total;
   for (RmGa& island : islands_) {

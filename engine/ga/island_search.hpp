@@ -19,6 +19,7 @@ class IslandSearch final : public PoseSearch {
 
   EvolveStats evolve_frame(FitnessBackend& backend, double detect_threshold) override;
   void reset() override;
+  void set_generations(int per_frame, int leader) override;
 
   const Gene& best() const override { return islands_[leader_].best(); }
   double best_fitness() const override { return islands_[leader_].best_fitness(); }

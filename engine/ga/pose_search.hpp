@@ -17,6 +17,10 @@ class PoseSearch {
   // Evolves the surviving population on the frame the backend holds.
   virtual EvolveStats evolve_frame(FitnessBackend& backend, double detect_threshold) = 0;
   virtual void reset() = 0;  // the next frame starts cold, uniformly over the search box
+  // Generations per frame from the next frame on (a live loop trading accuracy for its deadline): `per_frame`
+  // for every population, `leader` more for the leading island where there is one. Both >= 0 (0 per_frame:
+  // the search's own `auto`).
+  virtual void set_generations(int per_frame, int leader) = 0;
   virtual const Gene& best() const = 0;
   virtual double best_fitness() const = 0;
   // The genes of the population best() came from (islands: the leader's), as evolved on the last frame.

@@ -35,6 +35,7 @@ class RmGa {
   // the population is redrawn so a lost marker is found again.
   EvolveStats evolve_frame(FitnessBackend& backend, double detect_threshold);
   void reset();  // cold start: the next frame draws the whole population uniformly
+  void set_generations_per_frame(int generations) { params_.generations_per_frame = generations; }
   // More generations on the same frame, after evolve_frame; returns the evaluations spent.
   long refine(FitnessBackend& backend, int generations);
   // Pattern search on the best gene: each field moved by +-1, 2, 4, ... 32 steps, one batch per round, the

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -183,6 +184,18 @@ void Tracker::reset() {
   s.last_time_s.reset();
   s.last_fully_seen.reset();
   s.adaptation = HueAdaptation(s.marker, s.config.adaptation, s.config.fitness.ring_scale);
+}
+
+void Tracker::set_generations_per_frame(int per_frame) {
+  const GaParams& ga = impl_->config.ga;
+  if (ga.generations_per_frame == 0)
+    throw std::invalid_argument("set_generations_per_frame: ga.generations_per_frame is auto (0)");
+  if (per_frame < 1 || per_frame > ga.generations_per_frame)
+    throw std::invalid_argument("set_generations_per_frame: " + std::to_string(per_frame) + " is not in 1.." +
+                                std::to_string(ga.generations_per_frame));
+  const int leader = static_cast<int>(
+      std::lround(static_cast<double>(ga.leader_generations) * per_frame / ga.generations_per_frame));
+  impl_->ga->set_generations(per_frame, leader);
 }
 
 std::vector<Transform> Tracker::population() const {

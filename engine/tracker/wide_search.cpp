@@ -30,7 +30,7 @@ struct WideSearch::Device {
 
 WideSearch::WideSearch(const GeneCodec& codec, const GaParams& params, FitnessBackend& backend)
     : codec_(codec),
-      generations_(params.generations_per_frame == 0 ? kWideAutoGenerations : params.generations_per_frame),
+      generations_(wide_generations(params.generations_per_frame)),
       cpu_(params) {
   if (VulkanBackend* vulkan = scoring_vulkan(backend)) device_ = std::make_unique<Device>(*vulkan, codec, params);
 }

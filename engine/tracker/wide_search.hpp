@@ -14,6 +14,7 @@ namespace dualeye {
 // generations_per_frame `auto` for the wide search: enough that a population of thousands climbs from a cold
 // draw to the peak in a few frames (docs/tracking.md), few enough to stay in a frame on lavapipe.
 inline constexpr int kWideAutoGenerations = 10;
+inline int wide_generations(int per_frame) { return per_frame == 0 ? kWideAutoGenerations : per_frame; }
 
 class WideSearch final : public PoseSearch {
  public:
@@ -23,6 +24,9 @@ class WideSearch final : public PoseSearch {
 
   EvolveStats evolve_frame(FitnessBackend& backend, double detect_threshold) override;
   void reset() override;
+  void set_generations(int per_frame, int /*leader: one population*/) override {
+    generations_ = wide_generations(per_frame);
+  }
   const Gene& best() const override { return best_; }
   double best_fitness() const override { return best_fitness_; }
   std::vector<Gene> population() const override;  // read back from the device when it runs there

@@ -84,6 +84,11 @@ class Tracker {
   // Forget the population, the filter and the adapted classes: the next frame starts cold, uniformly over the
   // search box.
   void reset();
+  // Generations per frame from the next frame on, for a loop with a deadline (`dualeye servo`): ga.
+  // generations_per_frame becomes `per_frame` and ga.leader_generations follows in proportion (rounded). 1 up to
+  // the config's ga.generations_per_frame; std::invalid_argument otherwise, or when the config's is 0 (`auto`
+  // already fits the generations to ga.frame_budget_ms).
+  void set_generations_per_frame(int per_frame);
 
   // After track(): T_cam_marker of every gene of the population the last pose came from (with islands, the
   // leading island's, ranked best first; the explorers roam the whole box; wide: the whole population). For
