@@ -120,6 +120,14 @@ const std::vector<std::pair<std::string, std::string>> kEveryKey = {
     {"docking.search_sweep_s", "6"},
     {"docking.search_timeout_s", "40"},
     {"docking.stale_pose_s", "0.3"},
+    {"servo.watchdog_ms", "150"},
+    {"servo.pair_tolerance_ms", "4"},
+    {"servo.recover_after_s", "2.5"},
+    {"servo.min_generations", "3"},
+    {"servo.mavlink.endpoint", "127.0.0.1:14550"},
+    {"servo.mavlink.system_id", "2"},
+    {"servo.mavlink.component_id", "191"},
+    {"servo.json.endpoint", "127.0.0.1:9870"},
 };
 
 // Every value of a table's struct, by dotted key, as the file writes it.
@@ -134,12 +142,13 @@ std::map<std::string, std::string> values(const TrackerConfig& tracker) {
   return out;
 }
 
-// The engine structs' and the dock section's values.
+// The engine structs' and the dock and servo sections' values.
 std::map<std::string, std::string> values(const ConfigFile& c) {
   std::map<std::string, std::string> out = values(c.tracker);
   add_values(out, config::control_keys(), c.dock.control);
   add_values(out, config::docking_keys(), c.dock.docking);
   add_values(out, dock_keys(), c.dock);
+  add_values(out, servo_keys(), c.servo);
   return out;
 }
 
@@ -283,6 +292,15 @@ TEST_F(ConfigTable, EveryKeyReadsIntoItsField) {
   EXPECT_EQ(k.search_sweep_s, 6);
   EXPECT_EQ(k.search_timeout_s, 40);
   EXPECT_EQ(k.stale_pose_s, 0.3);
+  const ServoConfig& s = c.servo;
+  EXPECT_EQ(s.watchdog_ms, 150);
+  EXPECT_EQ(s.pair_tolerance_ms, 4);
+  EXPECT_EQ(s.recover_after_s, 2.5);
+  EXPECT_EQ(s.min_generations, 3);
+  EXPECT_EQ(s.mavlink_endpoint, "127.0.0.1:14550");
+  EXPECT_EQ(s.mavlink_system_id, 2);
+  EXPECT_EQ(s.mavlink_component_id, 191);
+  EXPECT_EQ(s.json_endpoint, "127.0.0.1:9870");
 }
 
 // Each key alone changes its own value and nothing else (two keys wired to one field would fail here).
@@ -334,6 +352,7 @@ TEST_F(ConfigTable, EveryBoundIsEnforcedWithTheKeyNamed) {
   each(config::tracker_keys());
   each(config::control_keys());
   each(config::docking_keys());
+  each(servo_keys());
   EXPECT_GE(probes, 40) << "every bounded key probed";
 }
 

@@ -75,7 +75,7 @@ dock::DockOutcome run_one(const dock::DockScenario& scenario, const dock::DockSe
   dock::DockRun run(scenario, settings);
   if (vehicle_controller) *vehicle_controller = run.controller_name();
   dock::RunCsv csv((dir / "run.csv").string(), run.thrusters());
-  dock::Report report(scenario, run.thrusters(), settings.tracker.fitness.detect_threshold);
+  dock::Report report(&scenario, run.thrusters(), settings.tracker.fitness.detect_threshold);
   std::optional<OverlayWriter> overlay;
   if (video) overlay.emplace((dir / "video.avi").string(), scenario.fps);
   std::optional<Progress> progress;

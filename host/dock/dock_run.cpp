@@ -5,12 +5,11 @@
 #include <cmath>
 #include <future>
 #include <optional>
-#include <stdexcept>
 #include <string>
 
 #include <Eigen/Geometry>
 
-#include "engine/model/shown.hpp"
+#include "host/dock/control_step.hpp"
 #include "host/dock/dock_setup.hpp"
 #include "host/dock/dock_world.hpp"
 #include "host/io/image_view.hpp"
@@ -27,8 +26,7 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 
 // What a run carries from one frame to the next.
 struct Loop {
-  Loop(std::size_t thrusters, const Setpoint& servo)
-      : acting(thrusters, kNeutralVolts), volts(thrusters, kNeutralVolts), last_setpoint(servo) {}
+  explicit Loop(std::size_t thrusters) : acting(thrusters, kNeutralVolts) {}
 
   // True once the launch step has been done for kAfterDoneS: the run ends with this frame.
   bool over(const DockDecision& decision, double t) {
@@ -40,10 +38,17 @@ struct Loop {
   }
 
   std::vector<double> acting;  // the command the world applies during this frame (the previous frame's)
-  std::vector<double> volts;   // the command computed from this frame
-  Setpoint last_setpoint;      // what the controller last regulated to
   double done_since_s = -1;
 };
+
+// What the settings make where `given` has nothing: the controller before the driver, so that a config with
+// both plug-ins wrong names the controller's key.
+DockParts vehicle_parts(const DockScenario& scenario, const DockSettings& settings,
+                        const std::vector<ThrusterSpec>& thrusters, DockParts given) {
+  if (!given.controller) given.controller = dock_controller(scenario, settings, thrusters);
+  if (!given.driver) given.driver = dock_driver(settings, thrusters);
+  return given;
+}
 
 }  // namespace
 
@@ -54,25 +59,20 @@ struct DockRun::Impl {
   sim::VehicleProfile profile;
   // The plug-ins load before the tracker starts its fitness backend: a config error stops the run before any
   // device is touched, and its line is the only one on stderr.
-  std::unique_ptr<ThrusterController> controller;
-  std::unique_ptr<ThrusterDriver> driver;
+  ControlStep control;
   Tracker tracker;
-  DockingStrategy strategy;
   std::optional<DockWorld> world;
-  std::string controller_name;
 
   Impl(const DockScenario& sc, const DockSettings& se, DockParts parts)
       : scenario(sc),
         settings(se),
         R_facing(default_T_H_cam().rotation),
         profile(dock_vehicle(sc, se)),
-        controller(parts.controller ? std::move(parts.controller) : dock_controller(sc, se, profile.thrusters)),
-        driver(parts.driver ? std::move(parts.driver) : dock_driver(se, profile.thrusters)),
-        tracker(dock_tracker(sc, se)),
-        strategy(dock_docking_params(sc, se)),
-        controller_name(controller->name()) {
-    Setpoint dock_setpoint = strategy.params().servo;
-    dock_setpoint.x_mm = strategy.params().dock_x_mm;
+        control(dock_docking_params(sc, se), vehicle_parts(sc, se, profile.thrusters, std::move(parts)),
+                profile.thrusters, false),
+        tracker(dock_tracker(sc, se)) {
+    Setpoint dock_setpoint = control.docking().servo;
+    dock_setpoint.x_mm = control.docking().dock_x_mm;
     const StationGeometry station;
     world.emplace(scenario, profile, station, rod_tip_H_mm(station, dock_setpoint, R_facing), settings.seed);
   }
@@ -82,103 +82,25 @@ struct DockRun::Impl {
     return static_cast<int>(std::ceil(duration_s * scenario.fps));
   }
 
-  DockDecision control(const WorldFrame& world, double dt, DockFrame& row, Loop& loop);
-  DockDecision fail_safe(const std::string& what, DockFrame& row, Loop& loop);
   void track(const WorldFrame& world, DockFrame& row);
-  void command(const DockDecision& decision, const DockFrame& row, double dt, Loop& loop);
-  void conclude(DockOutcome& outcome, int frames, double dt, const AxisPose& truth, const Loop& loop) const;
+  void conclude(DockOutcome& outcome, int frames, double dt, const AxisPose& truth) const;
 };
-
-// Track, decide the docking step, compute the thruster commands into loop.volts and send them. A throw anywhere
-// (a non-finite command counts as one) goes to fail_safe in the same frame; nothing escapes.
-DockDecision DockRun::Impl::control(const WorldFrame& world, double dt, DockFrame& row, Loop& loop) {
-  const double t = row.time_s;
-  try {
-    track(world, row);
-    const DockDecision decision = strategy.update({t, true, row.detected, row.estimate, row.fitness});
-    command(decision, row, dt, loop);
-    if (driver) {
-      const AxisValues effort = decision.neutral ? AxisValues{} : controller->last_effort();
-      driver->send({t, loop.volts, effort, decision.neutral});
-    }
-    return decision;
-  } catch (const std::exception& e) {
-    return fail_safe(e.what(), row, loop);
-  } catch (...) {
-    return fail_safe("unknown exception", row, loop);
-  }
-}
-
-// This frame's command becomes neutral and goes to the driver now, not a frame later: one try, as the driver may
-// be what threw. Then the strategy latches its fail-safe with `what` (plus the driver's refusal, if any) as the
-// reason; an already latched one keeps its first reason, and row.fault records this frame's.
-DockDecision DockRun::Impl::fail_safe(const std::string& what, DockFrame& row, Loop& loop) {
-  const double t = row.time_s;
-  std::fill(loop.volts.begin(), loop.volts.end(), kNeutralVolts);  // also when there is no driver
-  std::string refused;
-  if (driver) {
-    try {
-      driver->send(neutral_command(t, loop.volts));
-    } catch (const std::exception& e) {
-      refused = e.what();
-    } catch (...) {
-      refused = "unknown exception";
-    }
-  }
-  try {
-    row.fault = refused.empty() ? what : what + "; neutral not sent: " + refused;
-    strategy.fail(t, row.fault);
-    return strategy.update({t, true, false, row.estimate, row.fitness});
-  } catch (...) {  // only an allocation can fail here; the thrusters are neutral whatever the strategy says
-    DockDecision decision;
-    decision.state = DockState::failsafe;
-    decision.neutral = true;
-    return decision;
-  }
-}
 
 void DockRun::Impl::track(const WorldFrame& world, DockFrame& row) {
   const auto start = std::chrono::steady_clock::now();
   const TrackResult result = tracker.track(view_of(world.images.left), view_of(world.images.right));
   row.track_ms = ms_since(start);
-  row.fitness = result.fitness;
-  row.detected = result.detected;
-  row.estimate = axis_pose(result.T_H_marker, R_facing);
-  row.T_cam_marker_estimate = result.T_cam_marker;
-}
-
-void DockRun::Impl::command(const DockDecision& decision, const DockFrame& row, double dt, Loop& loop) {
-  if (decision.neutral) {
-    std::fill(loop.volts.begin(), loop.volts.end(), kNeutralVolts);
-    return;
-  }
-  ControlInput in;
-  in.time_s = row.time_s;
-  in.dt_s = row.frame == 0 ? 0 : dt;
-  in.pose_valid = row.detected;
-  in.pose = row.estimate;
-  in.fitness = row.fitness;
-  in.mode = decision.mode;
-  in.setpoint = decision.setpoint;
-  in.feedforward = decision.feedforward;
-  controller->command(in, loop.volts);
-  // A NaN or infinity would reach the driver as a voltage: the controller's arithmetic broke, so it is a fault.
-  for (std::size_t i = 0; i < loop.volts.size(); ++i)
-    if (!std::isfinite(loop.volts[i]))
-      throw std::runtime_error(controller_name + ": non-finite command " + shown(loop.volts[i]) +
-                               " V for thruster '" + profile.thrusters[i].name + "'");
-  if (decision.mode == ControlMode::regulate) loop.last_setpoint = decision.setpoint;
+  fill_tracking(row, result, R_facing);
 }
 
 // The ground truth's verdict, after `frames` frames; truth is the marker at the end.
-void DockRun::Impl::conclude(DockOutcome& outcome, int frames, double dt, const AxisPose& truth,
-                             const Loop& loop) const {
+void DockRun::Impl::conclude(DockOutcome& outcome, int frames, double dt, const AxisPose& truth) const {
   outcome.frames = frames;
   outcome.sim_time_s = frames * dt;
   const DockedAt& docked = world->docked();
   outcome.docked = docked.docked;
   outcome.time_to_dock_s = docked.time_s;
-  const Setpoint& last = loop.last_setpoint;
+  const Setpoint& last = control.last_setpoint();
   outcome.final_error_mm = docked.docked ? docked.offset_mm
                                          : std::hypot(truth.x_mm - last.x_mm, truth.y_mm - last.y_mm,
                                                       truth.z_mm - last.z_mm);
@@ -189,7 +111,7 @@ DockRun::DockRun(const DockScenario& scenario, const DockSettings& settings, Doc
 DockRun::~DockRun() = default;
 
 const std::vector<ThrusterSpec>& DockRun::thrusters() const { return impl_->profile.thrusters; }
-const std::string& DockRun::controller_name() const { return impl_->controller_name; }
+const std::string& DockRun::controller_name() const { return impl_->control.controller_name(); }
 
 // A two-stage pipeline, one core each: while frame k is tracked and its command computed, the world moves the
 // vehicle through [t_k, t_k+1] and renders frame k+1. So a command acts from the next frame on, one frame of
@@ -200,7 +122,7 @@ DockOutcome DockRun::run(const FrameSink& sink) {
   const double dt = 1.0 / m.scenario.fps;
   const int max_frames = m.max_frames();
   DockWorld& sim = *m.world;
-  Loop loop(m.profile.thrusters.size(), m.strategy.params().servo);
+  Loop loop(m.profile.thrusters.size());
   DockOutcome outcome;
   outcome.scenario = m.scenario.name;
   outcome.seed = m.settings.seed;
@@ -220,18 +142,14 @@ DockOutcome DockRun::run(const FrameSink& sink) {
     row.time_s = t;
     row.T_W_H = world.T_W_H;
     row.truth = world.truth;
-    const DockDecision decision = m.control(world, dt, row, loop);
-    row.state = decision.state;
-    row.event = decision.changed ? decision.reason : row.fault;
-    row.setpoint = loop.last_setpoint;
-    row.volts = loop.volts;
+    const DockDecision decision = m.control.step(row, dt, [&](DockFrame& r) { m.track(world, r); });
 
     WorldFrame upcoming = next.get();
     row.thrust_n = sim.vehicle().state().thrust_n;
     row.rod = sim.rod(t + dt);
     row.frame_ms = ms_since(frame_start);
     sink(row, world.images, m.tracker);
-    loop.acting = loop.volts;
+    loop.acting = m.control.volts();
     world = std::move(upcoming);
     ++frame;
 
@@ -239,7 +157,7 @@ DockOutcome DockRun::run(const FrameSink& sink) {
     outcome.final_reason = decision.reason;
     if (loop.over(decision, t)) break;
   }
-  m.conclude(outcome, frame, dt, world.truth, loop);
+  m.conclude(outcome, frame, dt, world.truth);
   outcome.wall_s = ms_since(wall_start) / 1000.0;
   return outcome;
 }

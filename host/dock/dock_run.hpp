@@ -47,9 +47,15 @@ struct DockFrame {
   AxisPose truth;     // marker in H, ground truth
   Setpoint setpoint;  // what the controller regulated to (the last one while searching)
   std::vector<double> volts, thrust_n;  // per thruster: the command, and the thrust at the frame's end
+  AxisValues effort{};  // the axis effort behind volts (-1..1 of each axis's capacity; 0 at neutral)
+  int generations = 0;  // `dualeye servo`: the GA's generations per frame in force (the deadline lowers them)
   RodInHole rod;      // rod tip relative to the hole, at the frame's end
   Transform T_W_H;    // vehicle pose in the pool frame W (mm), at the frame's start
   double track_ms = 0, frame_ms = 0;  // tracker time, and the whole frame's compute time
+  // `dualeye servo` only: false for a tick without a fresh stereo pair (the watchdog's); the time from the
+  // later camera's grab to the command sent, ms.
+  bool fresh = true;
+  double latency_ms = 0;
 };
 
 struct DockOutcome {

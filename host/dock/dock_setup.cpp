@@ -19,8 +19,8 @@ namespace {
 
 }  // namespace
 
-void apply_config_file(DockSettings& settings, const std::string& path) {
-  const ConfigFile file = load_config(path);
+ConfigFile apply_config_file(DockSettings& settings, const std::string& path) {
+  ConfigFile file = load_config(path);
   settings.tracker = file.tracker;
   settings.control = file.dock.control;
   settings.law_from_user = file.dock.law_given;
@@ -29,11 +29,16 @@ void apply_config_file(DockSettings& settings, const std::string& path) {
   settings.driver_path = file.dock.driver_path;
   settings.driver_params = file.dock.driver_params;
   settings.config_file = path;
+  return file;
 }
 
 sim::VehicleProfile dock_vehicle(const DockScenario& scenario, const DockSettings& settings) {
+  return vehicle_profile(settings.vehicle.empty() ? scenario.vehicle : settings.vehicle);
+}
+
+sim::VehicleProfile vehicle_profile(const std::string& name) {
   try {
-    return sim::find_vehicle(settings.vehicle.empty() ? scenario.vehicle : settings.vehicle);
+    return sim::find_vehicle(name);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
@@ -57,8 +62,14 @@ DockingParams dock_docking_params(const DockScenario& scenario, const DockSettin
 
 std::unique_ptr<ThrusterController> dock_controller(const DockScenario& scenario, const DockSettings& settings,
                                                     const std::vector<ThrusterSpec>& thrusters) {
-  ControlParams control = settings.control;
-  if (!settings.law_from_user && !scenario.law.empty()) control.law = scenario.law;
+  DockSettings with_law = settings;
+  if (!settings.law_from_user && !scenario.law.empty()) with_law.control.law = scenario.law;
+  return vehicle_controller(with_law, thrusters);
+}
+
+std::unique_ptr<ThrusterController> vehicle_controller(const DockSettings& settings,
+                                                       const std::vector<ThrusterSpec>& thrusters) {
+  const ControlParams& control = settings.control;
   std::vector<ThrustCurve> curves;
   for (const ThrusterSpec& thruster : thrusters) curves.push_back(sim::measure_thrust_curve(thruster));
   try {

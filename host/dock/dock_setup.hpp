@@ -11,21 +11,27 @@
 #include "dualeye/tracker.hpp"
 #include "host/dock/dock_run.hpp"
 #include "host/dock/dock_scenario.hpp"
+#include "host/io/config_file.hpp"
 #include "host/sim/vehicle.hpp"
 
 namespace dualeye::dock {
 
 // The tracker, control, docking, vehicle and driver keys of the config file at `path` (load_config's
-// UsageError when it is unusable), over the settings' defaults.
-void apply_config_file(DockSettings& settings, const std::string& path);
+// UsageError when it is unusable), over the settings' defaults; returns the whole file (its servo keys).
+ConfigFile apply_config_file(DockSettings& settings, const std::string& path);
 
 sim::VehicleProfile dock_vehicle(const DockScenario& scenario, const DockSettings& settings);
+sim::VehicleProfile vehicle_profile(const std::string& name);  // UsageError listing the profiles
 Tracker dock_tracker(const DockScenario& scenario, const DockSettings& settings);
 DockingParams dock_docking_params(const DockScenario& scenario, const DockSettings& settings);
 // The law the settings or else the scenario name; a plug-in that will not load or start names
 // control.plugin.path.
 std::unique_ptr<ThrusterController> dock_controller(const DockScenario& scenario, const DockSettings& settings,
                                                     const std::vector<ThrusterSpec>& thrusters);
+// settings.control's law as it stands (no scenario), for a real vehicle (`dualeye servo`): the dead-band
+// linearisation uses the vehicle profile's thrust curves.
+std::unique_ptr<ThrusterController> vehicle_controller(const DockSettings& settings,
+                                                       const std::vector<ThrusterSpec>& thrusters);
 // Null when no driver is set; one that will not load or start names control.driver.path.
 std::unique_ptr<ThrusterDriver> dock_driver(const DockSettings& settings, const std::vector<ThrusterSpec>& thrusters);
 

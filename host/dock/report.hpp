@@ -1,6 +1,6 @@
 // report.png of `dualeye dock`: the run as the papers plot it (fitness, x, y, z and yaw of the marker in the
 // vehicle frame, estimated against true and desired, and the thrusts), with the docking steps as bands and
-// the disturbances marked.
+// the disturbances marked. `dualeye servo`'s has no truth: estimate against desired, and the command volts.
 #pragma once
 
 #include <string>
@@ -13,12 +13,13 @@ namespace dualeye::dock {
 
 class Report {
  public:
-  Report(const DockScenario& scenario, const std::vector<ThrusterSpec>& thrusters, double detect_threshold);
+  // scenario: null for a live run (no truth, no scripted disturbances).
+  Report(const DockScenario* scenario, const std::vector<ThrusterSpec>& thrusters, double detect_threshold);
   void add(const DockFrame& row);
   TimeFigure figure(const std::string& title) const;
 
  private:
-  const DockScenario& scenario_;
+  const DockScenario* scenario_;
   std::vector<std::string> thruster_names_;
   double detect_threshold_;
   std::vector<DockFrame> rows_;

@@ -35,6 +35,7 @@ void validate_all(const ConfigFile& config, const FileKeys& keys) {
   validate(config.dock.control);
   validate(config.dock.docking);
   config::check_all(dock_keys(), config.dock);
+  config::check_all(servo_keys(), config.servo);
   config::check_all(file_keys(), keys);
 }
 
@@ -63,6 +64,7 @@ ConfigFile load_config(const std::string& path, const TrackerConfig& start) {
     bind(bindings, dock_keys(), config.dock);
     bind(bindings, config::control_keys(), config.dock.control);
     bind(bindings, config::docking_keys(), config.dock.docking);
+    bind(bindings, servo_keys(), config.servo);
     read_keys(root, bindings);
     validate_all(config, keys);
   } catch (const std::invalid_argument& e) {

@@ -21,10 +21,25 @@ struct DockConfig {
   std::string driver_path, driver_params;  // control.driver: {path, params}
 };
 
+// What `dualeye servo` reads besides the dock keys: its deadline, fail-safe and output settings.
+struct ServoConfig {
+  double watchdog_ms = 200;        // no fresh stereo pair for this long: every thruster at neutral
+  double pair_tolerance_ms = 10;   // left and right frames pair when their capture times differ by at most this
+  // 0: a latched fail-safe stays until the operator restarts; > 0: the loop starts over (search, neutral until a
+  // pose) once fresh pairs have flowed for this long after the fault.
+  double recover_after_s = 0;
+  int min_generations = 1;         // the deadline never takes the GA below this many generations per frame
+  std::string mavlink_endpoint;    // "" none; else host:port for VISION_POSITION_ESTIMATE and HEARTBEAT
+  int mavlink_system_id = 1;       // as the vehicle's: ArduSub takes vision from its own system id
+  int mavlink_component_id = 197;  // MAV_COMP_ID_VISUAL_INERTIAL_ODOMETRY
+  std::string json_endpoint;       // "" none; else host:port for one JSON line per frame
+};
+
 struct ConfigFile {
   TrackerConfig tracker;
   std::optional<Transform> T_H_cam;  // rig.T_H_cam when the file has it
   DockConfig dock;                   // `track` ignores these sections
+  ServoConfig servo;                 // only `servo` reads these
 };
 
 // The file's keys over `start` (the defaults, or the papers' preset for gasweep); a `preset` key in the file

@@ -10,6 +10,9 @@ class CsvTable {
  public:
   // Throws InputError naming the file (and line) when it cannot be read or a cell is not a number.
   explicit CsvTable(const std::string& path);
+  // Only `columns` are read (and must be numbers); the others may hold text (run.csv's state and event), and a
+  // row may end early (an empty last cell). column() then knows only these, in this order.
+  CsvTable(const std::string& path, const std::vector<std::string>& columns);
 
   std::size_t rows() const { return cells_.size(); }
   // Throws InputError naming the file and the column when there is no such column.

@@ -29,6 +29,29 @@ std::vector<Key<DockConfig>> make_dock_keys() {
   };
 }
 
+std::vector<Key<ServoConfig>> make_servo_keys() {
+  using S = ServoConfig;
+  return {
+      key<&S::watchdog_ms>("servo.watchdog_ms", {.bounds = config::closed(1, 10000)},
+                           "servo: no fresh stereo pair for this long puts every thruster at neutral, ms"),
+      key<&S::pair_tolerance_ms>("servo.pair_tolerance_ms", {.bounds = config::closed(0, 1000)},
+                                 "servo: left and right frames pair when their capture times differ by at most this, ms"),
+      key<&S::recover_after_s>("servo.recover_after_s", {.bounds = config::closed(0, 3600)},
+                               "servo: 0 keeps a fail-safe latched until restart; else fresh pairs for this long "
+                               "after the fault start the docking over, s"),
+      key<&S::min_generations>("servo.min_generations", {.bounds = config::closed(1, config::kMaxGenerations)},
+                               "servo: the frame deadline never takes the GA below this many generations per frame"),
+      key<&S::mavlink_endpoint>("servo.mavlink.endpoint", {},
+                                "servo: host:port for MAVLink v2 VISION_POSITION_ESTIMATE, VISION_SPEED_ESTIMATE and "
+                                "HEARTBEAT (\"\": none)"),
+      key<&S::mavlink_system_id>("servo.mavlink.system_id", {.bounds = config::closed(1, 255)},
+                                 "servo: MAVLink system id of the pose messages (the vehicle's own)"),
+      key<&S::mavlink_component_id>("servo.mavlink.component_id", {.bounds = config::closed(1, 255)},
+                                    "servo: MAVLink component id (197: MAV_COMP_ID_VISUAL_INERTIAL_ODOMETRY)"),
+      key<&S::json_endpoint>("servo.json.endpoint", {}, "servo: host:port for one JSON line per frame (\"\": none)"),
+  };
+}
+
 template <class Root>
 void append(std::vector<config::KeyRow>& rows, std::span<const Key<Root>> keys) {
   const Root defaults;
@@ -54,6 +77,11 @@ std::span<const Key<DockConfig>> dock_keys() {
   return keys;
 }
 
+std::span<const Key<ServoConfig>> servo_keys() {
+  static const std::vector<Key<ServoConfig>> keys = make_servo_keys();
+  return keys;
+}
+
 std::vector<config::KeyRow> all_key_rows() {
   // The preset first, the camera mount after the tracker's sections, as the contract lists them.
   const std::vector<config::KeyRow> file = config::rows(file_keys(), default_file_keys());
@@ -63,6 +91,7 @@ std::vector<config::KeyRow> all_key_rows() {
   append(rows, config::control_keys());
   append(rows, dock_keys());
   append(rows, config::docking_keys());
+  append(rows, servo_keys());
   return rows;
 }
 

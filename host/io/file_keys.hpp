@@ -1,5 +1,5 @@
 // The config file's keys that live in no engine struct (the preset, the camera mount, the dock command's
-// vehicle and driver), and every key of the file in docs/config.md's order.
+// vehicle and driver, the servo command's section), and every key of the file in docs/config.md's order.
 #pragma once
 
 #include <array>
@@ -20,6 +20,7 @@ FileKeys default_file_keys();  // the mount: default_T_H_cam()'s
 
 std::span<const config::Key<FileKeys>> file_keys();
 std::span<const config::Key<DockConfig>> dock_keys();  // vehicle, control.driver.*
+std::span<const config::Key<ServoConfig>> servo_keys();  // servo.*
 
 // Every key of the file with its default, type, range and meaning.
 std::vector<config::KeyRow> all_key_rows();
