@@ -7,6 +7,8 @@
 #   dualeye_perf      the bench frame and `dualeye bench`'s headline set                       -> sim, io
 #   dualeye_analysis  fullsearch and gasweep                                                   -> sim, io
 #   dualeye_baseline  the blob-triangulation baseline the tracker is measured against          -> engine internals
+#   dualeye_net       UDP endpoints and sockets                                                -> the C++ library alone
+#   dualeye_mavlink   MAVLink 2 for ArduSub: CRC, messages, frames, the dock pose and its stream  -> net, Eigen, core
 #   dualeye           the binary (host/cli)                                     -> io, sim, dock, perf, analysis
 #
 # dualeye_host is all of them but the binary, for the test and bench programs.
@@ -22,13 +24,20 @@ dualeye_host_library(dualeye_dock dock dualeye_sim dualeye_io Threads::Threads)
 dualeye_host_library(dualeye_perf perf dualeye_sim dualeye_io Threads::Threads)
 dualeye_host_library(dualeye_analysis analysis dualeye_sim dualeye_io)
 dualeye_host_library(dualeye_baseline baseline dualeye_internal dualeye_opencv)
+# net and mavlink stand outside the engine and OpenCV, and are position independent, so the MAVLink driver
+# plug-in (plugins/mavlink_driver) links them into its shared library. mavlink takes only to_rpy_deg from the
+# engine's core; the plug-in's objects do not reach it.
+dualeye_host_library(dualeye_net net)
+target_include_directories(dualeye_net PUBLIC ${PROJECT_SOURCE_DIR})
+dualeye_host_library(dualeye_mavlink mavlink dualeye_net dualeye_core Eigen3::Eigen)
+set_target_properties(dualeye_net dualeye_mavlink PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(dualeye_host INTERFACE)
 target_link_libraries(dualeye_host INTERFACE dualeye_io dualeye_sim dualeye_dock dualeye_perf dualeye_analysis
-                                             dualeye_baseline)
+                                             dualeye_baseline dualeye_net dualeye_mavlink)
 
 file(GLOB DUALEYE_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(dualeye ${DUALEYE_CLI_SOURCES})
 target_link_libraries(dualeye PRIVATE dualeye_io dualeye_sim dualeye_dock dualeye_perf dualeye_analysis
-                                      CLI11::CLI11)
+                                      dualeye_net dualeye_mavlink CLI11::CLI11)
 set_target_properties(dualeye PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

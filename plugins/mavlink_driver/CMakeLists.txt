@@ -1,0 +1,7 @@
+# MAVLink MANUAL_CONTROL driver for ArduSub: a C-ABI plug-in (dualeye/controller_plugin.h) with the MAVLink encoder
+# and the UDP socket linked in statically, so the one .so is all a vehicle needs beside dualeye.
+add_library(dualeye_mavlink_driver MODULE mavlink_driver.cpp)
+target_link_libraries(dualeye_mavlink_driver PRIVATE dualeye_mavlink dualeye_net)
+# Only the ABI's extern "C" functions are exported.
+set_target_properties(dualeye_mavlink_driver PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${DUALEYE_PLUGIN_OUTPUT_DIR}
+                                                        CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
