@@ -77,6 +77,14 @@ if(TARGET test_plugin AND TARGET test_dock AND TARGET test_cli_dock_plugins)
   endforeach()
 endif()
 
+# ---- The MAVLink driver plug-in dualeye ships (plugins/mavlink_driver), loaded by test_mavlink_stream from its real
+# shared library.
+if(TARGET test_mavlink_stream)
+  add_dependencies(test_mavlink_stream dualeye_mavlink_driver)
+  target_compile_definitions(test_mavlink_stream PRIVATE
+    DUALEYE_MAVLINK_DRIVER="$<TARGET_FILE:dualeye_mavlink_driver>")
+endif()
+
 # Fuzz targets' replay executables (every build) and, with DUALEYE_FUZZ, the libFuzzer targets.
 add_subdirectory(fuzz)
 
