@@ -3,84 +3,71 @@
 #include "host/mavlink/wire.hpp"
 
 namespace dualeye::mavlink {
+namespace {
 
-std::vector<std::uint8_t> Heartbeat::payload() const {
-  PayloadWriter w;
-  w.put(custom_mode);
-  w.put(type);
-  w.put(autopilot);
-  w.put(base_mode);
-  w.put(system_status);
-  w.put(mavlink_version);
-  return w.take();
+template <class Message>
+std::vector<std::uint8_t> write(const Message& message) {
+  PayloadWriter writer;
+  Message::fields(message, writer);
+  return writer.take();
 }
 
-Heartbeat Heartbeat::parse(std::span<const std::uint8_t> payload) {
-  PayloadReader r(payload);
-  Heartbeat m;
-  m.custom_mode = r.get<std::uint32_t>();
-  m.type = r.get<std::uint8_t>();
-  m.autopilot = r.get<std::uint8_t>();
-  m.base_mode = r.get<std::uint8_t>();
-  m.system_status = r.get<std::uint8_t>();
-  m.mavlink_version = r.get<std::uint8_t>();
-  return m;
+template <class Message>
+Message read(std::span<const std::uint8_t> payload) {
+  PayloadReader reader(payload);
+  Message message;
+  Message::fields(message, reader);
+  return message;
 }
 
-std::vector<std::uint8_t> VisionPositionEstimate::payload() const {
-  PayloadWriter w;
-  w.put(usec);
-  for (const float f : {x, y, z, roll, pitch, yaw}) w.put(f);
-  w.put_array(covariance);
-  w.put(reset_counter);
-  return w.take();
+}  // namespace
+
+template <class Self, class Io>
+void Heartbeat::fields(Self& m, Io& io) {
+  io(m.custom_mode);
+  io(m.type);
+  io(m.autopilot);
+  io(m.base_mode);
+  io(m.system_status);
+  io(m.mavlink_version);
 }
 
+template <class Self, class Io>
+void VisionPositionEstimate::fields(Self& m, Io& io) {
+  io(m.usec);
+  io(m.x), io(m.y), io(m.z);
+  io(m.roll), io(m.pitch), io(m.yaw);
+  io(m.covariance);  // extensions
+  io(m.reset_counter);
+}
+
+template <class Self, class Io>
+void VisionSpeedEstimate::fields(Self& m, Io& io) {
+  io(m.usec);
+  io(m.x), io(m.y), io(m.z);
+  io(m.covariance);  // extensions
+  io(m.reset_counter);
+}
+
+template <class Self, class Io>
+void ManualControl::fields(Self& m, Io& io) {
+  io(m.x), io(m.y), io(m.z), io(m.r);
+  io(m.buttons);
+  io(m.target);
+}
+
+std::vector<std::uint8_t> Heartbeat::payload() const { return write(*this); }
+Heartbeat Heartbeat::parse(std::span<const std::uint8_t> payload) { return read<Heartbeat>(payload); }
+std::vector<std::uint8_t> VisionPositionEstimate::payload() const { return write(*this); }
 VisionPositionEstimate VisionPositionEstimate::parse(std::span<const std::uint8_t> payload) {
-  PayloadReader r(payload);
-  VisionPositionEstimate m;
-  m.usec = r.get<std::uint64_t>();
-  for (float* f : {&m.x, &m.y, &m.z, &m.roll, &m.pitch, &m.yaw}) *f = r.get<float>();
-  r.get_array(m.covariance);
-  m.reset_counter = r.get<std::uint8_t>();
-  return m;
+  return read<VisionPositionEstimate>(payload);
 }
-
-std::vector<std::uint8_t> VisionSpeedEstimate::payload() const {
-  PayloadWriter w;
-  w.put(usec);
-  for (const float f : {x, y, z}) w.put(f);
-  w.put_array(covariance);
-  w.put(reset_counter);
-  return w.take();
-}
-
+std::vector<std::uint8_t> VisionSpeedEstimate::payload() const { return write(*this); }
 VisionSpeedEstimate VisionSpeedEstimate::parse(std::span<const std::uint8_t> payload) {
-  PayloadReader r(payload);
-  VisionSpeedEstimate m;
-  m.usec = r.get<std::uint64_t>();
-  for (float* f : {&m.x, &m.y, &m.z}) *f = r.get<float>();
-  r.get_array(m.covariance);
-  m.reset_counter = r.get<std::uint8_t>();
-  return m;
+  return read<VisionSpeedEstimate>(payload);
 }
-
-std::vector<std::uint8_t> ManualControl::payload() const {
-  PayloadWriter w;
-  for (const std::int16_t axis : {x, y, z, r}) w.put(axis);
-  w.put(buttons);
-  w.put(target);
-  return w.take();
-}
-
-ManualControl ManualControl::parse(std::span<const std::uint8_t> payload) {
-  PayloadReader rd(payload);
-  ManualControl m;
-  for (std::int16_t* axis : {&m.x, &m.y, &m.z, &m.r}) *axis = rd.get<std::int16_t>();
-  m.buttons = rd.get<std::uint16_t>();
-  m.target = rd.get<std::uint8_t>();
-  return m;
-}
+std::vector<std::uint8_t> ManualControl::payload() const { return write(*this); }
+ManualControl ManualControl::parse(std::span<const std::uint8_t> payload) { return read<ManualControl>(payload); }
 
 std::optional<std::uint8_t> crc_extra(std::uint32_t message_id) {
   switch (message_id) {

@@ -28,6 +28,9 @@ struct Heartbeat {  // HEARTBEAT (0)
   std::uint8_t mavlink_version = 3;
   std::vector<std::uint8_t> payload() const;
   static Heartbeat parse(std::span<const std::uint8_t> payload);
+  // The fields in wire order, handed to `io` one by one: a writer with a const message, a reader with another.
+  template <class Self, class Io>
+  static void fields(Self& message, Io& io);
 };
 
 struct VisionPositionEstimate {  // VISION_POSITION_ESTIMATE (102)
@@ -40,6 +43,9 @@ struct VisionPositionEstimate {  // VISION_POSITION_ESTIMATE (102)
   std::uint8_t reset_counter = 0;           // extension
   std::vector<std::uint8_t> payload() const;
   static VisionPositionEstimate parse(std::span<const std::uint8_t> payload);
+  // The fields in wire order, handed to `io` one by one: a writer with a const message, a reader with another.
+  template <class Self, class Io>
+  static void fields(Self& message, Io& io);
 };
 
 struct VisionSpeedEstimate {  // VISION_SPEED_ESTIMATE (103)
@@ -51,6 +57,9 @@ struct VisionSpeedEstimate {  // VISION_SPEED_ESTIMATE (103)
   std::uint8_t reset_counter = 0;      // extension
   std::vector<std::uint8_t> payload() const;
   static VisionSpeedEstimate parse(std::span<const std::uint8_t> payload);
+  // The fields in wire order, handed to `io` one by one: a writer with a const message, a reader with another.
+  template <class Self, class Io>
+  static void fields(Self& message, Io& io);
 };
 
 struct ManualControl {  // MANUAL_CONTROL (69), base fields only
@@ -61,6 +70,9 @@ struct ManualControl {  // MANUAL_CONTROL (69), base fields only
   std::uint16_t buttons = 0;
   std::vector<std::uint8_t> payload() const;
   static ManualControl parse(std::span<const std::uint8_t> payload);
+  // The fields in wire order, handed to `io` one by one: a writer with a const message, a reader with another.
+  template <class Self, class Io>
+  static void fields(Self& message, Io& io);
 };
 
 // CRC_EXTRA of the messages above by id; nothing for any other id.

@@ -26,8 +26,12 @@ class PayloadWriter {
     for (std::size_t i = 0; i < sizeof(T); ++i) bytes_.push_back(static_cast<std::uint8_t>(bits >> (8 * i)));
   }
   template <class T, std::size_t N>
-  void put_array(const std::array<T, N>& values) {
+  void put(const std::array<T, N>& values) {
     for (const T& v : values) put(v);
+  }
+  template <class T>
+  void operator()(const T& field) {
+    put(field);
   }
   std::vector<std::uint8_t> take() { return std::move(bytes_); }
 
@@ -45,8 +49,12 @@ class PayloadReader {
       if (offset_ < bytes_.size()) bits |= static_cast<WireInteger<T>>(WireInteger<T>{bytes_[offset_]} << (8 * i));
     return std::bit_cast<T>(bits);
   }
+  template <class T>
+  void operator()(T& field) {
+    field = get<T>();
+  }
   template <class T, std::size_t N>
-  void get_array(std::array<T, N>& values) {
+  void operator()(std::array<T, N>& values) {
     for (T& v : values) v = get<T>();
   }
 
