@@ -16,7 +16,9 @@
 #include "host/mavlink/crc.hpp"
 #include "host/mavlink/dock_pose.hpp"
 #include "host/mavlink/frame.hpp"
+#include "host/mavlink/heartbeat.hpp"
 #include "host/mavlink/messages.hpp"
+#include "support/dock_frames.hpp"
 
 namespace dualeye::mavlink {
 namespace {
@@ -399,42 +401,31 @@ TEST(MavlinkFrame, AFlippedByteIsRefusedWithTheReason) {
   EXPECT_NE(why.find("bad magic"), std::string::npos) << why;
 }
 
+TEST(MavlinkHeartbeat, OncePerSecondOfTheCallersClockAndAgainWhenItGoesBack) {
+  HeartbeatSchedule schedule;
+  EXPECT_TRUE(schedule.due(5.0));
+  EXPECT_FALSE(schedule.due(5.0));
+  EXPECT_FALSE(schedule.due(5.99));
+  EXPECT_TRUE(schedule.due(6.0));
+  EXPECT_FALSE(schedule.due(6.5));
+  EXPECT_TRUE(schedule.due(2.0));  // a replay restarted
+  EXPECT_FALSE(schedule.due(2.9));
+  const Heartbeat h = component_heartbeat(kMavTypeGcs);
+  EXPECT_EQ(h.type, 6);
+  EXPECT_EQ(h.autopilot, 8);
+  EXPECT_EQ(h.system_status, 4);
+  EXPECT_EQ(h.mavlink_version, 3);
+}
+
 // ---- The vehicle in the dock frame -----------------------------------------------------------------------------
 
 constexpr double kPi = std::numbers::pi;
 
-// The default mounting, written out: H x = cam z, H y = cam x, H z = cam y; the marker faces the vehicle lying
-// like that camera frame.
-Eigen::Matrix3d R_H_cam_matrix() {
-  Eigen::Matrix3d R;
-  R << 0, 0, 1,  //
-      1, 0, 0,   //
-      0, 1, 0;
-  return R;
-}
-
-Eigen::Matrix3d Rz(double a) {
-  Eigen::Matrix3d R;
-  R << std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a), 0, 0, 0, 1;
-  return R;
-}
-Eigen::Matrix3d Ry(double a) {
-  Eigen::Matrix3d R;
-  R << std::cos(a), 0, std::sin(a), 0, 1, 0, -std::sin(a), 0, std::cos(a);
-  return R;
-}
-Eigen::Matrix3d Rx(double a) {
-  Eigen::Matrix3d R;
-  R << 1, 0, 0, 0, std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a);
-  return R;
-}
-
-// The marker seen from a vehicle at p_D_m (m) with attitude R_D_H in D: R_H_marker = R_D_H^T R_facing,
-// t = R_D_H^T (0 - p) in mm, as written from the frames' definitions.
-Transform marker_seen_from(const Eigen::Matrix3d& R_D_H, const Eigen::Vector3d& p_D_m) {
-  const Eigen::Matrix3d R_H_marker = R_D_H.transpose() * R_H_cam_matrix();
-  return {Eigen::Quaterniond(R_H_marker), R_D_H.transpose() * (-p_D_m * 1000.0)};
-}
+using test::marker_seen_from;
+using test::R_H_cam_matrix;
+using test::Rx;
+using test::Ry;
+using test::Rz;
 
 const Eigen::Quaterniond kFacing{R_H_cam_matrix()};
 const Eigen::Quaterniond kRHCam{R_H_cam_matrix()};

@@ -18,6 +18,7 @@
 #include "host/mavlink/messages.hpp"
 #include "host/mavlink/pose_stream.hpp"
 #include "host/net/udp_socket.hpp"
+#include "support/dock_frames.hpp"
 #include "support/plugin_probe.hpp"
 #include "support/thruster_layouts.hpp"
 
@@ -42,26 +43,10 @@ net::UdpEndpoint loopback(const net::UdpReceiver& receiver) {
   return net::parse_udp_endpoint("127.0.0.1:" + std::to_string(receiver.port()));
 }
 
-// The default mounting written out (H x = cam z, H y = cam x, H z = cam y); the marker faces the vehicle lying
-// like that camera frame.
-Eigen::Matrix3d R_H_cam_matrix() {
-  Eigen::Matrix3d R;
-  R << 0, 0, 1, 1, 0, 0, 0, 1, 0;
-  return R;
-}
+using test::R_H_cam_matrix;
 
-Eigen::Matrix3d yaw_matrix(double a) {
-  Eigen::Matrix3d R;
-  R << std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a), 0, 0, 0, 1;
-  return R;
-}
-
-// The vehicle at p (m, in D) turned by `yaw` sees the marker at R_H_marker = R_D_H^T R_facing,
-// t = R_D_H^T (0 - p) in mm.
-Transform marker_seen_from(double yaw, const Eigen::Vector3d& p) {
-  const Eigen::Matrix3d R_D_H = yaw_matrix(yaw);
-  return {Eigen::Quaterniond(R_D_H.transpose() * R_H_cam_matrix()), R_D_H.transpose() * (-p * 1000.0)};
-}
+// The vehicle at p (m, in D) turned by `yaw`.
+Transform marker_seen_from(double yaw, const Eigen::Vector3d& p) { return test::marker_seen_from(test::Rz(yaw), p); }
 
 TEST(MavlinkPoseStream, FortyFramesAt30HzDecodeToTheMotion) {
   net::UdpReceiver receiver;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "host/mavlink/dock_pose.hpp"
+#include "host/mavlink/heartbeat.hpp"
 #include "host/mavlink/messages.hpp"
 
 namespace dualeye::mavlink {
@@ -32,15 +33,7 @@ MavlinkPoseStream::MavlinkPoseStream(const net::UdpEndpoint& endpoint, MavlinkId
 
 void MavlinkPoseStream::send(double time_s, bool detected, const Transform& T_H_marker,
                              const PoseUncertainty& uncertainty) {
-  // A clock that went backwards (a replay restarted) restarts the heartbeat's second.
-  if (!last_heartbeat_s_ || time_s - *last_heartbeat_s_ >= 1.0 || time_s < *last_heartbeat_s_) {
-    Heartbeat heartbeat;
-    heartbeat.type = kMavTypeOnboardController;
-    heartbeat.autopilot = kMavAutopilotInvalid;
-    heartbeat.system_status = kMavStateActive;
-    send_frame(encoder_.encode(heartbeat));
-    last_heartbeat_s_ = time_s;
-  }
+  if (heartbeats_.due(time_s)) sender_.send(encoder_.encode(component_heartbeat(kMavTypeOnboardController)));
   const VehicleInDock pose =
       detected ? vehicle_in_dock(T_H_marker, R_H_marker_facing_, uncertainty, R_H_cam_) : VehicleInDock{};
   // A non-finite pose is no detection: ArduSub is better served by the timeout than by NaN.
@@ -58,7 +51,7 @@ void MavlinkPoseStream::send(double time_s, bool detected, const Transform& T_H_
   position.pitch = static_cast<float>(pose.pitch_rad);
   position.yaw = static_cast<float>(pose.yaw_rad);
   position.covariance = pose.covariance;
-  send_frame(encoder_.encode(position));
+  sender_.send(encoder_.encode(position));
 
   VisionSpeedEstimate speed;
   speed.usec = position.usec;
@@ -73,13 +66,13 @@ void MavlinkPoseStream::send(double time_s, bool detected, const Transform& T_H_
     speed_covariance = position_block(pose.covariance) * (2.0 / (dt * dt)) * (alpha / (2.0 - alpha));
   } else if (!last_detection_) {
     velocity_mps_.setZero();
-  }
+  }  // else a repeated timestamp: the last velocity stands, its variance unknown
   speed.x = static_cast<float>(velocity_mps_.x());
   speed.y = static_cast<float>(velocity_mps_.y());
   speed.z = static_cast<float>(velocity_mps_.z());
   for (int row = 0; row < 3; ++row)
     for (int col = 0; col < 3; ++col) speed.covariance[3 * row + col] = static_cast<float>(speed_covariance(row, col));
-  send_frame(encoder_.encode(speed));
+  sender_.send(encoder_.encode(speed));
   last_detection_.emplace(time_s, pose.position_m);
 }
 

@@ -15,6 +15,7 @@
 #include "dualeye/pose.hpp"
 #include "dualeye/tracker.hpp"
 #include "host/mavlink/frame.hpp"
+#include "host/mavlink/heartbeat.hpp"
 #include "host/net/udp_endpoint.hpp"
 #include "host/net/udp_socket.hpp"
 
@@ -41,12 +42,10 @@ class MavlinkPoseStream {
   std::uint64_t packets_sent() const { return sender_.sent(); }
 
  private:
-  void send_frame(const std::vector<std::uint8_t>& frame) { sender_.send(frame); }
-
   net::UdpSender sender_;
   Encoder encoder_;
   Eigen::Quaterniond R_H_marker_facing_, R_H_cam_;
-  std::optional<double> last_heartbeat_s_;
+  HeartbeatSchedule heartbeats_;
   // The previous frame's detection (time, position in D), absent after a frame without one.
   std::optional<std::pair<double, Eigen::Vector3d>> last_detection_;
   Eigen::Vector3d velocity_mps_ = Eigen::Vector3d::Zero();

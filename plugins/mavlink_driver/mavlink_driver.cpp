@@ -22,6 +22,7 @@
 
 #include "dualeye/controller_plugin.h"
 #include "host/mavlink/frame.hpp"
+#include "host/mavlink/heartbeat.hpp"
 #include "host/mavlink/messages.hpp"
 #include "host/net/udp_endpoint.hpp"
 #include "host/net/udp_socket.hpp"
@@ -29,7 +30,6 @@
 namespace {
 
 using dualeye::mavlink::Encoder;
-using dualeye::mavlink::Heartbeat;
 using dualeye::mavlink::ManualControl;
 
 struct Settings {
@@ -92,14 +92,8 @@ class MavlinkDriver {
     if (command.thruster_count == 0 || !std::isfinite(command.time_s)) return 1;
     for (const double e : command.effort)
       if (!std::isfinite(e)) return 2;
-    if (!last_heartbeat_s_ || command.time_s - *last_heartbeat_s_ >= 1.0 || command.time_s < *last_heartbeat_s_) {
-      Heartbeat heartbeat;
-      heartbeat.type = dualeye::mavlink::kMavTypeGcs;
-      heartbeat.autopilot = dualeye::mavlink::kMavAutopilotInvalid;
-      heartbeat.system_status = dualeye::mavlink::kMavStateActive;
-      sender_.send(encoder_.encode(heartbeat));
-      last_heartbeat_s_ = command.time_s;
-    }
+    if (heartbeats_.due(command.time_s))
+      sender_.send(encoder_.encode(dualeye::mavlink::component_heartbeat(dualeye::mavlink::kMavTypeGcs)));
     ManualControl control;
     control.target = target_;
     control.z = 500;  // neutral: x = y = r = 0, throttle centred
@@ -118,7 +112,7 @@ class MavlinkDriver {
   dualeye::net::UdpSender sender_;
   Encoder encoder_;
   std::uint8_t target_;
-  std::optional<double> last_heartbeat_s_;
+  dualeye::mavlink::HeartbeatSchedule heartbeats_;
 };
 
 }  // namespace
