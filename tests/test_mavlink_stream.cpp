@@ -5,8 +5,8 @@
 
 #include <chrono>
 #include <cmath>
-#include <numbers>
 #include <cstdint>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -79,8 +79,8 @@ TEST(MavlinkPoseStream, FortyFramesAt30HzDecodeToTheMotion) {
     EXPECT_EQ(f.component_id, 197);
     if (f.msgid == Heartbeat::kId) {
       const Heartbeat h = Heartbeat::parse(f.payload);
-      EXPECT_EQ(h.type, 18);       // MAV_TYPE_ONBOARD_CONTROLLER
-      EXPECT_EQ(h.autopilot, 8);   // MAV_AUTOPILOT_INVALID
+      EXPECT_EQ(h.type, 18);      // MAV_TYPE_ONBOARD_CONTROLLER
+      EXPECT_EQ(h.autopilot, 8);  // MAV_AUTOPILOT_INVALID
       EXPECT_EQ(h.system_status, 4);
       EXPECT_EQ(h.mavlink_version, 3);
       heartbeat_before.push_back(frame_index + 1);
@@ -136,7 +136,7 @@ TEST(MavlinkPoseStream, NoDetectionSendsOnlyHeartbeatsAndTheNextDetectionRestart
   const PoseUncertainty u;
   const Transform nothing;  // not read when not detected
   stream.send(0.0, true, marker_seen_from(0, {-1, 0, 0}), u);
-  stream.send(0.1, true, marker_seen_from(0, {-0.9, 0, 0}), u);  // moving at 1 m/s
+  stream.send(0.1, true, marker_seen_from(0, {-0.9, 0, 0}), u);                // moving at 1 m/s
   for (int i = 0; i < 30; ++i) stream.send(0.2 + i * 0.1, false, nothing, u);  // 3 s without the marker
   stream.send(3.3, true, marker_seen_from(0, {-0.5, 0, 0}), u);
   const std::vector<Frame> frames = drain(receiver);
@@ -172,7 +172,8 @@ DriverCommand command(double time_s, std::vector<double>& volts, AxisValues effo
 
 TEST(MavlinkDriverPlugin, AxesAreTheEffortsSentAndNeutralCentresTheThrottle) {
   net::UdpReceiver receiver;
-  const auto driver = load_driver(DUALEYE_MAVLINK_DRIVER, params_for(receiver, "target=7"), test::papers_rov_thrusters());
+  const auto driver =
+      load_driver(DUALEYE_MAVLINK_DRIVER, params_for(receiver, "target=7"), test::papers_rov_thrusters());
   std::vector<double> volts(4, 2.5);
   // effort x forward, y starboard, z down, yaw clockwise from above.
   driver->send(command(10.0, volts, {0.5, -0.25, 0.4, -0.1}));
@@ -204,8 +205,8 @@ TEST(MavlinkDriverPlugin, AxesAreTheEffortsSentAndNeutralCentresTheThrottle) {
   };
   expect_axes(1, 500, -250, 300, -100);  // z: 500 - 500 * 0.4, down effort lowers the throttle
   expect_axes(2, 1000, -1000, 1000, 1000);
-  expect_axes(3, 0, 0, 500, 0);          // neutral
-  expect_axes(5, 0, 1, 500, 0);          // rounded: 0.4 -> 0, 0.6 -> 1, z 500.3 -> 500
+  expect_axes(3, 0, 0, 500, 0);  // neutral
+  expect_axes(5, 0, 1, 500, 0);  // rounded: 0.4 -> 0, 0.6 -> 1, z 500.3 -> 500
 }
 
 TEST(MavlinkDriverPlugin, BadParamsMakeCreateFail) {
@@ -217,8 +218,8 @@ TEST(MavlinkDriverPlugin, BadParamsMakeCreateFail) {
         params_for(receiver, "target=256"), params_for(receiver, "component_id=x"), params_for(receiver, "colour=red"),
         params_for(receiver, "target"), params_for(receiver, "target=1 target=2")})
     EXPECT_THROW(load_driver(DUALEYE_MAVLINK_DRIVER, params, thrusters), std::runtime_error) << params;
-  EXPECT_NO_THROW(load_driver(DUALEYE_MAVLINK_DRIVER, params_for(receiver, "system_id=1 component_id=1 target=255"),
-                              thrusters));
+  EXPECT_NO_THROW(
+      load_driver(DUALEYE_MAVLINK_DRIVER, params_for(receiver, "system_id=1 component_id=1 target=255"), thrusters));
 }
 
 TEST(MavlinkDriverPlugin, NoListenerIsNoFailureButABadCommandIs) {

@@ -68,9 +68,9 @@ std::optional<Frame> decode(std::span<const std::uint8_t> bytes, std::string* wh
   if (!extra) return refuse(why, "unknown message id " + std::to_string(frame.msgid));
   const std::uint16_t expected = frame_crc(bytes.first(kHeaderBytes + length), *extra);
   const std::uint16_t received = bytes[kHeaderBytes + length] | (bytes[kHeaderBytes + length + 1] << 8);
-  if (expected != received)
-    return refuse(why, "bad CRC " + hex(received) + ", expected " + hex(expected));
-  frame.payload.assign(bytes.begin() + kHeaderBytes, bytes.begin() + static_cast<std::ptrdiff_t>(kHeaderBytes + length));
+  if (expected != received) return refuse(why, "bad CRC " + hex(received) + ", expected " + hex(expected));
+  frame.payload.assign(bytes.begin() + kHeaderBytes,
+                       bytes.begin() + static_cast<std::ptrdiff_t>(kHeaderBytes + length));
   return frame;
 }
 

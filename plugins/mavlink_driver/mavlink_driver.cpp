@@ -63,9 +63,10 @@ Settings parse_params(const char* params) {
       settings.endpoint = dualeye::net::parse_udp_endpoint(value);
       continue;
     }
-    std::uint8_t* id = key == "system_id" ? &settings.system_id
+    std::uint8_t* id = key == "system_id"      ? &settings.system_id
                        : key == "component_id" ? &settings.component_id
-                       : key == "target" ? &settings.target : nullptr;
+                       : key == "target"       ? &settings.target
+                                               : nullptr;
     const std::optional<std::uint8_t> parsed = id_value(value);
     if (!id || !parsed) throw std::invalid_argument(key);
     *id = *parsed;
@@ -74,7 +75,9 @@ Settings parse_params(const char* params) {
 }
 
 // One axis effort (-1..1) as a MANUAL_CONTROL axis (-1000..1000).
-std::int16_t axis(double effort) { return static_cast<std::int16_t>(std::lround(1000.0 * std::clamp(effort, -1.0, 1.0))); }
+std::int16_t axis(double effort) {
+  return static_cast<std::int16_t>(std::lround(1000.0 * std::clamp(effort, -1.0, 1.0)));
+}
 
 // ArduSub reads MANUAL_CONTROL's z as throttle on 0..1000 with 500 neutral and above 500 up (ArduSub/joystick.cpp,
 // Sub::transform_manual_control_to_rc_override: "500 is neutral for throttle", channel 3 = zTot * throttleScale +
