@@ -7,7 +7,8 @@
 #   dualeye_perf      the bench frame and `dualeye bench`'s headline set                       -> sim, io
 #   dualeye_analysis  fullsearch and gasweep                                                   -> sim, io
 #   dualeye_baseline  the blob-triangulation baseline the tracker is measured against          -> engine internals
-#   dualeye           the binary (host/cli)                                     -> io, sim, dock, perf, analysis
+#   dualeye_live      live stereo capture, pairing by time, recording and replay               -> io
+#   dualeye           the binary (host/cli)                       -> io, sim, dock, perf, analysis, live
 #
 # dualeye_host is all of them but the binary, for the test and bench programs.
 function(dualeye_host_library target folder)
@@ -22,13 +23,14 @@ dualeye_host_library(dualeye_dock dock dualeye_sim dualeye_io Threads::Threads)
 dualeye_host_library(dualeye_perf perf dualeye_sim dualeye_io Threads::Threads)
 dualeye_host_library(dualeye_analysis analysis dualeye_sim dualeye_io)
 dualeye_host_library(dualeye_baseline baseline dualeye_internal dualeye_opencv)
+dualeye_host_library(dualeye_live live dualeye_io Threads::Threads)
 
 add_library(dualeye_host INTERFACE)
 target_link_libraries(dualeye_host INTERFACE dualeye_io dualeye_sim dualeye_dock dualeye_perf dualeye_analysis
-                                             dualeye_baseline)
+                                             dualeye_baseline dualeye_live)
 
 file(GLOB DUALEYE_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(dualeye ${DUALEYE_CLI_SOURCES})
 target_link_libraries(dualeye PRIVATE dualeye_io dualeye_sim dualeye_dock dualeye_perf dualeye_analysis
-                                      CLI11::CLI11)
+                                      dualeye_live CLI11::CLI11)
 set_target_properties(dualeye PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,6 +1,7 @@
 #include "host/io/frame_source.hpp"
 
 #include <string>
+#include <tuple>
 #include <utility>
 
 #include "host/io/errors.hpp"
@@ -44,12 +45,7 @@ class SideBySide final : public StereoSource {
   // The halves are views into one freshly decoded frame, so no copy is made and none is overwritten later.
   bool read(cv::Mat& left, cv::Mat& right) override {
     if (!source_->grab(frame_)) return false;
-    const cv::Mat both = source_->retrieve(frame_);
-    if (both.cols % 2 != 0)
-      source_->fail(frame_, "is " + std::to_string(both.cols) + " pixels wide, odd, so it cannot be split into halves");
-    const int half = both.cols / 2;
-    left = both.colRange(0, half);
-    right = both.colRange(half, both.cols);
+    std::tie(left, right) = split_halves(*source_, frame_, source_->retrieve(frame_));
     ++frame_;
     return true;
   }

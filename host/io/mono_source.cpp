@@ -228,6 +228,13 @@ void MonoSource::fail(long frame, const std::string& what) const {
   throw InputError(name_ + ": frame " + std::to_string(frame) + " " + what + (file.empty() ? "" : " (" + file + ")"));
 }
 
+std::pair<cv::Mat, cv::Mat> split_halves(const MonoSource& source, long frame, const cv::Mat& both) {
+  if (both.cols % 2 != 0)
+    source.fail(frame, "is " + std::to_string(both.cols) + " pixels wide, odd, so it cannot be split into halves");
+  const int half = both.cols / 2;
+  return {both.colRange(0, half), both.colRange(half, both.cols)};
+}
+
 std::unique_ptr<MonoSource> open_mono(const std::string& source, std::optional<long> first, GrabStderr grab_stderr) {
   const bool pattern = source.find('%') != std::string::npos && source.find("appsink") == std::string::npos;
   if (pattern) return std::make_unique<ImageSequence>(source, first);

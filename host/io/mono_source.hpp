@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include <opencv2/core.hpp>
 
@@ -37,6 +38,10 @@ class MonoSource {
  private:
   std::string name_;
 };
+
+// A side-by-side frame's halves, left then right: views into `both`, so no copy is made. InputError naming the
+// source and frame when `both` is an odd number of pixels wide.
+std::pair<cv::Mat, cv::Mat> split_halves(const MonoSource& source, long frame, const cv::Mat& both);
 
 // Whether a grab runs inside a CapturedStderr. `track` captures it, so GStreamer's and FFmpeg's lines never
 // reach the user; a live capture thread does not, because a grab blocks until the camera's next frame and

@@ -1,0 +1,36 @@
+// A live source's frame times on the steady clock.
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <optional>
+
+namespace dualeye::live {
+
+inline double steady_s(std::chrono::steady_clock::time_point at) {
+  return std::chrono::duration<double>(at.time_since_epoch()).count();
+}
+
+// A camera's or pipeline's own time (each pipeline has its own base) is moved onto the steady clock by an
+// offset, so the source's spacing is kept and both cameras share one clock. The offset is measured at the first
+// frame with a time of its own, and lowered whenever a frame is grabbed sooner after its own time than any
+// before: a first frame that waited in an appsink's queue would otherwise put the whole stream late. A frame
+// without a time of its own, or with one that does not move on (OpenCV 4.6 answers CAP_PROP_POS_MSEC for
+// GStreamer with the sink's position, which repeats while a queue drains), is stamped when grab() returned.
+class SourceClock {
+ public:
+  double time_s(std::optional<double> source_s, std::chrono::steady_clock::time_point grabbed) {
+    const double grabbed_s = steady_s(grabbed);
+    if (!source_s || (last_source_s_ && *source_s <= *last_source_s_)) return grabbed_s;
+    last_source_s_ = source_s;
+    offset_s_ = std::min(offset_s_, grabbed_s - *source_s);
+    return *source_s + offset_s_;
+  }
+
+ private:
+  double offset_s_ = std::numeric_limits<double>::infinity();
+  std::optional<double> last_source_s_;
+};
+
+}  // namespace dualeye::live
