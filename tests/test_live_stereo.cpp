@@ -152,6 +152,8 @@ TEST(LiveStereo, TwoLivePipelinesPairAtTheirRate) {
   EXPECT_EQ(last.left.size(), cv::Size(320, 240));
   EXPECT_EQ(last.left.type(), CV_8UC3);
   EXPECT_EQ(last.index, static_cast<long>(r.pairs.size()) - 1);
+  // The ball moves: pairs kept since the first still hold their own pixels, not a buffer a later grab reused.
+  EXPECT_GT(cv::norm(r.pairs.front().right, last.right, cv::NORM_INF), 0);
   EXPECT_NEAR(median_spacing(r.pairs, &LivePair::left_s), 1.0 / 30, 0.010);  // most pairs are a frame apart
   EXPECT_NEAR(median_spacing(r.pairs, &LivePair::right_s), 1.0 / 30, 0.010);
   for (const LivePair& pair : r.pairs) {

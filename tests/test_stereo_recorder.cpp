@@ -54,6 +54,26 @@ void record(const std::filesystem::path& dir, const std::vector<LivePair>& pairs
   recorder.close();
 }
 
+// The replay of `dir` gives back exactly `recorded`, in order: bit-identical images, the same times to the last
+// bit; then it ends.
+void expect_replay_of(const std::filesystem::path& dir, const std::vector<LivePair>& recorded, double fps) {
+  const auto replay = open_replay(dir);
+  EXPECT_DOUBLE_EQ(replay->frame_period_s(), 1 / fps);
+  LivePair pair;
+  for (const LivePair& original : recorded) {
+    ASSERT_EQ(replay->next(pair, 0ms), LiveStatus::pair);
+    EXPECT_TRUE(identical(pair.left, original.left)) << "pair " << original.index;
+    EXPECT_TRUE(identical(pair.right, original.right)) << "pair " << original.index;
+    EXPECT_EQ(pair.left_s, original.left_s);  // exactly, not nearly
+    EXPECT_EQ(pair.right_s, original.right_s);
+    EXPECT_EQ(pair.time_s, original.time_s);
+    EXPECT_EQ(pair.index, original.index);
+    EXPECT_LT(std::chrono::steady_clock::now() - pair.grabbed, 1s);
+  }
+  EXPECT_EQ(replay->next(pair, 0ms), LiveStatus::ended);
+  EXPECT_EQ(replay->counters().pairs, static_cast<long>(recorded.size()));
+}
+
 std::vector<std::string> lines(const std::filesystem::path& file) {
   std::ifstream in(file);
   std::vector<std::string> out;
@@ -74,22 +94,7 @@ class Recording : public ::testing::Test {
 TEST_F(Recording, ReplayGivesBackEveryPairBitIdenticalWithItsExactTimes) {
   const std::vector<LivePair> pairs = noisy_pairs(12, {160, 120});
   record(dir(), pairs, 29.97);
-  const auto replay = open_replay(dir());
-  EXPECT_DOUBLE_EQ(replay->frame_period_s(), 1 / 29.97);
-  for (const LivePair& recorded : pairs) {
-    LivePair pair;
-    ASSERT_EQ(replay->next(pair, 0ms), LiveStatus::pair);
-    EXPECT_TRUE(identical(pair.left, recorded.left));
-    EXPECT_TRUE(identical(pair.right, recorded.right));
-    EXPECT_EQ(pair.left_s, recorded.left_s);  // exactly, not nearly
-    EXPECT_EQ(pair.right_s, recorded.right_s);
-    EXPECT_EQ(pair.time_s, recorded.time_s);
-    EXPECT_EQ(pair.index, recorded.index);
-    EXPECT_LT(std::chrono::steady_clock::now() - pair.grabbed, 1s);
-  }
-  LivePair pair;
-  EXPECT_EQ(replay->next(pair, 0ms), LiveStatus::ended);
-  EXPECT_EQ(replay->counters().pairs, 12);
+  expect_replay_of(dir(), pairs, 29.97);
 }
 
 TEST_F(Recording, ALiveSideBySideRunReplaysAsItWasSeen) {
@@ -113,17 +118,7 @@ TEST_F(Recording, ALiveSideBySideRunReplaysAsItWasSeen) {
     }
   }  // closed by the destructor
   ASSERT_GE(seen.size(), 3u);
-  const auto replay = open_replay(dir());
-  EXPECT_DOUBLE_EQ(replay->frame_period_s(), 1.0 / 60);
-  for (const LivePair& recorded : seen) {
-    LivePair pair;
-    ASSERT_EQ(replay->next(pair, 0ms), LiveStatus::pair);
-    EXPECT_TRUE(identical(pair.left, recorded.left));
-    EXPECT_TRUE(identical(pair.right, recorded.right));
-    EXPECT_EQ(pair.time_s, recorded.time_s);
-  }
-  LivePair pair;
-  EXPECT_EQ(replay->next(pair, 0ms), LiveStatus::ended);
+  expect_replay_of(dir(), seen, 60);
 }
 
 TEST_F(Recording, AFullQueueMakesTheWriterWaitAndLosesNothing) {
@@ -132,13 +127,7 @@ TEST_F(Recording, AFullQueueMakesTheWriterWaitAndLosesNothing) {
   for (const LivePair& pair : pairs) recorder.write(pair);  // far faster than the encoder
   recorder.close();
   EXPECT_GT(recorder.waits(), 0);
-  const auto replay = open_replay(dir());
-  LivePair pair;
-  for (const LivePair& recorded : pairs) {
-    ASSERT_EQ(replay->next(pair, 0ms), LiveStatus::pair);
-    ASSERT_TRUE(identical(pair.right, recorded.right)) << "pair " << recorded.index;
-  }
-  EXPECT_EQ(replay->next(pair, 0ms), LiveStatus::ended);
+  expect_replay_of(dir(), pairs, 30);
 }
 
 TEST_F(Recording, ATruncatedRecordingIsNamedWithTheRow) {

@@ -10,8 +10,6 @@
 namespace dualeye {
 namespace {
 
-std::string size_text(const cv::Mat& image) { return std::to_string(image.cols) + "x" + std::to_string(image.rows); }
-
 class StereoPair final : public StereoSource {
  public:
   StereoPair(std::unique_ptr<MonoSource> left, std::unique_ptr<MonoSource> right)
@@ -25,8 +23,8 @@ class StereoPair final : public StereoSource {
     left = left_->retrieve(frame_);
     right = right_->retrieve(frame_);
     if (left.size() != right.size())
-      throw InputError("frame " + std::to_string(frame_) + ": left " + size_text(left) + " and right " +
-                       size_text(right) + " differ");
+      throw InputError("frame " + std::to_string(frame_) + ": left " + size_text(left.size()) + " and right " +
+                       size_text(right.size()) + " differ");
     ++frame_;
     return true;
   }

@@ -39,6 +39,9 @@ class MonoSource {
   std::string name_;
 };
 
+// "640x480", for messages about sizes that differ.
+inline std::string size_text(cv::Size size) { return std::to_string(size.width) + "x" + std::to_string(size.height); }
+
 // A side-by-side frame's halves, left then right: views into `both`, so no copy is made. InputError naming the
 // source and frame when `both` is an odd number of pixels wide.
 std::pair<cv::Mat, cv::Mat> split_halves(const MonoSource& source, long frame, const cv::Mat& both);

@@ -23,8 +23,6 @@ using Clock = std::chrono::steady_clock;
 // blocked on a stalled live source (a camera unplugged, a UDP stream that stopped) runs past it.
 constexpr std::chrono::seconds kStopWait{1};
 
-std::string size_text(const cv::Mat& image) { return std::to_string(image.cols) + "x" + std::to_string(image.rows); }
-
 // One capture thread's source: one camera, or a side-by-side stream that feeds both.
 struct Feed {
   std::unique_ptr<MonoSource> source;
@@ -142,8 +140,8 @@ class CaptureThreads final : public LiveStereo {
     std::optional<FramePair> pair = state_->pairing.take();
     if (!pair) return ended() ? LiveStatus::ended : LiveStatus::timeout;
     if (pair->left.image.size() != pair->right.image.size())
-      throw InputError(names_ + ": left " + size_text(pair->left.image) + " and right " +
-                       size_text(pair->right.image) + " differ");
+      throw InputError(names_ + ": left " + size_text(pair->left.image.size()) + " and right " +
+                       size_text(pair->right.image.size()) + " differ");
     out.left = std::move(pair->left.image);
     out.right = std::move(pair->right.image);
     out.left_s = pair->left.time_s;

@@ -6,6 +6,7 @@
 
 #include "host/io/captured_stderr.hpp"
 #include "host/io/errors.hpp"
+#include "host/io/mono_source.hpp"
 #include "host/live/recording_files.hpp"
 
 namespace dualeye::live {
@@ -120,7 +121,7 @@ void StereoRecorder::encode_pair(const LivePair& pair) {
   if (pair.left.size() != size_ || pair.right.size() != size_ || pair.left.type() != CV_8UC3 ||
       pair.right.type() != CV_8UC3)
     throw InputError(dir_.string() + ": " + at + " is not 8-bit BGR of the recording's size " +
-                     std::to_string(size_.width) + "x" + std::to_string(size_.height));
+                     size_text(size_));
   left_.write(pair.left);
   right_.write(pair.right);
   frames_ << pair.index << ',' << exact(pair.time_s) << ',' << exact(pair.left_s) << ',' << exact(pair.right_s) << '\n';
