@@ -97,6 +97,16 @@ TEST_F(Recording, ReplayGivesBackEveryPairBitIdenticalWithItsExactTimes) {
   expect_replay_of(dir(), pairs, 29.97);
 }
 
+TEST_F(Recording, RawVideoReplaysBitIdenticalToo) {
+  const std::vector<LivePair> pairs = noisy_pairs(5, {160, 120});
+  StereoRecorder recorder(dir(), 30, recording::VideoFormat::raw);
+  for (const LivePair& pair : pairs) recorder.write(pair);
+  recorder.close();
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir() / "left.avi"));
+  EXPECT_FALSE(std::filesystem::exists(dir() / "left.mkv"));
+  expect_replay_of(dir(), pairs, 30);
+}
+
 TEST_F(Recording, ALiveSideBySideRunReplaysAsItWasSeen) {
   // Halves of one frame are views with a stride: the recorder must write them as pictures, not as memory.
   std::filesystem::create_directories(scratch_.path() / "sbs");
@@ -169,7 +179,9 @@ TEST_F(Recording, BadTablesAndMissingFilesAreNamed) {
             csv.string() + ": line 3, column left_s: '81234.6x' is not a number");
   write_lines(csv, rows);
   const std::string json = (dir() / "recording.json").string();
-  test::write_text(json, "{\"fps\": \"fast\"}");
+  test::write_text(json, "{\"fps\": 30, \"video\": \"h264\"}");
+  EXPECT_EQ(error_of<InputError>([&] { open_replay(dir()); }), json + ": \"video\" is 'h264', not ffv1 or raw");
+  test::write_text(json, "{\"fps\": \"fast\", \"video\": \"ffv1\"}");
   EXPECT_EQ(error_of<InputError>([&] { open_replay(dir()); }), json + ": no positive \"fps\" number");
   std::filesystem::remove(csv);
   EXPECT_EQ(error_of<InputError>([&] { open_replay(dir()); }), csv.string() + ": cannot open");

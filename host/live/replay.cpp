@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <fstream>
-#include <iterator>
 #include <regex>
 #include <string>
 
@@ -14,33 +13,49 @@
 namespace dualeye::live {
 namespace {
 
-double recorded_fps(const std::filesystem::path& file) {
+// recording.json as StereoRecorder writes it: {"fps": 30, "video": "ffv1"}.
+struct RecordingInfo {
+  double fps = 0;
+  recording::VideoFormat format = recording::VideoFormat::ffv1;
+};
+
+RecordingInfo read_info(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw InputError(file.string() + ": cannot open");
-  const std::string text(std::istreambuf_iterator<char>(in), {});
+  std::string text(4096, '\0');  // the recorder writes one short line; a longer file is not read to its end
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  RecordingInfo info;
   static const std::regex fps_field("\"fps\"\\s*:\\s*([^,}\\s]+)");
   std::smatch match;
-  double fps = 0;
   if (std::regex_search(text, match, fps_field)) {
     const std::string value = match[1];
-    const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), fps);
-    if (error == std::errc() && end == value.data() + value.size() && fps > 0) return fps;
+    const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), info.fps);
+    if (error != std::errc() || end != value.data() + value.size()) info.fps = 0;
   }
-  throw InputError(file.string() + ": no positive \"fps\" number");
+  if (!(info.fps > 0)) throw InputError(file.string() + ": no positive \"fps\" number");
+  static const std::regex video_field("\"video\"\\s*:\\s*\"([^\"]*)\"");
+  if (!std::regex_search(text, match, video_field)) throw InputError(file.string() + ": no \"video\" format");
+  for (const auto format : {recording::VideoFormat::ffv1, recording::VideoFormat::raw})
+    if (match[1] == recording::format_name(format)) {
+      info.format = format;
+      return info;
+    }
+  throw InputError(file.string() + ": \"video\" is '" + match[1].str() + "', not ffv1 or raw");
 }
 
 class Replay final : public LiveStereo {
  public:
-  explicit Replay(const std::filesystem::path& dir)
+  Replay(const std::filesystem::path& dir, const RecordingInfo& info)
       : csv_name_(recording::frames_csv(dir).string()),
         frames_(csv_name_),
         pair_(frames_.column("pair")),
         time_(frames_.column("time_s")),
         left_time_(frames_.column("left_s")),
         right_time_(frames_.column("right_s")),
-        period_s_(1 / recorded_fps(recording::info_json(dir))),
-        left_(open_mono(recording::left_video(dir).string())),
-        right_(open_mono(recording::right_video(dir).string())) {}
+        period_s_(1 / info.fps),
+        left_(open_mono(recording::video(dir, "left", info.format).string())),
+        right_(open_mono(recording::video(dir, "right", info.format).string())) {}
 
   LiveStatus next(LivePair& out, std::chrono::milliseconds) override {
     const long rows = static_cast<long>(frames_.rows());
@@ -86,6 +101,10 @@ class Replay final : public LiveStereo {
 
 }  // namespace
 
-std::unique_ptr<LiveStereo> open_replay(const std::filesystem::path& dir) { return std::make_unique<Replay>(dir); }
+std::unique_ptr<LiveStereo> open_replay(const std::filesystem::path& dir) {
+  const std::string csv = recording::frames_csv(dir).string();
+  if (!std::filesystem::is_regular_file(csv)) throw InputError(csv + ": cannot open");  // before recording.json
+  return std::make_unique<Replay>(dir, read_info(recording::info_json(dir)));
+}
 
 }  // namespace dualeye::live

@@ -7,7 +7,6 @@
 #include "host/io/captured_stderr.hpp"
 #include "host/io/errors.hpp"
 #include "host/io/mono_source.hpp"
-#include "host/live/recording_files.hpp"
 
 namespace dualeye::live {
 namespace {
@@ -22,28 +21,34 @@ std::string exact(double value) {
   return std::string(text, end);
 }
 
-bool open_lossless(cv::VideoWriter& writer, const std::filesystem::path& file, double fps, cv::Size size) {
+bool open_lossless(cv::VideoWriter& writer, const std::filesystem::path& file, recording::VideoFormat format,
+                   double fps, cv::Size size) {
   const CapturedStderr library_lines;  // FFmpeg prints its own lines
-  return writer.open(file.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('F', 'F', 'V', '1'), fps, size);
+  const int fourcc = format == recording::VideoFormat::ffv1 ? cv::VideoWriter::fourcc('F', 'F', 'V', '1')
+                                                            : cv::VideoWriter::fourcc('R', 'G', 'B', 'A');
+  return writer.open(file.string(), cv::CAP_FFMPEG, fourcc, fps, size);
 }
 
 }  // namespace
 
-StereoRecorder::StereoRecorder(const std::filesystem::path& dir, double fps) : dir_(dir), fps_(fps) {
+StereoRecorder::StereoRecorder(const std::filesystem::path& dir, double fps, recording::VideoFormat format)
+    : dir_(dir), fps_(fps), format_(format) {
   std::error_code error;
   std::filesystem::create_directories(dir, error);
   if (error) throw InputError(dir.string() + ": cannot create: " + error.message());
   // The videos open at the first pair, when the size is known; a small one now finds an unwritable folder or
   // a missing encoder while the caller can still say so before the run.
-  for (const std::filesystem::path& video : {recording::left_video(dir), recording::right_video(dir)}) {
+  for (const char* side : {"left", "right"}) {
+    const std::filesystem::path video = recording::video(dir, side, format);
     cv::VideoWriter probe;
-    if (!open_lossless(probe, video, fps, {16, 16}))
-      throw InputError(video.string() + ": cannot open for writing (FFV1 through OpenCV's FFmpeg backend)");
+    if (!open_lossless(probe, video, format, fps, {16, 16}))
+      throw InputError(video.string() + ": cannot open for writing (" + recording::format_name(format) +
+                       " through OpenCV's FFmpeg backend)");
     probe.release();
     std::filesystem::remove(video, error);
   }
   std::ofstream info(recording::info_json(dir));
-  info << "{\"fps\": " << exact(fps) << "}\n";
+  info << "{\"fps\": " << exact(fps) << ", \"video\": \"" << recording::format_name(format) << "\"}\n";
   if (!info.flush()) throw InputError(recording::info_json(dir).string() + ": cannot write");
   frames_.open(recording::frames_csv(dir));
   frames_ << "pair,time_s,left_s,right_s\n";
@@ -114,9 +119,11 @@ void StereoRecorder::encode_pair(const LivePair& pair) {
   const std::string at = "pair " + std::to_string(pair.index);
   if (!left_.isOpened()) {
     size_ = pair.left.size();
-    for (auto [writer, video] : {std::pair{&left_, recording::left_video(dir_)}, std::pair{&right_, recording::right_video(dir_)}})
-      if (!open_lossless(*writer, video, fps_, size_))
+    for (auto [writer, side] : {std::pair{&left_, "left"}, std::pair{&right_, "right"}}) {
+      const std::filesystem::path video = recording::video(dir_, side, format_);
+      if (!open_lossless(*writer, video, format_, fps_, size_))
         throw InputError(video.string() + ": cannot open for writing at " + at);
+    }
   }
   if (pair.left.size() != size_ || pair.right.size() != size_ || pair.left.type() != CV_8UC3 ||
       pair.right.type() != CV_8UC3)

@@ -1,8 +1,9 @@
 // Recording both raw streams of a live run, so that `servo --replay DIR` (host/live/replay.hpp) gets the same
 // frames and times back. The folder holds:
-//   left.mkv, right.mkv  FFV1 (lossless; verified to read back bit-identical BGR through OpenCV's FFmpeg backend)
+//   left.mkv, right.mkv  FFV1 (VideoFormat::ffv1), or left.avi, right.avi uncompressed BGRA (VideoFormat::raw);
+//                        both lossless, verified to read back bit-identical BGR through OpenCV's FFmpeg backend
 //   frames.csv           one row per pair: pair,time_s,left_s,right_s (shortest text that reads back exactly)
-//   recording.json       {"fps": <the rate the run was recorded at>}
+//   recording.json       {"fps": <the rate the run was recorded at>, "video": "ffv1" or "raw"}
 #pragma once
 
 #include <condition_variable>
@@ -16,13 +17,16 @@
 #include <opencv2/videoio.hpp>
 
 #include "host/live/live_stereo.hpp"
+#include "host/live/recording_files.hpp"
 
 namespace dualeye::live {
 
 class StereoRecorder {
  public:
   // InputError naming the path when the folder cannot be created or a file in it cannot be written.
-  StereoRecorder(const std::filesystem::path& dir, double fps);
+  // FFV1 (the default) cannot keep up with two 640x480 streams at 30 fps on a 2-core machine; raw can, at
+  // 74 MB/s of disk.
+  StereoRecorder(const std::filesystem::path& dir, double fps, recording::VideoFormat format = recording::VideoFormat::ffv1);
   ~StereoRecorder();  // closes; an error at that point is lost, so call close() to see it
   StereoRecorder(const StereoRecorder&) = delete;
   StereoRecorder& operator=(const StereoRecorder&) = delete;
@@ -41,6 +45,7 @@ class StereoRecorder {
 
   std::filesystem::path dir_;
   double fps_;
+  recording::VideoFormat format_;
   std::ofstream frames_;
   cv::VideoWriter left_, right_;
   cv::Size size_;
