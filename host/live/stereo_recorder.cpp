@@ -1,6 +1,7 @@
 #include "host/live/stereo_recorder.hpp"
 
 #include <charconv>
+#include <stdexcept>
 #include <system_error>
 #include <utility>
 
@@ -70,6 +71,7 @@ void StereoRecorder::write(const LivePair& pair) {
     changed_.wait(lock, [&] { return error_ || queue_.size() < kQueuedPairs; });
   }
   if (error_) std::rethrow_exception(error_);
+  if (closing_) throw std::logic_error("StereoRecorder::write after close()");  // the encoder has gone
   queue_.push_back(pair);
   changed_.notify_all();
 }
