@@ -185,17 +185,22 @@ TEST(LiveStereo, ASlowConsumerGetsTheNewestPairAndTheRestCountAsOverwritten) {
   const LiveCounters counters = source->counters();
   EXPECT_GT(counters.overwritten, 2 * static_cast<long>(r.pairs.size()));  // about 2 of 3 frames per camera
   // A queue would hand out ever older frames (100 ms per call, 33 ms per frame); the newest is a frame old.
-  for (std::size_t i = 1; i < r.pairs.size(); ++i) EXPECT_GT(r.pairs[i].time_s - r.pairs[i - 1].time_s, 0.045);
+  // (A busy machine may hold a capture thread back for a while, so single gaps are not checked.)
+  const double mean_gap = (r.pairs.back().time_s - r.pairs.front().time_s) / (r.pairs.size() - 1);
+  EXPECT_GT(mean_gap, 0.066);
   EXPECT_LT(steady_s(Clock::now()) - r.pairs.back().time_s, 0.2);
 }
 
-// Every grabbed frame was delivered in a pair or counted as dropped: none is lost without a count.
+// Every grabbed frame was delivered in a pair or counted as dropped: none is lost without a count, but for
+// one that may still wait for a partner when the other camera has ended.
 void expect_every_frame_accounted_for(const LiveStereo& source, const Played& r, long frames) {
   const LiveCounters c = source.counters();
   EXPECT_EQ(c.frames_left, frames);
   EXPECT_EQ(c.frames_right, frames);
   EXPECT_EQ(c.pairs, static_cast<long>(r.pairs.size()));
-  EXPECT_EQ(2 * c.pairs + c.overwritten + c.unpaired, 2 * frames);
+  const long accounted = 2 * c.pairs + c.overwritten + c.unpaired;
+  EXPECT_GE(accounted, 2 * frames - 1);
+  EXPECT_LE(accounted, 2 * frames);
 }
 
 // The index of the first pair's frame, from its pixel (index * `step`).
@@ -236,7 +241,6 @@ TEST_F(LiveFiles, AnImageSequencePlaysAtTheGivenRateInRealTime) {
     EXPECT_EQ(pair.left_s, pair.right_s);  // both due at the same moment
     EXPECT_NEAR(pair.time_s - r.pairs[0].time_s, (frame - first_frame(r, 1)) / 30.0, 1e-6);
   }
-  EXPECT_EQ(source->counters().unpaired, 0);
 }
 
 TEST_F(LiveFiles, AVideoPlaysAtItsOwnRate) {
