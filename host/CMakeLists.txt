@@ -9,7 +9,9 @@
 #   dualeye_baseline  the blob-triangulation baseline the tracker is measured against          -> engine internals
 #   dualeye_net       UDP endpoints and sockets                                                -> the C++ library alone
 #   dualeye_mavlink   MAVLink 2 for ArduSub: CRC, messages, frames, the dock pose and its stream  -> net, Eigen, core
-#   dualeye           the binary (host/cli)                                     -> io, sim, dock, perf, analysis
+#   dualeye_live      live stereo capture, pairing by time, recording and replay               -> io
+#   dualeye_servo     the live loop on the vehicle: deadline, fail-safes, outputs, replay plan -> dock, live, mavlink
+#   dualeye           the binary (host/cli)                     -> io, sim, dock, perf, analysis, servo
 #
 # dualeye_host is all of them but the binary, for the test and bench programs.
 function(dualeye_host_library target folder)
@@ -31,13 +33,15 @@ dualeye_host_library(dualeye_net net)
 target_include_directories(dualeye_net PUBLIC ${PROJECT_SOURCE_DIR})
 dualeye_host_library(dualeye_mavlink mavlink dualeye_net dualeye_core Eigen3::Eigen)
 set_target_properties(dualeye_net dualeye_mavlink PROPERTIES POSITION_INDEPENDENT_CODE ON)
+dualeye_host_library(dualeye_live live dualeye_io Threads::Threads)
+dualeye_host_library(dualeye_servo servo dualeye_dock dualeye_live dualeye_mavlink)
 
 add_library(dualeye_host INTERFACE)
 target_link_libraries(dualeye_host INTERFACE dualeye_io dualeye_sim dualeye_dock dualeye_perf dualeye_analysis
-                                             dualeye_baseline dualeye_net dualeye_mavlink)
+                                             dualeye_baseline dualeye_net dualeye_mavlink dualeye_live dualeye_servo)
 
 file(GLOB DUALEYE_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(dualeye ${DUALEYE_CLI_SOURCES})
 target_link_libraries(dualeye PRIVATE dualeye_io dualeye_sim dualeye_dock dualeye_perf dualeye_analysis
-                                      dualeye_net dualeye_mavlink CLI11::CLI11)
+                                      dualeye_servo CLI11::CLI11)
 set_target_properties(dualeye PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
