@@ -7,7 +7,7 @@ math(EXPR DUALEYE_DISCOVERY_TIMEOUT "60 * ${DUALEYE_TEST_TIMEOUT_FACTOR}")
 set(DUALEYE_DISCOVERED_TEST_LISTS "")
 
 # One executable per test file, so a failing area is visible by name in ctest's summary.
-set(DUALEYE_SHARED_FIXTURE_TESTS test_adaptation test_cli_bad_inputs test_cli_fullsearch test_cli_gasweep test_cli_track test_refine
+set(DUALEYE_SHARED_FIXTURE_TESTS test_adaptation test_cli_bad_inputs test_cli_fullsearch test_cli_gasweep test_cli_servo test_cli_track test_refine
                                   test_render_effects test_renderer)
 file(GLOB DUALEYE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source IN LISTS DUALEYE_TEST_SOURCES)
@@ -48,7 +48,7 @@ endif()
 
 # ---- Plug-ins for test_plugin, test_dock and test_cli_dock_plugins: small C shared libraries loaded at run time
 # (dualeye/controller_plugin.h), so the ABI is exercised from C exactly as a vehicle integrator would build against it.
-if(TARGET test_plugin AND TARGET test_dock AND TARGET test_cli_dock_plugins)
+if(TARGET test_plugin AND TARGET test_dock AND TARGET test_cli_dock_plugins AND TARGET test_cli_servo)
   enable_language(C)
   set(DUALEYE_TEST_PLUGINS example_controller example_driver bad_abi_controller not_a_plugin)
   foreach(plugin IN LISTS DUALEYE_TEST_PLUGINS)
@@ -64,7 +64,7 @@ if(TARGET test_plugin AND TARGET test_dock AND TARGET test_cli_dock_plugins)
   set_target_properties(plugin_example_driver_v1 PROPERTIES OUTPUT_NAME example_driver_v1 PREFIX "" C_STANDARD 11
                                                            C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
   list(APPEND DUALEYE_TEST_PLUGINS example_driver_v1)
-  foreach(consumer IN ITEMS test_plugin test_dock test_cli_dock_plugins)
+  foreach(consumer IN ITEMS test_plugin test_dock test_cli_dock_plugins test_cli_servo)
     foreach(plugin IN LISTS DUALEYE_TEST_PLUGINS)
       add_dependencies(${consumer} plugin_${plugin})
     endforeach()
@@ -77,13 +77,12 @@ if(TARGET test_plugin AND TARGET test_dock AND TARGET test_cli_dock_plugins)
   endforeach()
 endif()
 
-# ---- The MAVLink driver plug-in dualeye ships (plugins/mavlink_driver), loaded by test_mavlink_stream from its real
-# shared library.
-if(TARGET test_mavlink_stream)
-  add_dependencies(test_mavlink_stream dualeye_mavlink_driver)
-  target_compile_definitions(test_mavlink_stream PRIVATE
-    DUALEYE_MAVLINK_DRIVER="$<TARGET_FILE:dualeye_mavlink_driver>")
-endif()
+# ---- The MAVLink driver plug-in dualeye ships (plugins/mavlink_driver), loaded from its real shared library by
+# test_mavlink_stream and by `dualeye servo` in test_cli_servo.
+foreach(consumer IN ITEMS test_mavlink_stream test_cli_servo)
+  add_dependencies(${consumer} dualeye_mavlink_driver)
+  target_compile_definitions(${consumer} PRIVATE DUALEYE_MAVLINK_DRIVER="$<TARGET_FILE:dualeye_mavlink_driver>")
+endforeach()
 
 # Fuzz targets' replay executables (every build) and, with DUALEYE_FUZZ, the libFuzzer targets.
 add_subdirectory(fuzz)

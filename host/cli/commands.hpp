@@ -14,6 +14,7 @@ Runner add_track_command(CLI::App& app);
 Runner add_render_command(CLI::App& app);
 Runner add_compare_command(CLI::App& app);
 Runner add_dock_command(CLI::App& app);
+Runner add_servo_command(CLI::App& app);
 Runner add_scenarios_command(CLI::App& app);
 Runner add_bench_command(CLI::App& app);
 Runner add_fullsearch_command(CLI::App& app);

@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   add(dualeye::cli::add_render_command);
   add(dualeye::cli::add_compare_command);
   add(dualeye::cli::add_dock_command);
+  add(dualeye::cli::add_servo_command);
   add(dualeye::cli::add_scenarios_command);
   add(dualeye::cli::add_bench_command);
   add(dualeye::cli::add_fullsearch_command);

@@ -24,7 +24,9 @@ struct DockConfig {
 // What `dualeye servo` reads besides the dock keys: its deadline, fail-safe and output settings.
 struct ServoConfig {
   double watchdog_ms = 200;        // no fresh stereo pair for this long: every thruster at neutral
-  double pair_tolerance_ms = 10;   // left and right frames pair when their capture times differ by at most this
+  // Left and right frames pair when their capture times differ by at most this: half a frame period at 30 fps,
+  // so free-running cameras, up to a frame out of phase, still pair; synchronised cameras pair anyway.
+  double pair_tolerance_ms = 17;
   // 0: a latched fail-safe stays until the operator restarts; > 0: the loop starts over (search, neutral until a
   // pose) once fresh pairs have flowed for this long after the fault.
   double recover_after_s = 0;

@@ -1,5 +1,6 @@
 #include "host/io/pose_writer.hpp"
 
+#include <iostream>
 #include <utility>
 #include <vector>
 
@@ -86,28 +87,41 @@ bool ends_with(const std::string& text, const std::string& end) {
 
 }  // namespace
 
-PoseWriter::PoseWriter(const std::string& path) : jsonl_(ends_with(path, ".jsonl")), path_(path) {
-  if (!jsonl_ && !ends_with(path, ".csv")) throw UsageError(path + ": pose output must end in .csv or .jsonl");
-  out_.open(path);
-  if (!out_) throw InputError(path + ": cannot create");
+std::string pose_json_open(const PoseRow& row) {
+  std::string line = "{";
+  const char* separator = "";
+  for (const Field& field : fields(row))
+    line.append(std::exchange(separator, ",")).append("\"").append(field.name).append("\":").append(field.value);
+  return line.append(",\"adaptation\":").append(adaptation_json(row.result));
+}
+
+PoseWriter::PoseWriter(const std::string& path)
+    : jsonl_(path == "-" || ends_with(path, ".jsonl")), path_(path == "-" ? "stdout" : path) {
+  if (!jsonl_ && !ends_with(path, ".csv"))
+    throw UsageError(path + ": pose output must end in .csv or .jsonl, or be - for stdout");
+  if (path == "-") {
+    out_ = &std::cout;
+  } else {
+    file_.open(path);
+    if (!file_) throw InputError(path + ": cannot create");
+  }
   if (jsonl_) return;
   std::string header;
   const char* separator = "";
   for (const Field& field : fields(PoseRow{})) header.append(std::exchange(separator, ",")).append(field.name);
-  out_ << header << std::endl;
+  *out_ << header << std::endl;
 }
 
 void PoseWriter::write(const PoseRow& row) {
-  std::string line = jsonl_ ? "{" : "";
-  const char* separator = "";
-  for (const Field& field : fields(row)) {
-    line += std::exchange(separator, ",");
-    if (jsonl_) line.append("\"").append(field.name).append("\":");
-    line += field.value;
+  std::string line;
+  if (jsonl_) {
+    line = pose_json_open(row) + "}";
+  } else {
+    const char* separator = "";
+    for (const Field& field : fields(row)) line.append(std::exchange(separator, ",")).append(field.value);
   }
-  if (jsonl_) line.append(",\"adaptation\":").append(adaptation_json(row.result)).append("}");
-  out_ << line << std::endl;  // flushed, so a run cut short leaves whole rows
-  if (!out_) throw InputError(path_ + ": cannot write");
+  *out_ << line << std::endl;  // flushed, so a run cut short leaves whole rows
+  if (!*out_) throw InputError(path_ + ": cannot write");
 }
 
 }  // namespace dualeye
