@@ -71,10 +71,8 @@ struct DockRun::Impl {
         tracker(dock_tracker(sc, se)),
         strategy(dock_docking_params(sc, se)),
         controller_name(controller->name()) {
-    Setpoint dock_setpoint = strategy.params().servo;
-    dock_setpoint.x_mm = strategy.params().dock_x_mm;
     const StationGeometry station;
-    world.emplace(scenario, profile, station, rod_tip_H_mm(station, dock_setpoint, R_facing), settings.seed);
+    world.emplace(scenario, profile, station, dock_rod_tip_H_mm(station, strategy.params()), settings.seed);
   }
 
   int max_frames() const {
@@ -178,10 +176,7 @@ void DockRun::Impl::conclude(DockOutcome& outcome, int frames, double dt, const 
   const DockedAt& docked = world->docked();
   outcome.docked = docked.docked;
   outcome.time_to_dock_s = docked.time_s;
-  const Setpoint& last = loop.last_setpoint;
-  outcome.final_error_mm = docked.docked ? docked.offset_mm
-                                         : std::hypot(truth.x_mm - last.x_mm, truth.y_mm - last.y_mm,
-                                                      truth.z_mm - last.z_mm);
+  outcome.final_error_mm = final_error_mm(docked, truth, loop.last_setpoint);
 }
 
 DockRun::DockRun(const DockScenario& scenario, const DockSettings& settings, DockParts parts)

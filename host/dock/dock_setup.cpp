@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "dualeye/camera.hpp"
 #include "host/io/config_file.hpp"
 #include "host/io/errors.hpp"
 
@@ -29,6 +30,12 @@ void apply_config_file(DockSettings& settings, const std::string& path) {
   settings.driver_path = file.dock.driver_path;
   settings.driver_params = file.dock.driver_params;
   settings.config_file = path;
+}
+
+Eigen::Vector3d dock_rod_tip_H_mm(const StationGeometry& station, const DockingParams& params) {
+  Setpoint dock_setpoint = params.servo;
+  dock_setpoint.x_mm = params.dock_x_mm;
+  return rod_tip_H_mm(station, dock_setpoint, default_T_H_cam().rotation);
 }
 
 sim::VehicleProfile dock_vehicle(const DockScenario& scenario, const DockSettings& settings) {

@@ -11,6 +11,7 @@
 #include "dualeye/tracker.hpp"
 #include "host/dock/dock_run.hpp"
 #include "host/dock/dock_scenario.hpp"
+#include "host/dock/station.hpp"
 #include "host/sim/vehicle.hpp"
 
 namespace dualeye::dock {
@@ -18,6 +19,10 @@ namespace dualeye::dock {
 // The tracker, control, docking, vehicle and driver keys of the config file at `path` (load_config's
 // UsageError when it is unusable), over the settings' defaults.
 void apply_config_file(DockSettings& settings, const std::string& path);
+
+// The rod tip in H of a dock run: design_insertion_mm inside the hole when the marker sits at the docking pose of
+// `params` (servo with x = dock_x_mm), facing the vehicle.
+Eigen::Vector3d dock_rod_tip_H_mm(const StationGeometry& station, const DockingParams& params);
 
 sim::VehicleProfile dock_vehicle(const DockScenario& scenario, const DockSettings& settings);
 Tracker dock_tracker(const DockScenario& scenario, const DockSettings& settings);

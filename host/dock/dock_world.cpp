@@ -36,6 +36,11 @@ AxisValues push_wrench(const DockScenario& scenario, double time_s) {
 
 }  // namespace
 
+double final_error_mm(const DockedAt& docked, const AxisPose& truth, const Setpoint& setpoint) {
+  if (docked.docked) return docked.offset_mm;
+  return std::hypot(truth.x_mm - setpoint.x_mm, truth.y_mm - setpoint.y_mm, truth.z_mm - setpoint.z_mm);
+}
+
 DockWorld::Start DockWorld::draw_start(const DockScenario& scenario, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> centred(-1, 1);

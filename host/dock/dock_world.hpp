@@ -21,6 +21,10 @@ struct DockedAt {
   double time_s = -1, offset_mm = 0;  // when, and the rod's distance from the hole's axis then
 };
 
+// DockOutcome::final_error_mm: docked, the rod's offset from the hole's axis as it went in; not docked, the
+// distance of the true marker position (`truth`, at the end) from `setpoint`.
+double final_error_mm(const DockedAt& docked, const AxisPose& truth, const Setpoint& setpoint);
+
 // What the cameras see at one frame time, with the truth behind it.
 struct WorldFrame {
   sim::StereoFrame images;
