@@ -5,9 +5,10 @@
 #   dualeye_sim       the simulator (scenes, renderer, vehicle): produces data, saves none     -> engine internals
 #   dualeye_dock      the closed docking loop and its outputs                                  -> sim, io
 #   dualeye_perf      the bench frame and `dualeye bench`'s headline set                       -> sim, io
+#   dualeye_hil       the simulator as a live vehicle: UDP commands in, RTP camera streams out -> dock, io
 #   dualeye_analysis  fullsearch and gasweep                                                   -> sim, io
 #   dualeye_baseline  the blob-triangulation baseline the tracker is measured against          -> engine internals
-#   dualeye           the binary (host/cli)                                     -> io, sim, dock, perf, analysis
+#   dualeye           the binary (host/cli)                                -> io, sim, dock, hil, perf, analysis
 #
 # dualeye_host is all of them but the binary, for the test and bench programs.
 function(dualeye_host_library target folder)
@@ -19,16 +20,17 @@ endfunction()
 dualeye_host_library(dualeye_io io dualeye_internal dualeye_opencv yaml-cpp)
 dualeye_host_library(dualeye_sim sim dualeye_internal dualeye_opencv)
 dualeye_host_library(dualeye_dock dock dualeye_sim dualeye_io Threads::Threads)
+dualeye_host_library(dualeye_hil hil dualeye_dock dualeye_io)
 dualeye_host_library(dualeye_perf perf dualeye_sim dualeye_io Threads::Threads)
 dualeye_host_library(dualeye_analysis analysis dualeye_sim dualeye_io)
 dualeye_host_library(dualeye_baseline baseline dualeye_internal dualeye_opencv)
 
 add_library(dualeye_host INTERFACE)
-target_link_libraries(dualeye_host INTERFACE dualeye_io dualeye_sim dualeye_dock dualeye_perf dualeye_analysis
+target_link_libraries(dualeye_host INTERFACE dualeye_io dualeye_sim dualeye_dock dualeye_hil dualeye_perf dualeye_analysis
                                              dualeye_baseline)
 
 file(GLOB DUALEYE_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(dualeye ${DUALEYE_CLI_SOURCES})
-target_link_libraries(dualeye PRIVATE dualeye_io dualeye_sim dualeye_dock dualeye_perf dualeye_analysis
+target_link_libraries(dualeye PRIVATE dualeye_io dualeye_sim dualeye_dock dualeye_hil dualeye_perf dualeye_analysis
                                       CLI11::CLI11)
 set_target_properties(dualeye PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

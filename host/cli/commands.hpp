@@ -19,5 +19,6 @@ Runner add_bench_command(CLI::App& app);
 Runner add_fullsearch_command(CLI::App& app);
 Runner add_gasweep_command(CLI::App& app);
 Runner add_config_doc_command(CLI::App& app);
+Runner add_hil_command(CLI::App& app);
 
 }  // namespace dualeye::cli

@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   add(dualeye::cli::add_fullsearch_command);
   add(dualeye::cli::add_gasweep_command);
   add(dualeye::cli::add_config_doc_command);
+  add(dualeye::cli::add_hil_command);
 
   // CLI11 would say only "A subcommand is required" of a misspelt one.
   const auto is_subcommand = [&](const char* word) {
