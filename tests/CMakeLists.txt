@@ -6,6 +6,11 @@ math(EXPR DUALEYE_TEST_TIMEOUT "600 * ${DUALEYE_TEST_TIMEOUT_FACTOR}")
 math(EXPR DUALEYE_DISCOVERY_TIMEOUT "60 * ${DUALEYE_TEST_TIMEOUT_FACTOR}")
 set(DUALEYE_DISCOVERED_TEST_LISTS "")
 
+# Programs run beside a test (support/background_process.hpp), compiled once for every test that wants one; it
+# stands on test_support.cpp's ScratchDir, which each test executable carries.
+add_library(dualeye_test_process STATIC support/background_process.cpp)
+target_include_directories(dualeye_test_process PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
 # One executable per test file, so a failing area is visible by name in ctest's summary.
 set(DUALEYE_SHARED_FIXTURE_TESTS test_adaptation test_cli_bad_inputs test_cli_fullsearch test_cli_gasweep test_cli_track test_refine
                                   test_render_effects test_renderer)
@@ -13,7 +18,7 @@ file(GLOB DUALEYE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tes
 foreach(source IN LISTS DUALEYE_TEST_SOURCES)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source} support/test_support.cpp)
-  target_link_libraries(${name} PRIVATE dualeye_host GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE dualeye_host dualeye_test_process GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # Tests that run the CLI (test_cli_*) find the binary here.
   target_compile_definitions(${name} PRIVATE DUALEYE_BINARY="$<TARGET_FILE:dualeye>")
@@ -75,6 +80,12 @@ if(TARGET test_plugin AND TARGET test_dock AND TARGET test_cli_dock_plugins)
       DUALEYE_BAD_ABI_CONTROLLER="$<TARGET_FILE:plugin_bad_abi_controller>"
       DUALEYE_NOT_A_PLUGIN="$<TARGET_FILE:plugin_not_a_plugin>")
   endforeach()
+endif()
+
+# test_hil runs `dualeye hil` and loads the UDP driver it names, as `dualeye servo` does.
+if(TARGET test_hil)
+  add_dependencies(test_hil dualeye dualeye_udp_driver)
+  target_compile_definitions(test_hil PRIVATE DUALEYE_UDP_DRIVER="$<TARGET_FILE:dualeye_udp_driver>")
 endif()
 
 # Fuzz targets' replay executables (every build) and, with DUALEYE_FUZZ, the libFuzzer targets.
