@@ -3,3 +3,4 @@
 # Each writes its library into the build folder's root, beside the dualeye binary.
 set(DUALEYE_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR})
 add_subdirectory(mavlink_driver)
+add_subdirectory(udp_driver)

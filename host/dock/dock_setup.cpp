@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "dualeye/camera.hpp"
 #include "host/io/config_file.hpp"
 #include "host/io/errors.hpp"
 
@@ -30,6 +31,12 @@ ConfigFile apply_config_file(DockSettings& settings, const std::string& path) {
   settings.driver_params = file.dock.driver_params;
   settings.config_file = path;
   return file;
+}
+
+Eigen::Vector3d dock_rod_tip_H_mm(const StationGeometry& station, const DockingParams& params) {
+  Setpoint dock_setpoint = params.servo;
+  dock_setpoint.x_mm = params.dock_x_mm;
+  return rod_tip_H_mm(station, dock_setpoint, default_T_H_cam().rotation);
 }
 
 sim::VehicleProfile dock_vehicle(const DockScenario& scenario, const DockSettings& settings) {
