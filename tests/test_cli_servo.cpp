@@ -337,6 +337,22 @@ TEST_F(ServoCli, ASourceThatFailsMidRunEndsNeutralWithExit3) {
   EXPECT_TRUE(fs::exists(tmp_ / "out/summary.json"));
 }
 
+// Two live GStreamer cameras that stop after a second (as an unplugged device does): a camera does not end, so
+// this is an input error, exit 3 with one line, after the neutral row that says so.
+TEST_F(ServoCli, ACameraStreamThatEndsIsAnInputError) {
+  const std::string camera =
+      "videotestsrc is-live=true num-buffers=30 ! video/x-raw,format=BGR,width=640,height=480,framerate=30/1 ! "
+      "appsink";
+  const auto r = run_dualeye("servo --calib '" + seq("calib.yml") + "' --marker '" + seq("marker.yml") + "' --left '" +
+                                 camera + "' --right '" + camera + "' --out '" + tmp_ / "cams" + "' --dry-run",
+                             60);
+  test::expect_failure(r, 3, "the live stream ended");
+  const std::vector<Row> rows = read_rows(tmp_ / "cams/run.csv");
+  ASSERT_GE(rows.size(), 2u);
+  EXPECT_NE(rows.back().at("event").find("source ended: "), std::string::npos) << rows.back().at("event");
+  EXPECT_TRUE(neutral(rows.back()));
+}
+
 // What a user can get wrong before the loop starts: one line, exit 2 for usage and config, 3 for input.
 TEST_F(ServoCli, BadInputsGetOneLineAndTheContractsExitCode) {
   const std::string base = "servo --calib '" + seq("calib.yml") + "' --marker '" + seq("marker.yml") + "' --out '" +

@@ -122,6 +122,9 @@ int run_servo(const ServoOptions& o) {
         if (recorder && pair) recorder->write(*pair);
       },
       servo::stop_on_signals(), plan ? &*plan : nullptr);
+  // The capture threads go first: a frame they decode points stderr at a temporary file for that moment
+  // (CapturedStderr), and the summary or the error line must not fall into it.
+  source.reset();
   if (recorder) recorder->close();
   write_figure_png(report.figure("servo: " + servo::summary_line(outcome)), (out / "report.png").string());
   const servo::ServoRunInfo info{setup.settings.dock.vehicle.empty() ? "papers-rov" : setup.settings.dock.vehicle,

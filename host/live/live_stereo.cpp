@@ -1,5 +1,6 @@
 #include "host/live/live_stereo.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <condition_variable>
 #include <exception>
@@ -104,7 +105,8 @@ class CaptureThreads final : public LiveStereo {
   CaptureThreads(std::vector<Feed> feeds, const LiveOptions& options)
       : state_(std::make_shared<State>(options.pair_tolerance_s)),
         period_s_(1 / feeds.front().fps),
-        names_(feeds.front().source->name() + " and " + feeds.back().source->name()) {
+        names_(feeds.size() == 1 ? feeds.front().source->name()
+                                 : feeds.front().source->name() + " and " + feeds.back().source->name()) {
     state_->feeds = std::move(feeds);
     const Clock::time_point start = Clock::now();  // one start for both, so two files' frames pair exactly
     for (Feed& feed : state_->feeds) threads_.emplace_back(capture, state_, std::ref(feed), start);
@@ -153,6 +155,10 @@ class CaptureThreads final : public LiveStereo {
   }
 
   double frame_period_s() const override { return period_s_; }
+  bool real_time() const override {
+    return std::any_of(state_->feeds.begin(), state_->feeds.end(), [](const Feed& f) { return f.source->real_time(); });
+  }
+  const std::string& name() const override { return names_; }
 
   LiveCounters counters() const override {
     const std::lock_guard lock(state_->mutex);

@@ -43,6 +43,11 @@ class LiveStereo {
   // and every later call throws it again.
   virtual LiveStatus next(LivePair& out, std::chrono::milliseconds wait) = 0;
   virtual double frame_period_s() const = 0;  // 1 / the source's frame rate; 1/30 when it gives none
+  // True when a camera or pipeline delivers at its own rate: then its end is a device gone or a pipeline
+  // finished, not a recording played to its last frame.
+  virtual bool real_time() const = 0;
+  // The sources as opened, for messages: "<left> and <right>", or the one side-by-side source.
+  virtual const std::string& name() const = 0;
   virtual LiveCounters counters() const = 0;
 };
 

@@ -47,7 +47,8 @@ RecordingInfo read_info(const std::filesystem::path& file) {
 class Replay final : public LiveStereo {
  public:
   Replay(const std::filesystem::path& dir, const RecordingInfo& info)
-      : csv_name_(recording::frames_csv(dir).string()),
+      : name_(dir.string()),
+        csv_name_(recording::frames_csv(dir).string()),
         frames_(csv_name_),
         pair_(frames_.column("pair")),
         time_(frames_.column("time_s")),
@@ -83,6 +84,8 @@ class Replay final : public LiveStereo {
   }
 
   double frame_period_s() const override { return period_s_; }
+  bool real_time() const override { return false; }
+  const std::string& name() const override { return name_; }
 
   LiveCounters counters() const override {
     LiveCounters counters;
@@ -91,6 +94,7 @@ class Replay final : public LiveStereo {
   }
 
  private:
+  std::string name_;
   std::string csv_name_;
   CsvTable frames_;
   std::size_t pair_, time_, left_time_, right_time_;

@@ -18,6 +18,7 @@ namespace dualeye::servo {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using Ms = std::chrono::duration<double, std::milli>;
 
 constexpr const char* kDefaultVehicle = "papers-rov";  // `dualeye dock`'s default scenario's
 constexpr std::chrono::milliseconds kPoll{50};          // the longest wait between looks at the stop request
@@ -68,6 +69,7 @@ TrackerConfig checked_tracker_config(const ServoSettings& s) {
 // What one run carries from tick to tick.
 struct Run {
   ServoOutcome out;
+  Clock::time_point start;   // the run's wall-clock start
   std::optional<double> t0;  // the first pair's capture time: row times count from it
   double last_t = 0;         // the last row's time
   std::string last_state;    // the last row's state
@@ -76,6 +78,16 @@ struct Run {
   double fault_t = 0;        // when the last fault was found (recovery counts from it)
   std::size_t plan_row = 0;
   int generations = 0;       // per frame, for the next pair
+};
+
+// What every tick of one run uses.
+struct Ticking {
+  live::LiveStereo& source;
+  const ServoSink& sink;
+  const std::atomic<int>& stop;
+  const std::vector<PlannedRow>* plan;  // a replay's, else null
+  GenerationGovernor& governor;
+  int most;  // the config's generations per frame (0: auto)
 };
 
 }  // namespace
@@ -104,6 +116,15 @@ struct ServoLoop::Impl {
   void account(Run& run, const dock::DockFrame& row, const ServoSink& sink, const live::LivePair* pair,
                const TrackResult* result);
   double wall_time(const Run& run) const;
+  std::chrono::milliseconds wait_for(const Run& run) const;
+  Ms watchdog() const { return Ms(settings.servo.watchdog_ms); }
+  std::string watchdog_reason() const {
+    return "no fresh stereo pair for " + shown(settings.servo.watchdog_ms) + " ms";
+  }
+  bool tick(Run& run, const Ticking& t);
+  bool on_timeout(Run& run, const Ticking& t);
+  bool fail(Run& run, std::exception_ptr error, const std::string& end, const std::string& prefix,
+            const ServoSink& sink);
 };
 
 // The image size is known now: the calibration's is checked (or set) and the tracker starts.
@@ -114,6 +135,15 @@ void ServoLoop::Impl::first_pair(const live::LivePair& pair) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
+}
+
+// How long the next wait for a pair may take: kPoll, or less when the watchdog falls due sooner, so that it fires
+// on time (within a millisecond of servo.watchdog_ms) rather than at the next poll.
+std::chrono::milliseconds ServoLoop::Impl::wait_for(const Run& run) const {
+  if (!run.t0 || run.stalled) return kPoll;
+  const auto due = run.last_pair_wall + watchdog();
+  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(due - Clock::now());
+  return std::clamp(left + std::chrono::milliseconds(1), std::chrono::milliseconds(1), kPoll);
 }
 
 // A row's time when no pair gives one: the last pair's plus the wall time since.
@@ -189,79 +219,90 @@ void ServoLoop::send_neutral() { impl_->control.start(0); }
 ServoOutcome ServoLoop::run(live::LiveStereo& source, const ServoSink& sink, const std::atomic<int>& stop,
                             const std::vector<PlannedRow>* plan) {
   Impl& m = *impl_;
-  const auto wall_start = Clock::now();
   Run run;
+  run.start = Clock::now();
   run.out.frame_period_s = source.frame_period_s() > 0 ? source.frame_period_s() : 1.0 / 30;
   const int most = m.tracker_config.ga.generations_per_frame;  // 0: auto, which fits its own budget
   GenerationGovernor governor(most, m.settings.servo.min_generations, run.out.frame_period_s);
   run.generations = most > 0 ? governor.generations() : 0;
-  const auto watchdog = std::chrono::duration<double, std::milli>(m.settings.servo.watchdog_ms);
   m.control.start(0);
-
-  while (true) {
-    if (const int signal = stop.load()) {
-      run.out.end = signal_name(signal);
-      m.fault_tick(run, "stopped by " + run.out.end, sink);
-      break;
-    }
-    const bool planned = plan && run.plan_row < plan->size();
-    if (planned && !(*plan)[run.plan_row].fresh) {
-      m.fault_tick(run, "no fresh stereo pair for " + shown(m.settings.servo.watchdog_ms) + " ms", sink,
-                   (*plan)[run.plan_row].time_s);
-      ++run.plan_row;
-      continue;
-    }
-    live::LivePair pair;
-    live::LiveStatus status;
-    try {
-      status = source.next(pair, kPoll);
-    } catch (...) {
-      run.out.error = std::current_exception();
-      run.out.end = "source failed";
-      m.fault_tick(run, "source failed: " + what_of(run.out.error), sink);
-      break;
-    }
-    if (status == live::LiveStatus::ended) {
-      run.out.end = "source ended";
-      m.fault_tick(run, run.out.end, sink, run.last_t);  // at the last frame's time: a replay ends alike
-      break;
-    }
-    if (status == live::LiveStatus::timeout) {
-      const auto now = Clock::now();
-      if (!run.t0 && now - wall_start > m.settings.first_pair_timeout) {
-        run.out.error = std::make_exception_ptr(InputError(
-            "no stereo pair within " + shown(ms_between(wall_start, now) / 1000) + " s of start"));
-        run.out.end = "no pair";
-        m.fault_tick(run, what_of(run.out.error), sink);
-        break;
-      }
-      if (run.t0 && !plan && !run.stalled && now - run.last_pair_wall >= watchdog) {
-        run.stalled = true;
-        m.fault_tick(run, "no fresh stereo pair for " + shown(m.settings.servo.watchdog_ms) + " ms", sink);
-      }
-      continue;
-    }
-    if (!m.tracker) {
-      try {
-        m.first_pair(pair);
-      } catch (...) {
-        run.out.error = std::current_exception();
-        run.out.end = "unusable frames";
-        m.fault_tick(run, what_of(run.out.error), sink);
-        break;
-      }
-    }
-    if (planned) run.generations = (*plan)[run.plan_row++].generations;
-    const auto tick_start = Clock::now();
-    m.pair_tick(run, pair, sink);
-    // The budget covers the whole tick, the sink's logging and streaming included.
-    const int next = governor.after_frame(ms_between(tick_start, Clock::now()) / 1000);
-    if (most > 0) run.generations = next;
+  const Ticking ticking{source, sink, stop, plan, governor, most};
+  while (m.tick(run, ticking)) {
   }
   run.out.overruns = governor.overruns();
   run.out.counters = source.counters();
-  run.out.wall_s = ms_between(wall_start, Clock::now()) / 1000;
+  run.out.wall_s = ms_between(run.start, Clock::now()) / 1000;
   return run.out;
+}
+
+// One pass of the loop: a stop, a planned watchdog tick, or a wait for the source and what it gave. False when
+// the run is over.
+bool ServoLoop::Impl::tick(Run& run, const Ticking& t) {
+  if (const int signal = t.stop.load()) {
+    run.out.end = signal_name(signal);
+    fault_tick(run, "stopped by " + run.out.end, t.sink);
+    return false;
+  }
+  const bool planned = t.plan && run.plan_row < t.plan->size();
+  if (planned && !(*t.plan)[run.plan_row].fresh) {
+    fault_tick(run, watchdog_reason(), t.sink, (*t.plan)[run.plan_row++].time_s);
+    return true;
+  }
+  live::LivePair pair;
+  live::LiveStatus status;
+  try {
+    status = t.source.next(pair, wait_for(run));
+  } catch (...) {
+    return fail(run, std::current_exception(), "source failed", "source failed: ", t.sink);
+  }
+  if (status == live::LiveStatus::ended) {
+    // A file or a recording ends; a camera does not: one that stops is gone, an input error.
+    if (t.source.real_time())
+      return fail(run, std::make_exception_ptr(InputError(t.source.name() + ": the live stream ended (a camera "
+                                                          "that disappeared, or a pipeline that reached its end)")),
+                  "source ended", "source ended: ", t.sink);
+    run.out.end = "source ended";
+    fault_tick(run, run.out.end, t.sink, run.last_t);  // at the last frame's time: a replay ends alike
+    return false;
+  }
+  if (status == live::LiveStatus::timeout) return on_timeout(run, t);
+  if (!tracker) {
+    try {
+      first_pair(pair);
+    } catch (...) {
+      return fail(run, std::current_exception(), "unusable frames", "", t.sink);
+    }
+  }
+  if (planned) run.generations = (*t.plan)[run.plan_row++].generations;
+  const auto tick_start = Clock::now();
+  pair_tick(run, pair, t.sink);
+  // The budget covers the whole tick, the sink's logging and streaming included.
+  const int next = t.governor.after_frame(ms_between(tick_start, Clock::now()) / 1000);
+  if (t.most > 0) run.generations = next;
+  return true;
+}
+
+// No pair in this wait: the first pair overdue (an input error), or the watchdog due (once per stall).
+bool ServoLoop::Impl::on_timeout(Run& run, const Ticking& t) {
+  const auto now = Clock::now();
+  if (!run.t0 && now - run.start > settings.first_pair_timeout) {
+    const std::string what = "no stereo pair within " + shown(ms_between(run.start, now) / 1000) + " s of start";
+    return fail(run, std::make_exception_ptr(InputError(what)), "no pair", "", t.sink);
+  }
+  if (run.t0 && !t.plan && !run.stalled && now - run.last_pair_wall >= watchdog()) {
+    run.stalled = true;
+    fault_tick(run, watchdog_reason(), t.sink);
+  }
+  return true;
+}
+
+// `error` ends the run: kept for the caller to rethrow, its message on a neutral row.
+bool ServoLoop::Impl::fail(Run& run, std::exception_ptr error, const std::string& end, const std::string& prefix,
+                           const ServoSink& sink) {
+  run.out.error = std::move(error);
+  run.out.end = end;
+  fault_tick(run, prefix + what_of(run.out.error), sink);
+  return false;
 }
 
 }  // namespace dualeye::servo
