@@ -5,7 +5,7 @@
 #   dualeye_sim       the simulator (scenes, renderer, vehicle): produces data, saves none     -> engine internals
 #   dualeye_dock      the closed docking loop and its outputs                                  -> sim, io
 #   dualeye_perf      the bench frame and `dualeye bench`'s headline set                       -> sim, io
-#   dualeye_hil       the simulator as a live vehicle: UDP commands in, RTP camera streams out -> dock, io
+#   dualeye_hil       the simulator as a live vehicle: UDP commands in, RTP camera streams out -> dock, io, net
 #   dualeye_analysis  fullsearch and gasweep                                                   -> sim, io
 #   dualeye_baseline  the blob-triangulation baseline the tracker is measured against          -> engine internals
 #   dualeye_net       UDP endpoints and sockets                                                -> the C++ library alone
@@ -24,7 +24,7 @@ endfunction()
 dualeye_host_library(dualeye_io io dualeye_internal dualeye_opencv yaml-cpp)
 dualeye_host_library(dualeye_sim sim dualeye_internal dualeye_opencv)
 dualeye_host_library(dualeye_dock dock dualeye_sim dualeye_io Threads::Threads)
-dualeye_host_library(dualeye_hil hil dualeye_dock dualeye_io)
+dualeye_host_library(dualeye_hil hil dualeye_dock dualeye_io dualeye_net)
 dualeye_host_library(dualeye_perf perf dualeye_sim dualeye_io Threads::Threads)
 dualeye_host_library(dualeye_analysis analysis dualeye_sim dualeye_io)
 dualeye_host_library(dualeye_baseline baseline dualeye_internal dualeye_opencv)

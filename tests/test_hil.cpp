@@ -3,12 +3,7 @@
 // dualeye_udp_driver.so loaded through load_driver, as `dualeye servo` loads it.
 #include <gtest/gtest.h>
 
-#include <arpa/inet.h>
 #include <dlfcn.h>
-#include <netinet/in.h>
-#include <poll.h>
-#include <sys/socket.h>
-#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -35,6 +30,7 @@
 #include "host/io/config_file.hpp"
 #include "host/io/csv_table.hpp"
 #include "host/io/marker_file.hpp"
+#include "host/net/udp_socket.hpp"
 #include "host/sim/vehicle.hpp"
 #include "support/background_process.hpp"
 #include "support/test_support.hpp"
@@ -51,31 +47,15 @@ const std::string kDriver = DUALEYE_UDP_DRIVER;
 // A UDP socket on 127.0.0.1, on a port the OS picked: what the driver sends to, or a port held busy.
 class UdpListener {
  public:
-  UdpListener() {
-    fd_ = socket(AF_INET, SOCK_DGRAM, 0);
-    sockaddr_in address{};
-    address.sin_family = AF_INET;
-    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    if (fd_ < 0 || bind(fd_, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0)
-      throw std::runtime_error("cannot bind a UDP socket");
-    socklen_t size = sizeof address;
-    getsockname(fd_, reinterpret_cast<sockaddr*>(&address), &size);
-    port_ = ntohs(address.sin_port);
-  }
-  ~UdpListener() { close(fd_); }
-  int port() const { return port_; }
+  int port() const { return socket_.port(); }
   // The next datagram, or "" after timeout_ms.
   std::string receive(int timeout_ms) {
-    pollfd waiting{fd_, POLLIN, 0};
-    if (poll(&waiting, 1, timeout_ms) != 1) return "";
-    char buffer[65536];
-    const ssize_t got = recv(fd_, buffer, sizeof buffer, 0);
-    return got > 0 ? std::string(buffer, static_cast<std::size_t>(got)) : "";
+    const auto datagram = socket_.receive(std::chrono::milliseconds(timeout_ms));
+    return datagram ? std::string(datagram->begin(), datagram->end()) : "";
   }
 
  private:
-  int fd_ = -1;
-  int port_ = 0;
+  net::UdpReceiver socket_;
 };
 
 // A port free now (the OS's pick, released at once) for a child process to bind.

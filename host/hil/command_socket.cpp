@@ -1,17 +1,10 @@
 #include "host/hil/command_socket.hpp"
 
-#include <arpa/inet.h>
-#include <fcntl.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <array>
-#include <cerrno>
 #include <charconv>
+#include <chrono>
 #include <cmath>
-#include <cstring>
+#include <stdexcept>
 #include <string>
 
 #include "dualeye/control.hpp"
@@ -80,33 +73,22 @@ std::optional<ThrusterCommand> parse_command(std::string_view datagram) {
   return command;
 }
 
-CommandSocket::CommandSocket(int port) {
-  const auto failed = [port](const char* what) {
-    return InputError("hil: --command-port " + std::to_string(port) + ": cannot " + what + ": " +
-                      std::strerror(errno));
-  };
-  fd_ = socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
-  if (fd_ < 0) throw failed("open a UDP socket");
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_port = htons(static_cast<std::uint16_t>(port));
-  address.sin_addr.s_addr = htonl(INADDR_ANY);
-  if (bind(fd_, reinterpret_cast<const sockaddr*>(&address), sizeof address) != 0) {
-    const InputError error = failed("bind");
-    close(fd_);
-    throw error;
+// Every IPv4 interface, so that servo may run on another machine than the simulated vehicle.
+CommandSocket::CommandSocket(int port) : socket_(open(port)) {}
+
+net::UdpReceiver CommandSocket::open(int port) {
+  try {
+    return net::UdpReceiver(static_cast<std::uint16_t>(port), "0.0.0.0");
+  } catch (const std::runtime_error& e) {
+    throw InputError("hil: --command-port " + std::to_string(port) + ": " + e.what());
   }
 }
 
-CommandSocket::~CommandSocket() { close(fd_); }
-
 CommandBatch CommandSocket::drain(std::size_t thrusters) {
   CommandBatch batch;
-  std::array<char, 65536> buffer;
-  for (;;) {
-    const ssize_t got = recv(fd_, buffer.data(), buffer.size(), 0);
-    if (got < 0) break;  // EAGAIN: nothing more waiting (any other error: nothing readable either)
-    std::optional<ThrusterCommand> command = parse_command({buffer.data(), static_cast<std::size_t>(got)});
+  while (const std::optional<std::vector<std::uint8_t>> datagram = socket_.receive(std::chrono::milliseconds(0))) {
+    std::optional<ThrusterCommand> command =
+        parse_command({reinterpret_cast<const char*>(datagram->data()), datagram->size()});
     const bool usable = command && command->volts.size() == thrusters &&
                         std::all_of(command->volts.begin(), command->volts.end(),
                                     [](double v) { return v >= 0 && v <= kMaxVolts; });

@@ -6,6 +6,8 @@
 #include <string_view>
 #include <vector>
 
+#include "host/net/udp_socket.hpp"
+
 namespace dualeye::hil {
 
 struct ThrusterCommand {
@@ -28,16 +30,14 @@ class CommandSocket {
  public:
   // Binds UDP port `port` on every IPv4 interface; InputError "hil: --command-port P: cannot bind: <why>".
   explicit CommandSocket(int port);
-  ~CommandSocket();
-  CommandSocket(const CommandSocket&) = delete;
-  CommandSocket& operator=(const CommandSocket&) = delete;
 
   // Every datagram waiting now; never blocks. A command whose volt count is not `thrusters`, or whose volts
   // leave 0..5 V, is rejected: the vehicle must not guess what a malformed command meant.
   CommandBatch drain(std::size_t thrusters);
 
  private:
-  int fd_ = -1;
+  static net::UdpReceiver open(int port);
+  net::UdpReceiver socket_;
 };
 
 }  // namespace dualeye::hil
