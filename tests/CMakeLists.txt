@@ -12,8 +12,11 @@ add_library(dualeye_test_process STATIC support/background_process.cpp)
 target_include_directories(dualeye_test_process PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # One executable per test file, so a failing area is visible by name in ctest's summary.
-set(DUALEYE_SHARED_FIXTURE_TESTS test_adaptation test_cli_bad_inputs test_cli_fullsearch test_cli_gasweep test_cli_servo test_cli_track test_refine
-                                  test_render_effects test_renderer)
+set(DUALEYE_SHARED_FIXTURE_TESTS test_adaptation test_cli_bad_inputs test_cli_fullsearch test_cli_gasweep test_cli_servo
+                                  test_cli_track test_refine test_render_effects test_renderer)
+# Real-time runs (a simulated vehicle streaming at 30 fps to servo's live loop): each executable is one ctest
+# test that runs alone, so the machine's other tests do not take the cores the 33 ms frames need.
+set(DUALEYE_REAL_TIME_TESTS test_cli_servo_hil)
 file(GLOB DUALEYE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source IN LISTS DUALEYE_TEST_SOURCES)
   get_filename_component(name ${source} NAME_WE)
@@ -27,9 +30,12 @@ foreach(source IN LISTS DUALEYE_TEST_SOURCES)
   endif()
   # ctest runs each discovered test in its own process, so a suite fixture that renders a sequence once
   # (SetUpTestSuite) would render it again for every test: such executables run as one ctest test.
-  if(name IN_LIST DUALEYE_SHARED_FIXTURE_TESTS)
+  if(name IN_LIST DUALEYE_SHARED_FIXTURE_TESTS OR name IN_LIST DUALEYE_REAL_TIME_TESTS)
     add_test(NAME ${name} COMMAND ${name})
     set_tests_properties(${name} PROPERTIES TIMEOUT ${DUALEYE_TEST_TIMEOUT})
+    if(name IN_LIST DUALEYE_REAL_TIME_TESTS)
+      set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE)
+    endif()
     if(DUALEYE_TEST_ENVIRONMENT)
       set_tests_properties(${name} PROPERTIES ENVIRONMENT "${DUALEYE_TEST_ENVIRONMENT}")
     endif()
@@ -89,10 +95,13 @@ foreach(consumer IN ITEMS test_mavlink_stream test_cli_servo)
   target_compile_definitions(${consumer} PRIVATE DUALEYE_MAVLINK_DRIVER="$<TARGET_FILE:dualeye_mavlink_driver>")
 endforeach()
 
-# test_hil runs `dualeye hil` and loads the UDP driver it names, as `dualeye servo` does.
+# test_hil runs `dualeye hil` and loads the UDP driver it names, as `dualeye servo` does in test_cli_servo_hil.
 if(TARGET test_hil)
   add_dependencies(test_hil dualeye dualeye_udp_driver)
   target_compile_definitions(test_hil PRIVATE DUALEYE_UDP_DRIVER="$<TARGET_FILE:dualeye_udp_driver>")
+endif()
+if(TARGET test_cli_servo_hil)
+  add_dependencies(test_cli_servo_hil dualeye_udp_driver)
 endif()
 
 # Fuzz targets' replay executables (every build) and, with DUALEYE_FUZZ, the libFuzzer targets.
