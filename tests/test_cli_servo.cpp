@@ -22,6 +22,7 @@
 #include "host/mavlink/frame.hpp"
 #include "host/mavlink/messages.hpp"
 #include "host/net/udp_socket.hpp"
+#include "support/run_rows.hpp"
 #include "support/test_support.hpp"
 
 namespace dualeye {
@@ -33,28 +34,8 @@ using test::ScratchDir;
 
 constexpr int kFrames = 45;
 
-// run.csv as rows of named text cells (state and event are text).
-using Row = std::map<std::string, std::string>;
-std::vector<Row> read_rows(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  std::stringstream hs(line);
-  for (std::string cell; std::getline(hs, cell, ',');) header.push_back(cell);
-  std::vector<Row> rows;
-  while (std::getline(in, line)) {
-    Row row;
-    std::stringstream ls(line);
-    std::string cell;
-    for (const std::string& name : header) {
-      if (!std::getline(ls, cell, ',')) cell.clear();
-      row[name] = cell;
-    }
-    rows.push_back(row);
-  }
-  return rows;
-}
+using Row = test::RunRow;
+using test::read_run_rows;
 
 // Every datagram that reaches a loopback port while the receiver lives.
 class Listener {
@@ -104,12 +85,6 @@ class ServoCli : public ::testing::Test {
                            extra,
                        120);
   }
-  static bool neutral(const Row& row) {
-    for (const auto& [name, value] : row)
-      if (name.rfind("v_", 0) == 0 && value != "2.500") return false;
-    return true;
-  }
-
   ScratchDir tmp_{"servo-case"};
   static ScratchDir* seq_;
 };
@@ -122,7 +97,7 @@ TEST_F(ServoCli, ARunOnTwoCamerasLogsEveryPairAndEndsNeutral) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("servo: "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("ended: source ended"), std::string::npos) << r.out;
-  const std::vector<Row> rows = read_rows(tmp_ / "run/run.csv");
+  const std::vector<Row> rows = read_run_rows(tmp_ / "run/run.csv");
   ASSERT_GE(rows.size(), 5u);
   int detected = 0;
   for (std::size_t i = 0; i + 1 < rows.size(); ++i) {
@@ -134,7 +109,7 @@ TEST_F(ServoCli, ARunOnTwoCamerasLogsEveryPairAndEndsNeutral) {
   EXPECT_EQ(last.at("fresh"), "0");
   EXPECT_EQ(last.at("state"), "failsafe");
   EXPECT_EQ(last.at("event"), "source ended");
-  EXPECT_TRUE(neutral(last));
+  EXPECT_TRUE(test::all_neutral(last));
   const std::string summary = test::read_text(tmp_ / "run/summary.json");
   EXPECT_NE(summary.find("\"frames\": " + std::to_string(rows.size() - 1) + ","), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"end\": \"source ended\""), std::string::npos);
@@ -147,11 +122,11 @@ TEST_F(ServoCli, NeutralUntilTheFirstValidPose) {
   test::write_text(config, "fitness: {detect_threshold: 1.0}\n");  // nothing ever reaches a perfect match
   const auto r = servo(tmp_ / "blind", "--dry-run --config '" + config + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::vector<Row> rows = read_rows(tmp_ / "blind/run.csv");
+  const std::vector<Row> rows = read_run_rows(tmp_ / "blind/run.csv");
   ASSERT_GE(rows.size(), 3u);
   for (const Row& row : rows) {
     EXPECT_EQ(row.at("detected"), "0");
-    EXPECT_TRUE(neutral(row)) << row.at("frame");
+    EXPECT_TRUE(test::all_neutral(row)) << row.at("frame");
   }
   EXPECT_NE(rows.front().at("event").find("neutral until the first valid pose"), std::string::npos);
 }
@@ -165,7 +140,7 @@ TEST_F(ServoCli, AReplayedRunGivesTheSameCommandsRowForRow) {
                                         "' --replay '" + tmp_ / "live" + "' --out '" + tmp_ / "again" + "' --dry-run",
                                     120);
   ASSERT_EQ(replayed.exit_code, 0) << replayed.err;
-  const std::vector<Row> a = read_rows(tmp_ / "live/run.csv"), b = read_rows(tmp_ / "again/run.csv");
+  const std::vector<Row> a = read_run_rows(tmp_ / "live/run.csv"), b = read_run_rows(tmp_ / "again/run.csv");
   ASSERT_EQ(a.size(), b.size());
   ASSERT_GE(a.size(), 5u);
   for (std::size_t i = 0; i < a.size(); ++i)
@@ -198,7 +173,7 @@ TEST_F(ServoCli, MavlinkCarriesTheTruePoseInTheDockFrame) {
   const auto datagrams = listener.take();
   ASSERT_FALSE(datagrams.empty());
   const CsvTable truth(seq("truth.csv"));
-  const std::vector<Row> rows = read_rows(tmp_ / "mav/run.csv");
+  const std::vector<Row> rows = read_run_rows(tmp_ / "mav/run.csv");
   int previous = -1, heartbeats = 0;
   std::vector<mavlink::VisionPositionEstimate> poses;
   for (const auto& d : datagrams) {
@@ -242,8 +217,8 @@ TEST_F(ServoCli, MavlinkCarriesTheTruePoseInTheDockFrame) {
 TEST_F(ServoCli, TheMavlinkDriverSendsTheLoggedEffortsAsManualControl) {
   Listener listener;
   const std::string config = tmp_ / "mav-driver.yml";
-  test::write_text(config, "control:\n  driver:\n    path: '" DUALEYE_MAVLINK_DRIVER "'\n    params: 'endpoint=127.0.0.1:" +
-                               std::to_string(listener.port()) + "'\n");
+  test::write_text(config, std::string("control:\n  driver:\n    path: '") + DUALEYE_MAVLINK_DRIVER +
+                               "'\n    params: 'endpoint=127.0.0.1:" + std::to_string(listener.port()) + "'\n");
   const auto r = servo(tmp_ / "drv", "--config '" + config + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::vector<mavlink::ManualControl> commands;
@@ -252,7 +227,7 @@ TEST_F(ServoCli, TheMavlinkDriverSendsTheLoggedEffortsAsManualControl) {
     ASSERT_TRUE(frame);
     if (frame->msgid == mavlink::ManualControl::kId) commands.push_back(mavlink::ManualControl::parse(frame->payload));
   }
-  const std::vector<Row> rows = read_rows(tmp_ / "drv/run.csv");
+  const std::vector<Row> rows = read_run_rows(tmp_ / "drv/run.csv");
   // One neutral command at start, then one per row.
   ASSERT_EQ(commands.size(), rows.size() + 1);
   EXPECT_EQ(commands.front().z, 500);
@@ -282,7 +257,7 @@ TEST_F(ServoCli, JsonLinesOnStdout) {
     for (const char* key : {"\"frame\":", "\"x_mm\":", "\"fitness\":", "\"state\":", "\"volts\":", "\"latency_ms\":"})
       EXPECT_NE(line.find(key), std::string::npos) << key << " in " << line;
   }
-  EXPECT_EQ(count, static_cast<int>(read_rows(tmp_ / "json/run.csv").size()) - 1);
+  EXPECT_EQ(count, static_cast<int>(read_run_rows(tmp_ / "json/run.csv").size()) - 1);
   EXPECT_NE(r.err.find("servo: "), std::string::npos) << "the summary line moves to stderr";
 }
 
@@ -299,13 +274,13 @@ TEST_F(ServoCli, APluginFaultLatchesNeutralWithItsReason) {
     const std::string out = tmp_ / fs::path(config).stem().string();
     const auto r = servo(out, "--config '" + config + "'");
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    const std::vector<Row> rows = read_rows(out + "/run.csv");
+    const std::vector<Row> rows = read_run_rows(out + "/run.csv");
     bool faulted = false;
     for (const Row& row : rows) {
       if (!faulted && row.at("event").find(reason) != std::string::npos) faulted = true;
       if (faulted) {
         EXPECT_EQ(row.at("state"), "failsafe");
-        EXPECT_TRUE(neutral(row)) << row.at("frame");
+        EXPECT_TRUE(test::all_neutral(row)) << row.at("frame");
       }
     }
     EXPECT_TRUE(faulted) << reason;
@@ -330,10 +305,10 @@ TEST_F(ServoCli, ASourceThatFailsMidRunEndsNeutralWithExit3) {
                                  "' --out '" + tmp_ / "out" + "' --dry-run",
                              120);
   test::expect_failure(r, 3, "0012.png");
-  const std::vector<Row> rows = read_rows(tmp_ / "out/run.csv");
+  const std::vector<Row> rows = read_run_rows(tmp_ / "out/run.csv");
   ASSERT_FALSE(rows.empty());
   EXPECT_NE(rows.back().at("event").find("source failed"), std::string::npos) << rows.back().at("event");
-  EXPECT_TRUE(neutral(rows.back()));
+  EXPECT_TRUE(test::all_neutral(rows.back()));
   EXPECT_TRUE(fs::exists(tmp_ / "out/summary.json"));
 }
 
@@ -347,10 +322,10 @@ TEST_F(ServoCli, ACameraStreamThatEndsIsAnInputError) {
                                  camera + "' --right '" + camera + "' --out '" + tmp_ / "cams" + "' --dry-run",
                              60);
   test::expect_failure(r, 3, "the live stream ended");
-  const std::vector<Row> rows = read_rows(tmp_ / "cams/run.csv");
+  const std::vector<Row> rows = read_run_rows(tmp_ / "cams/run.csv");
   ASSERT_GE(rows.size(), 2u);
   EXPECT_NE(rows.back().at("event").find("source ended: "), std::string::npos) << rows.back().at("event");
-  EXPECT_TRUE(neutral(rows.back()));
+  EXPECT_TRUE(test::all_neutral(rows.back()));
 }
 
 // What a user can get wrong before the loop starts: one line, exit 2 for usage and config, 3 for input.

@@ -20,6 +20,7 @@
 #include "host/io/csv_table.hpp"
 #include "host/net/udp_socket.hpp"
 #include "support/background_process.hpp"
+#include "support/run_rows.hpp"
 #include "support/test_support.hpp"
 
 namespace dualeye {
@@ -29,34 +30,8 @@ namespace fs = std::filesystem;
 using test::BackgroundProcess;
 using test::ScratchDir;
 
-// run.csv as rows of named text cells (state and event are text).
-using Row = std::map<std::string, std::string>;
-std::vector<Row> read_rows(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  std::stringstream hs(line);
-  for (std::string cell; std::getline(hs, cell, ',');) header.push_back(cell);
-  std::vector<Row> rows;
-  while (std::getline(in, line)) {
-    Row row;
-    std::stringstream ls(line);
-    std::string cell;
-    for (const std::string& name : header) {
-      if (!std::getline(ls, cell, ',')) cell.clear();
-      row[name] = cell;
-    }
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-bool neutral(const Row& row) {
-  for (const auto& [name, value] : row)
-    if (name.rfind("v_", 0) == 0 && std::stod(value) != 2.5) return false;
-  return true;
-}
+using Row = test::RunRow;
+using test::read_run_rows;
 
 // The first row whose event says the watchdog fired; rows.size() when none does.
 std::size_t watchdog_row(const std::vector<Row>& rows) {
@@ -93,7 +68,7 @@ class Dive {
   }
   BackgroundProcess& hil() { return *hil_; }
   BackgroundProcess& servo() { return *servo_; }
-  std::vector<Row> servo_rows() const { return read_rows(path("servo/run.csv")); }
+  std::vector<Row> servo_rows() const { return read_run_rows(path("servo/run.csv")); }
   std::string hil_summary() const { return test::read_text(path("hil/summary.json")); }
   std::string hil_truth() const { return path("hil/truth.csv"); }
   // Waits until servo has logged `rows` rows (about rows / 30 s), at most a minute.
@@ -120,7 +95,8 @@ class Dive {
 };
 
 // The closed loop through live streams: servo docks the vehicle (hil's ground truth), neutral until it first
-// detects the marker (often in the first frame: the vehicle starts with it in view); when hil goes away the watchdog puts the thrusters at neutral on time; SIGTERM ends it with 0.
+// detects the marker (often in the first frame: the vehicle starts with it in view); when hil goes away the
+// watchdog puts the thrusters at neutral on time; SIGTERM ends it with 0.
 TEST(ServoHil, DocksTheVehicleThroughItsLiveStreams) {
   const ScratchDir dir("servo-hil-dock");
   Dive dive(dir, 25);
@@ -134,7 +110,8 @@ TEST(ServoHil, DocksTheVehicleThroughItsLiveStreams) {
   std::map<std::string, int> states;
   for (const Row& row : rows) ++states[row.at("state")];
   for (const char* state : {"servo", "docking", "docked", "stay", "launch"}) EXPECT_GT(states[state], 0) << state;
-  for (std::size_t i = 0; i < rows.size() && rows[i].at("detected") == "0"; ++i) EXPECT_TRUE(neutral(rows[i])) << i;
+  for (std::size_t i = 0; i < rows.size() && rows[i].at("detected") == "0"; ++i)
+    EXPECT_TRUE(test::all_neutral(rows[i])) << i;
   // hil's end: the last fresh pair, then the watchdog's neutral row 200 ms later, within one frame (33 ms).
   const std::size_t stall = watchdog_row(rows);
   ASSERT_LT(stall, rows.size());
@@ -143,9 +120,9 @@ TEST(ServoHil, DocksTheVehicleThroughItsLiveStreams) {
   const double late_s = std::stod(rows[stall].at("time_s")) - std::stod(rows[stall - 1].at("time_s"));
   EXPECT_GE(late_s, 0.2);
   EXPECT_LE(late_s, 0.2 + 1.0 / 30);
-  EXPECT_TRUE(neutral(rows[stall]));
+  EXPECT_TRUE(test::all_neutral(rows[stall]));
   EXPECT_EQ(rows.back().at("event"), "stopped by SIGTERM");
-  EXPECT_TRUE(neutral(rows.back()));
+  EXPECT_TRUE(test::all_neutral(rows.back()));
   EXPECT_NE(dive.servo().out().find("ended: SIGTERM"), std::string::npos) << dive.servo().out();
 }
 
@@ -169,7 +146,7 @@ TEST(ServoHil, AStalledSourceLatchesNeutralAndSigtermSendsNeutral) {
   int fresh_after = 0;
   for (std::size_t i = stall; i < rows.size(); ++i) {
     EXPECT_EQ(rows[i].at("state"), "failsafe") << i;
-    EXPECT_TRUE(neutral(rows[i])) << i;
+    EXPECT_TRUE(test::all_neutral(rows[i])) << i;
     fresh_after += rows[i].at("fresh") == "1";
   }
   EXPECT_GT(fresh_after, 20) << "the pairs came back, the fail-safe stayed";
@@ -201,7 +178,7 @@ TEST(ServoHil, RecoveryAfterAStallWhenTheConfigAllowsIt) {
   ASSERT_LT(cleared, rows.size());
   bool regulating = false;
   for (std::size_t i = cleared; i < rows.size(); ++i)
-    regulating |= !neutral(rows[i]) && rows[i].at("state") != "failsafe";
+    regulating |= !test::all_neutral(rows[i]) && rows[i].at("state") != "failsafe";
   EXPECT_TRUE(regulating);
 }
 

@@ -21,6 +21,7 @@
 #include "host/dock/summary_json.hpp"
 #include "host/dock/dock_setup.hpp"
 #include "host/io/errors.hpp"
+#include "host/io/output_dir.hpp"
 #include "host/io/overlay_writer.hpp"
 #include "host/io/progress.hpp"
 
@@ -48,13 +49,6 @@ dock::DockSettings settings_from(const DockOptions& o) {
   settings.seed = o.seed;
   settings.duration_s = o.duration_s;
   return settings;
-}
-
-std::filesystem::path make_dir(const std::filesystem::path& dir) {
-  std::error_code error;
-  std::filesystem::create_directories(dir, error);
-  if (error) throw InputError(dir.string() + ": cannot create folder: " + error.message());
-  return dir;
 }
 
 std::string describe(const dock::DockOutcome& run) {
@@ -113,7 +107,7 @@ void run_many(const DockOptions& o, const dock::DockScenario& scenario, const do
       try {
         dock::DockSettings settings = base;
         settings.seed = o.seed + i;
-        const auto dir = make_dir(out / ("run-" + std::to_string(settings.seed)));
+        const auto dir = make_output_dir(out / ("run-" + std::to_string(settings.seed)));
         std::string controller;
         const dock::DockOutcome outcome = run_one(scenario, settings, dir, o.video, false, &controller);
         const std::lock_guard<std::mutex> guard(lock);
@@ -148,7 +142,7 @@ void print_stats(const std::string& scenario, const std::vector<dock::DockOutcom
 int run_dock(const DockOptions& o) {
   const dock::DockScenario& scenario = dock::find_dock_scenario(o.scenario);
   const dock::DockSettings base = settings_from(o);
-  const std::filesystem::path out = make_dir(o.out);
+  const std::filesystem::path out = make_output_dir(o.out);
   dock::DockSummary summary;
   summary.scenario = scenario.name;
   summary.vehicle = base.vehicle.empty() ? scenario.vehicle : base.vehicle;

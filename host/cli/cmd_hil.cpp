@@ -20,6 +20,7 @@
 #include "host/hil/hil_run.hpp"
 #include "host/hil/hil_setup.hpp"
 #include "host/io/errors.hpp"
+#include "host/io/output_dir.hpp"
 
 namespace dualeye::cli {
 namespace {
@@ -55,9 +56,7 @@ int run_hil_command(HilCliOptions& o) {
 
   std::optional<hil::HilVehicle> vehicle;
   if (ports) {
-    std::error_code error;
-    std::filesystem::create_directories(o.out, error);
-    if (error) throw InputError(o.out + ": cannot create folder: " + error.message());
+    make_output_dir(o.out);
     // Listening and streaming before the setup appears: a servo started on seeing the files finds the vehicle.
     vehicle.emplace(scenario, o.seed, run);
   }
@@ -67,7 +66,8 @@ int run_hil_command(HilCliOptions& o) {
       if (driver.empty()) driver = default_driver_path();
       driver = std::filesystem::absolute(driver).string();
       if (!std::filesystem::is_regular_file(driver))
-        throw InputError("hil: " + driver + ": no UDP driver plug-in there (build dualeye_udp_driver or give --driver)");
+        throw InputError("hil: " + driver +
+                         ": no UDP driver plug-in there (build dualeye_udp_driver or give --driver)");
     }
     hil::write_hil_setup(o.setup, scenario, o.seed, {run.left_port, run.right_port, run.command_port}, driver);
   }

@@ -16,6 +16,7 @@
 #include "host/io/calibration_file.hpp"
 #include "host/io/errors.hpp"
 #include "host/io/marker_file.hpp"
+#include "host/io/output_dir.hpp"
 #include "host/live/live_stereo.hpp"
 #include "host/live/replay.hpp"
 #include "host/live/stereo_recorder.hpp"
@@ -80,13 +81,6 @@ std::unique_ptr<live::LiveStereo> open_source(const ServoOptions& o, const Servo
   return live::open_live_pair(o.left, o.right, options);
 }
 
-fs::path make_dir(const fs::path& dir) {
-  std::error_code error;
-  fs::create_directories(dir, error);
-  if (error) throw InputError(dir.string() + ": cannot create folder: " + error.message());
-  return dir;
-}
-
 int run_servo(const ServoOptions& o) {
   check_sources(o);
   Setup setup = load_setup(o);
@@ -96,7 +90,7 @@ int run_servo(const ServoOptions& o) {
   servo::PoseOutputs outputs(targets, config, default_T_H_cam().rotation, setup.rig.T_H_cam.rotation);
   std::optional<std::vector<servo::PlannedRow>> plan;
   if (!o.replay.empty()) plan = servo::load_replay_plan((fs::path(o.replay) / "run.csv").string());
-  const fs::path out = make_dir(o.out);
+  const fs::path out = make_output_dir(o.out);
 
   servo::ServoLoop loop(setup.rig, setup.marker, setup.settings);
   std::unique_ptr<live::LiveStereo> source;
@@ -111,7 +105,8 @@ int run_servo(const ServoOptions& o) {
   std::optional<live::StereoRecorder> recorder;
   // Uncompressed: FFV1 cannot keep up with two 640x480 streams at 30 fps on a 2-core PC (host/live).
   if (o.record)
-    recorder.emplace(make_dir(out / "record"), 1.0 / source->frame_period_s(), live::recording::VideoFormat::raw);
+    recorder.emplace(make_output_dir(out / "record"), 1.0 / source->frame_period_s(),
+                     live::recording::VideoFormat::raw);
 
   const servo::ServoOutcome outcome = loop.run(
       *source,
@@ -155,7 +150,8 @@ Runner add_servo_command(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "GA seed (a replay needs the recorded run's)")->capture_default_str();
   cmd->add_option("--fps", o->fps, "frame rate of image-sequence sources (default 30)")->check(positive_up_to(1000));
   cmd->add_option("--mavlink", o->mavlink, "host:port for MAVLink pose messages (overrides servo.mavlink.endpoint)");
-  cmd->add_option("--json", o->json, "host:port, or - for stdout: one JSON line per frame (overrides servo.json.endpoint)");
+  cmd->add_option("--json", o->json,
+                  "host:port, or - for stdout: one JSON line per frame (overrides servo.json.endpoint)");
   cmd->add_flag("--dry-run", o->dry_run, "load no driver: run.csv logs what would have been sent");
   cmd->add_flag("--record", o->record, "also write both raw streams and their timestamps into --out/record");
   return [o] { return run_servo(*o); };

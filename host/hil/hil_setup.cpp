@@ -17,6 +17,7 @@
 #include "host/io/errors.hpp"
 #include "host/io/file_keys.hpp"
 #include "host/io/marker_file.hpp"
+#include "host/io/output_dir.hpp"
 
 namespace dualeye::hil {
 namespace {
@@ -97,9 +98,7 @@ std::string hil_config_text(const dock::DockScenario& scenario, std::uint64_t se
 
 void write_hil_setup(const std::filesystem::path& dir, const dock::DockScenario& scenario, std::uint64_t seed,
                      const HilPorts& ports, const std::string& driver_path) {
-  std::error_code error;
-  std::filesystem::create_directories(dir, error);
-  if (error) throw InputError(dir.string() + ": cannot create folder: " + error.message());
+  make_output_dir(dir);
   const StereoRig& rig = scenario.scene.rig;
   publish(dir, "calib.yml", [&](const std::string& path) { save_calibration(rig, path); });
   publish(dir, "marker.yml", [&](const std::string& path) { save_marker(scenario.scene.marker, path); });
