@@ -101,6 +101,23 @@ TEST_F(TrackCli, WritesJsonlAndAnOverlayFolder) {
   EXPECT_EQ(first.cols, 2 * 640) << "left and right side by side";
 }
 
+// --out - streams the same JSONL objects to stdout, one per frame, and nothing else goes there: the line for
+// each frame names its frame, in order.
+TEST_F(TrackCli, OutDashStreamsJsonlToStdout) {
+  const auto r = run_dualeye(track() + " --frames 4 --out -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::stringstream lines(r.out);
+  std::string line;
+  int frame = 0;
+  while (std::getline(lines, line)) {
+    EXPECT_EQ(line.rfind("{\"frame\":" + std::to_string(frame) + ",", 0), 0u) << line;
+    EXPECT_EQ(line.back(), '}');
+    EXPECT_NE(line.find("\"hx_mm\""), std::string::npos);
+    ++frame;
+  }
+  EXPECT_EQ(frame, 4);
+}
+
 struct BadCase {
   int exit_code;
   std::string names;  // what the message must mention
