@@ -121,13 +121,14 @@ int run_servo(const ServoOptions& o) {
   // (CapturedStderr), and the summary or the error line must not fall into it.
   source.reset();
   if (recorder) recorder->close();
-  write_figure_png(report.figure("servo: " + servo::summary_line(outcome)), (out / "report.png").string());
-  const servo::ServoRunInfo info{setup.settings.dock.vehicle.empty() ? "papers-rov" : setup.settings.dock.vehicle,
-                                 loop.controller_name(), o.dry_run ? "" : setup.settings.dock.driver_path,
+  const std::string summary = servo::summary_line(outcome);
+  write_figure_png(report.figure(summary), (out / "report.png").string());
+  const servo::ServoRunInfo info{loop.vehicle_name(), loop.controller_name(),
+                                 o.dry_run ? "" : setup.settings.dock.driver_path,
                                  o.replay.empty() ? (o.sbs.empty() ? o.left : o.sbs) : o.replay, o.right};
   servo::write_servo_summary_json((out / "summary.json").string(), outcome, info);
   // With --json - the poses own stdout; the summary goes where the progress of other commands goes.
-  std::fprintf(outputs.uses_stdout() ? stderr : stdout, "%s\n", servo::summary_line(outcome).c_str());
+  std::fprintf(outputs.uses_stdout() ? stderr : stdout, "%s\n", summary.c_str());
   if (outcome.error) std::rethrow_exception(outcome.error);
   return 0;
 }

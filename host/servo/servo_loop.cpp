@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <optional>
 #include <stdexcept>
 
@@ -29,8 +30,8 @@ double ms_between(Clock::time_point a, Clock::time_point b) {
 
 std::string signal_name(int signal) {
   switch (signal) {
-    case 2: return "SIGINT";
-    case 15: return "SIGTERM";
+    case SIGINT: return "SIGINT";
+    case SIGTERM: return "SIGTERM";
     default: return "signal " + std::to_string(signal);
   }
 }
@@ -212,6 +213,7 @@ ServoLoop::~ServoLoop() = default;
 
 const std::vector<ThrusterSpec>& ServoLoop::thrusters() const { return impl_->profile.thrusters; }
 const std::string& ServoLoop::controller_name() const { return impl_->control.controller_name(); }
+const std::string& ServoLoop::vehicle_name() const { return impl_->profile.name; }
 void ServoLoop::send_neutral() { impl_->control.start(0); }
 
 // Waits for pairs in steps of at most kPoll, so a stop request is seen within that. The watchdog counts from

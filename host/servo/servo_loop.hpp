@@ -60,6 +60,7 @@ class ServoLoop {
   ~ServoLoop();
   const std::vector<ThrusterSpec>& thrusters() const;
   const std::string& controller_name() const;
+  const std::string& vehicle_name() const;  // the profile the controller allocates to (papers-rov by default)
   // Neutral to the driver now (the caller stops before run(), e.g. a source that does not open).
   void send_neutral();
 
