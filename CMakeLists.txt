@@ -16,6 +16,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 include(DualeyeOpenCV)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
 find_package(hwy REQUIRED)
 find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
 

@@ -21,7 +21,9 @@ function(dualeye_host_library target folder)
   target_link_libraries(${target} PUBLIC ${ARGN})
 endfunction()
 
-dualeye_host_library(dualeye_io io dualeye_internal dualeye_opencv yaml-cpp)
+# GStreamer itself, beside OpenCV's use of it: io checks a pipeline description with GStreamer's parser first.
+pkg_check_modules(GSTREAMER REQUIRED IMPORTED_TARGET gstreamer-1.0)
+dualeye_host_library(dualeye_io io dualeye_internal dualeye_opencv yaml-cpp PkgConfig::GSTREAMER)
 dualeye_host_library(dualeye_sim sim dualeye_internal dualeye_opencv)
 dualeye_host_library(dualeye_dock dock dualeye_sim dualeye_io Threads::Threads)
 dualeye_host_library(dualeye_hil hil dualeye_dock dualeye_io dualeye_net)

@@ -5,6 +5,8 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libyaml-cpp-dev libcli11-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev libopencv-calib3d-dev
+  # GStreamer's headers: a pipeline description is checked by its parser before OpenCV opens it.
+  libgstreamer1.0-dev
   libgtest-dev libbenchmark-dev
   libhwy-dev
   # Vulkan loader and headers, Mesa's lavapipe (a CPU Vulkan device, so the Vulkan backend is tested without a

@@ -4,7 +4,10 @@
 // with exactly one line on stderr besides progress lines: the `dualeye:` line, naming what was wrong.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -216,7 +219,9 @@ std::vector<Row> rows() {
   r.push_back({"random bytes as video", with_sources("--left '{tmp}/random.avi' --right '{tmp}/random.avi'"), 3,
                "random.avi: cannot open"});
   r.push_back({"bad GStreamer pipeline", with_sources("--left 'videotestsrc ! no_such_element ! appsink' --right x"), 3,
-               "no_such_element ! appsink: cannot open"});
+               "no_such_element ! appsink: cannot open: no element \"no_such_element\""});
+  r.push_back({"GStreamer syntax error", with_sources("--left 'videotestsrc ! ! appsink' --right x"), 3,
+               "videotestsrc ! ! appsink: cannot open: syntax error"});
   r.push_back({"camera that is not there", with_sources("--left 97 --right 98"), 3, "97: cannot open"});
   r.push_back({"missing video file", with_sources("--left '{tmp}/none.avi' --right '{tmp}/none.avi'"), 3, "none.avi: cannot open"});
   r.push_back({"pattern of two fields", with_sources("--left '{seq}/%d/%04d.png' --right x"), 3, "one integer field"});
@@ -279,6 +284,24 @@ TEST_F(BadInputs, EachRowExitsWithItsCodeAndOneLine) {
     EXPECT_EQ(lines[0].rfind("dualeye: ", 0), 0u) << lines[0];
     EXPECT_NE(lines[0].find(expand(row.named)), std::string::npos) << "the line must name '" << row.named
                                                                    << "': " << lines[0];
+  }
+}
+
+// GStreamer scans its plug-ins into a registry on first use. With a fresh registry, a pipeline that names an
+// unknown element once got as far as starting its source, whose thread printed a GLib critical after the error
+// line (CI saw it; about half of the runs here). Each run gets a registry of its own, through the environment
+// the binary inherits.
+TEST_F(BadInputs, BadPipelineOnAFreshGStreamerRegistryPrintsOneLine) {
+  for (int run = 0; run < 6; ++run) {
+    SCOPED_TRACE("run " + std::to_string(run));
+    const std::string registry = (tmp_->path() / ("registry-" + std::to_string(run) + ".bin")).string();
+    ::setenv("GST_REGISTRY", registry.c_str(), 1);
+    const test::CommandResult r =
+        test::run_dualeye(expand(with_sources("--left 'videotestsrc ! no_such_element ! appsink' --right x")), 60);
+    ::unsetenv("GST_REGISTRY");
+    EXPECT_TRUE(std::filesystem::exists(registry)) << "the run did not use the fresh registry";
+    EXPECT_EQ(r.exit_code, 3) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
 }
 

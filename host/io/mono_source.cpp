@@ -19,6 +19,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "host/io/captured_stderr.hpp"
+#include "host/io/gstreamer_pipeline.hpp"
 #include "host/io/errors.hpp"
 
 namespace dualeye {
@@ -158,6 +159,8 @@ class Capture final : public MonoSource {
     const QuietOpenCvLog quiet;
     const CapturedStderr library_lines;  // GStreamer, GLib and FFmpeg print their own errors
     if (source.find("appsink") != std::string::npos) {
+      if (const std::optional<std::string> error = gstreamer_pipeline_error(source))
+        throw InputError(source + ": cannot open: " + *error);
       capture_.open(source, cv::CAP_GSTREAMER);
       real_time_ = true;
     } else if (const std::optional<int> index = camera_index(source)) {
