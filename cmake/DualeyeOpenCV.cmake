@@ -8,3 +8,7 @@ foreach(module IN LISTS DUALEYE_OPENCV_MODULES)
   find_library(OpenCV_${module}_LIBRARY opencv_${module} REQUIRED)
   target_link_libraries(dualeye_opencv INTERFACE ${OpenCV_${module}_LIBRARY})
 endforeach()
+# core alone, for the loaders in the installed library (host/files: cv::FileStorage writes calibrations).
+add_library(dualeye_opencv_core INTERFACE)
+target_include_directories(dualeye_opencv_core SYSTEM INTERFACE ${OpenCV_INCLUDE_DIR})
+target_link_libraries(dualeye_opencv_core INTERFACE ${OpenCV_core_LIBRARY})

@@ -1,7 +1,9 @@
 # host: everything around the engine that touches files, video, OpenCV or a simulated world, one static library
 # per folder; each links only what it stands on:
 #
-#   dualeye_io        files, video, YAML, writers, plots, the CLI's errors and progress     -> engine internals
+#   dualeye_files     what a user hands the tracker: calibration, marker, config (YAML, FileStorage), the
+#                     loaders include/dualeye/files.hpp makes public                        -> engine internals
+#   dualeye_io        video, image sequences, writers, plots, the CLI's progress            -> files
 #   dualeye_sim       the simulator (scenes, renderer, vehicle): produces data, saves none     -> engine internals
 #   dualeye_dock      the closed docking loop and its outputs                                  -> sim, io
 #   dualeye_perf      the bench frame and `dualeye bench`'s headline set                       -> sim, io
@@ -23,7 +25,8 @@ endfunction()
 
 # GStreamer itself, beside OpenCV's use of it: io checks a pipeline description with GStreamer's parser first.
 pkg_check_modules(GSTREAMER REQUIRED IMPORTED_TARGET gstreamer-1.0)
-dualeye_host_library(dualeye_io io dualeye_internal dualeye_opencv yaml-cpp PkgConfig::GSTREAMER)
+dualeye_host_library(dualeye_files files dualeye_internal dualeye_opencv_core yaml-cpp)
+dualeye_host_library(dualeye_io io dualeye_files dualeye_opencv PkgConfig::GSTREAMER)
 dualeye_host_library(dualeye_sim sim dualeye_internal dualeye_opencv)
 dualeye_host_library(dualeye_dock dock dualeye_sim dualeye_io Threads::Threads)
 dualeye_host_library(dualeye_hil hil dualeye_dock dualeye_io dualeye_net)
@@ -41,7 +44,7 @@ dualeye_host_library(dualeye_live live dualeye_io Threads::Threads)
 dualeye_host_library(dualeye_servo servo dualeye_dock dualeye_live dualeye_mavlink)
 
 add_library(dualeye_host INTERFACE)
-target_link_libraries(dualeye_host INTERFACE dualeye_io dualeye_sim dualeye_dock dualeye_hil dualeye_perf
+target_link_libraries(dualeye_host INTERFACE dualeye_files dualeye_io dualeye_sim dualeye_dock dualeye_hil dualeye_perf
                                              dualeye_analysis dualeye_baseline dualeye_net dualeye_mavlink dualeye_live
                                              dualeye_servo)
 

@@ -1,4 +1,4 @@
-// Calibration files (host/io/calibration_file): every bad input is a UsageError that names the file and the
+// Calibration files (host/files/calibration_file): every bad input is a UsageError that names the file and the
 // key; good files in any OpenCV storage format read back to what was written.
 #include <gtest/gtest.h>
 
@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
-#include "host/io/calibration_file.hpp"
-#include "host/io/errors.hpp"
+#include "host/files/calibration_file.hpp"
+#include "dualeye/errors.hpp"
 #include "support/expect_error.hpp"
 #include "support/test_support.hpp"
 

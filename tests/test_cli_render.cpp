@@ -12,7 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "dualeye/marker.hpp"
-#include "host/io/marker_file.hpp"
+#include "host/files/marker_file.hpp"
 #include "support/test_support.hpp"
 
 namespace dualeye {

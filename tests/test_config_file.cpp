@@ -1,4 +1,4 @@
-// Tracker configuration files (host/io/config_file): defaults, the rig and `auto`, and every bad value is a
+// Tracker configuration files (host/files/config_file): defaults, the rig and `auto`, and every bad value is a
 // UsageError that names the file and the key. tests/test_config_table.cpp reads every key of the tables.
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <string>
 
 #include "dualeye/camera.hpp"
-#include "host/io/config_file.hpp"
+#include "host/files/config_file.hpp"
 #include "support/loader_fixture.hpp"
 
 namespace dualeye {

@@ -18,9 +18,9 @@
 #include "dualeye/camera.hpp"
 #include "engine/model/config_keys.hpp"
 #include "host/io/config_doc.hpp"
-#include "host/io/config_file.hpp"
-#include "host/io/errors.hpp"
-#include "host/io/file_keys.hpp"
+#include "host/files/config_file.hpp"
+#include "dualeye/errors.hpp"
+#include "host/files/file_keys.hpp"
 #include "support/test_support.hpp"
 
 namespace dualeye {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "host/dock/summary_json.hpp"
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 #include "support/test_support.hpp"
 
 namespace dualeye::dock {

@@ -17,7 +17,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 #include "host/live/live_stereo.hpp"
 #include "host/live/pairing.hpp"
 #include "host/live/source_clock.hpp"

@@ -1,4 +1,4 @@
-// Marker files (host/io/marker_file): every bad input is a UsageError that names the file and the key path; a
+// Marker files (host/files/marker_file): every bad input is a UsageError that names the file and the key path; a
 // saved marker reads back exactly.
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "host/io/marker_file.hpp"
+#include "host/files/marker_file.hpp"
 #include "support/expect_error.hpp"
 #include "support/loader_fixture.hpp"
 

@@ -10,7 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 #include "host/io/overlay_writer.hpp"
 #include "support/expect_error.hpp"
 #include "support/test_support.hpp"

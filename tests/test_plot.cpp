@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 #include "host/io/plot.hpp"
 #include "host/io/plot_axes.hpp"
 #include "support/expect_error.hpp"

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "host/io/csv_table.hpp"
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 #include "host/io/pose_writer.hpp"
 #include "support/expect_error.hpp"
 #include "support/test_support.hpp"

@@ -12,7 +12,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 #include "host/live/live_stereo.hpp"
 #include "host/live/replay.hpp"
 #include "host/live/stereo_recorder.hpp"

@@ -1,4 +1,4 @@
-// OpenCV's XML storage read by our own parser (host/io/storage_xml): what cv::FileStorage writes reads back
+// OpenCV's XML storage read by our own parser (host/files/storage_xml): what cv::FileStorage writes reads back
 // as the YAML tree the other forms give; malformed text is an XmlSyntaxError naming its line, never a crash.
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "host/io/storage_xml.hpp"
+#include "host/files/storage_xml.hpp"
 
 namespace dualeye {
 namespace {

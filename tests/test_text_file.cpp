@@ -1,11 +1,11 @@
-// The bounded read every calibration, marker and config file goes through (host/io/text_file): refusals name
+// The bounded read every calibration, marker and config file goes through (host/files/text_file): refusals name
 // the file and the reason; ordinary files, quotes and comments included, pass untouched.
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "host/io/errors.hpp"
-#include "host/io/text_file.hpp"
+#include "dualeye/errors.hpp"
+#include "host/files/text_file.hpp"
 #include "support/expect_error.hpp"
 #include "support/test_support.hpp"
 

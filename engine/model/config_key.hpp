@@ -1,6 +1,6 @@
 // One config key, written once: its dotted name, where it lives in its struct, its allowed values and its
 // one-line meaning. A table of these per struct drives validate() (here, no YAML), the config file reader
-// (host/io/config_reader.hpp) and docs/config.md's key tables (host/io/config_doc.hpp).
+// (host/files/config_reader.hpp) and docs/config.md's key tables (host/io/config_doc.hpp).
 #pragma once
 
 #include <array>

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "engine/stats/quantile.hpp"
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 #include "host/io/number_format.hpp"
 #include "host/io/plot.hpp"
 

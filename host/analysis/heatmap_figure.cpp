@@ -6,7 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 
 namespace dualeye::analysis {
 namespace {

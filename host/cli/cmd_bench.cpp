@@ -9,7 +9,7 @@
 #include "engine/model/config_keys.hpp"
 #include "host/cli/commands.hpp"
 #include "host/cli/option_checks.hpp"
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 #include "host/perf/headline.hpp"
 #include "host/perf/headline_json.hpp"
 

@@ -10,7 +10,7 @@
 #include "engine/stats/quantile.hpp"
 #include "host/cli/commands.hpp"
 #include "host/io/csv_table.hpp"
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 
 namespace dualeye::cli {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "host/cli/commands.hpp"
 #include "host/io/config_doc.hpp"
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 
 namespace dualeye::cli {
 namespace {

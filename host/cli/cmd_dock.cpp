@@ -20,7 +20,7 @@
 #include "host/dock/run_csv.hpp"
 #include "host/dock/summary_json.hpp"
 #include "host/dock/dock_setup.hpp"
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 #include "host/io/output_dir.hpp"
 #include "host/io/overlay_writer.hpp"
 #include "host/io/progress.hpp"

@@ -12,7 +12,7 @@
 #include "host/analysis/heatmap_figure.hpp"
 #include "host/cli/commands.hpp"
 #include "host/cli/stereo_inputs.hpp"
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 #include "host/io/image_view.hpp"
 #include "host/io/number_format.hpp"
 #include "host/io/progress.hpp"

@@ -16,9 +16,9 @@
 #include "host/analysis/ga_sweep_sequence.hpp"
 #include "host/cli/commands.hpp"
 #include "host/cli/stereo_inputs.hpp"
-#include "host/io/config_file.hpp"
+#include "host/files/config_file.hpp"
 #include "host/io/csv_table.hpp"
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 #include "host/io/progress.hpp"
 
 namespace dualeye::cli {

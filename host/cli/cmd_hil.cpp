@@ -19,7 +19,7 @@
 #include "host/hil/hil_outputs.hpp"
 #include "host/hil/hil_run.hpp"
 #include "host/hil/hil_setup.hpp"
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 #include "host/io/output_dir.hpp"
 
 namespace dualeye::cli {

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "host/cli/commands.hpp"
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 #include "host/io/progress.hpp"
 #include "host/io/sequence_writer.hpp"
 #include "host/sim/scenarios.hpp"

@@ -13,7 +13,7 @@
 #include <opencv2/core/utility.hpp>
 
 #include "host/cli/commands.hpp"
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 
 namespace {
 

@@ -2,10 +2,10 @@
 
 #include <stdexcept>
 
-#include "host/io/calibration_file.hpp"
-#include "host/io/config_file.hpp"
-#include "host/io/errors.hpp"
-#include "host/io/marker_file.hpp"
+#include "host/files/calibration_file.hpp"
+#include "host/files/config_file.hpp"
+#include "dualeye/errors.hpp"
+#include "host/files/marker_file.hpp"
 
 namespace dualeye::cli {
 namespace {

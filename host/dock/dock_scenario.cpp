@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 
 namespace dualeye::dock {
 namespace {

@@ -5,8 +5,8 @@
 #include <string>
 
 #include "dualeye/camera.hpp"
-#include "host/io/config_file.hpp"
-#include "host/io/errors.hpp"
+#include "host/files/config_file.hpp"
+#include "dualeye/errors.hpp"
 
 namespace dualeye::dock {
 namespace {

@@ -12,7 +12,7 @@
 #include "host/dock/dock_run.hpp"
 #include "host/dock/dock_scenario.hpp"
 #include "host/dock/station.hpp"
-#include "host/io/config_file.hpp"
+#include "host/files/config_file.hpp"
 #include "host/sim/vehicle.hpp"
 
 namespace dualeye::dock {

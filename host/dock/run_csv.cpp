@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <string_view>
 
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 #include "host/io/number_format.hpp"
 
 namespace dualeye::dock {

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "dualeye/control.hpp"
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 
 namespace dualeye::hil {
 namespace {

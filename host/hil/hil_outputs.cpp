@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <fstream>
 
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 #include "host/io/json_text.hpp"
 #include "host/io/number_format.hpp"
 

@@ -12,7 +12,7 @@
 #include "host/dock/dock_world.hpp"
 #include "host/hil/command_socket.hpp"
 #include "host/hil/rtp_stream.hpp"
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 
 namespace dualeye::hil {
 namespace {

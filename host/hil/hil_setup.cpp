@@ -13,10 +13,10 @@
 #include "host/dock/dock_run.hpp"
 #include "host/dock/dock_setup.hpp"
 #include "host/hil/rtp_stream.hpp"
-#include "host/io/calibration_file.hpp"
-#include "host/io/errors.hpp"
-#include "host/io/file_keys.hpp"
-#include "host/io/marker_file.hpp"
+#include "host/files/calibration_file.hpp"
+#include "dualeye/errors.hpp"
+#include "host/files/file_keys.hpp"
+#include "host/files/marker_file.hpp"
 #include "host/io/output_dir.hpp"
 
 namespace dualeye::hil {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 
 namespace dualeye::hil {
 namespace {

@@ -5,8 +5,8 @@
 
 #include "dualeye/config.hpp"
 #include "engine/model/config_keys.hpp"
-#include "host/io/errors.hpp"
-#include "host/io/file_keys.hpp"
+#include "dualeye/errors.hpp"
+#include "host/files/file_keys.hpp"
 
 namespace dualeye {
 namespace {

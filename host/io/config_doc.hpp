@@ -1,4 +1,4 @@
-// docs/config.md's key tables, generated from the key tables (host/io/file_keys.hpp) so that the page cannot
+// docs/config.md's key tables, generated from the key tables (host/files/file_keys.hpp) so that the page cannot
 // drift from the code: `dualeye config-doc` prints them, `dualeye config-doc --update docs/config.md` rewrites
 // the page's generated part, and tests/test_config_table.cpp fails when the page differs.
 #pragma once

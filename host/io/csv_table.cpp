@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 
 namespace dualeye {
 namespace {

@@ -4,7 +4,7 @@
 #include <tuple>
 #include <utility>
 
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 #include "host/io/mono_source.hpp"
 
 namespace dualeye {

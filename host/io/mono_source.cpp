@@ -20,7 +20,7 @@
 
 #include "host/io/captured_stderr.hpp"
 #include "host/io/gstreamer_pipeline.hpp"
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 
 namespace dualeye {
 namespace {

@@ -1,6 +1,6 @@
 #include "host/io/output_dir.hpp"
 
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 
 namespace dualeye {
 

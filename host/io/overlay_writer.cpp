@@ -8,7 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 
 namespace dualeye {
 namespace {

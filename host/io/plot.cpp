@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 #include "host/io/plot_axes.hpp"
 
 namespace dualeye {

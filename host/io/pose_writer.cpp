@@ -4,7 +4,7 @@
 #include <utility>
 #include <vector>
 
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 #include "host/io/json_text.hpp"
 #include "host/io/number_format.hpp"
 

@@ -5,9 +5,9 @@
 #include <Eigen/Geometry>
 #include <opencv2/imgcodecs.hpp>
 
-#include "host/io/calibration_file.hpp"
-#include "host/io/errors.hpp"
-#include "host/io/marker_file.hpp"
+#include "host/files/calibration_file.hpp"
+#include "dualeye/errors.hpp"
+#include "host/files/marker_file.hpp"
 
 namespace dualeye {
 namespace {

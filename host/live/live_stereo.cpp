@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 #include "host/io/mono_source.hpp"
 #include "host/live/pairing.hpp"
 #include "host/live/source_clock.hpp"

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "host/io/csv_table.hpp"
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 #include "host/io/mono_source.hpp"
 #include "host/live/recording_files.hpp"
 

@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "host/io/captured_stderr.hpp"
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 #include "host/io/mono_source.hpp"
 
 namespace dualeye::live {

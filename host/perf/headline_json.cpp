@@ -2,7 +2,7 @@
 
 #include <fstream>
 
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 #include "host/io/json_text.hpp"
 #include "host/io/number_format.hpp"
 

@@ -4,7 +4,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 #include "host/io/json_text.hpp"
 #include "host/io/number_format.hpp"
 #include "host/io/pose_writer.hpp"

@@ -11,7 +11,7 @@
 
 #include "dualeye/tracker.hpp"
 #include "host/dock/dock_run.hpp"
-#include "host/io/config_file.hpp"
+#include "host/files/config_file.hpp"
 
 namespace dualeye::servo {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "host/io/csv_table.hpp"
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 
 namespace dualeye::servo {
 

@@ -10,8 +10,8 @@
 #include "engine/model/shown.hpp"
 #include "host/dock/control_step.hpp"
 #include "host/dock/dock_setup.hpp"
-#include "host/io/calibration_file.hpp"
-#include "host/io/errors.hpp"
+#include "host/files/calibration_file.hpp"
+#include "dualeye/errors.hpp"
 #include "host/io/image_view.hpp"
 #include "host/servo/generation_governor.hpp"
 

@@ -16,7 +16,7 @@
 
 #include "dualeye/tracker.hpp"
 #include "host/dock/dock_run.hpp"
-#include "host/io/config_file.hpp"
+#include "host/files/config_file.hpp"
 #include "host/live/live_stereo.hpp"
 #include "host/servo/replay_plan.hpp"
 

@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "engine/stats/quantile.hpp"
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 #include "host/io/json_text.hpp"
 #include "host/io/number_format.hpp"
 

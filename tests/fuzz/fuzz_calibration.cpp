@@ -1,10 +1,10 @@
-// Fuzz target: the stereo calibration loader (host/io/calibration_file.hpp), as `track --calib` uses it. The
+// Fuzz target: the stereo calibration loader (host/files/calibration_file.hpp), as `track --calib` uses it. The
 // input is one file, its extension picked from its first character as FileStorage would (< XML, { JSON, else
 // YAML); an input holding a line "%%%%" is two files, passed comma-joined (intrinsics.yml,extrinsics.yml).
 #include <string>
 #include <string_view>
 
-#include "host/io/calibration_file.hpp"
+#include "host/files/calibration_file.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,7 +1,7 @@
-// Fuzz target: the tracker config loader (host/io/config_file.hpp), as `track --config` uses it: over the
+// Fuzz target: the tracker config loader (host/files/config_file.hpp), as `track --config` uses it: over the
 // defaults, and over the papers' preset as gasweep starts it.
 #include "dualeye/config.hpp"
-#include "host/io/config_file.hpp"
+#include "host/files/config_file.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

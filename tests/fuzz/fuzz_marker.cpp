@@ -1,5 +1,5 @@
-// Fuzz target: the marker loader (host/io/marker_file.hpp), as `track --marker` uses it.
-#include "host/io/marker_file.hpp"
+// Fuzz target: the marker loader (host/files/marker_file.hpp), as `track --marker` uses it.
+#include "host/files/marker_file.hpp"
 #include "tests/fuzz/fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

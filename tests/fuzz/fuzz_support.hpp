@@ -10,7 +10,7 @@
 #include <string>
 #include <string_view>
 
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 
 namespace dualeye::fuzz {
 

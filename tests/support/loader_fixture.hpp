@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <string>
 
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 #include "support/expect_error.hpp"
 #include "support/test_support.hpp"
 

@@ -1,4 +1,4 @@
-#include "host/io/config_reader.hpp"
+#include "host/files/config_reader.hpp"
 
 #include <algorithm>
 #include <string>

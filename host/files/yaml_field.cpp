@@ -1,10 +1,10 @@
-#include "host/io/yaml_field.hpp"
+#include "host/files/yaml_field.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "host/io/errors.hpp"
-#include "host/io/text_file.hpp"
+#include "dualeye/errors.hpp"
+#include "host/files/text_file.hpp"
 
 namespace dualeye {
 

@@ -1,4 +1,4 @@
-#include "host/io/storage_xml.hpp"
+#include "host/files/storage_xml.hpp"
 
 #include <algorithm>
 #include <cctype>

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "engine/model/config_key.hpp"
-#include "host/io/yaml_field.hpp"
-#include "host/io/yaml_set.hpp"
+#include "host/files/yaml_field.hpp"
+#include "host/files/yaml_set.hpp"
 
 namespace dualeye {
 

@@ -1,4 +1,4 @@
-#include "host/io/text_file.hpp"
+#include "host/files/text_file.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -6,7 +6,7 @@
 #include <sstream>
 #include <system_error>
 
-#include "host/io/errors.hpp"
+#include "dualeye/errors.hpp"
 
 namespace dualeye {
 namespace {

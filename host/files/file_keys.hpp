@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "engine/model/config_key.hpp"
-#include "host/io/config_file.hpp"
+#include "host/files/config_file.hpp"
 
 namespace dualeye {
 

@@ -1,4 +1,4 @@
-#include "host/io/calibration_file.hpp"
+#include "host/files/calibration_file.hpp"
 
 #include <algorithm>
 #include <array>
@@ -12,10 +12,10 @@
 #include <opencv2/core.hpp>
 #include <yaml-cpp/yaml.h>
 
-#include "host/io/errors.hpp"
-#include "host/io/storage_xml.hpp"
-#include "host/io/text_file.hpp"
-#include "host/io/yaml_field.hpp"
+#include "dualeye/errors.hpp"
+#include "host/files/storage_xml.hpp"
+#include "host/files/text_file.hpp"
+#include "host/files/yaml_field.hpp"
 
 namespace dualeye {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 #include <utility>
 
-#include "host/io/yaml_field.hpp"
+#include "host/files/yaml_field.hpp"
 
 namespace dualeye {
 

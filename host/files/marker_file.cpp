@@ -1,4 +1,4 @@
-#include "host/io/marker_file.hpp"
+#include "host/files/marker_file.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -8,8 +8,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "host/io/errors.hpp"
-#include "host/io/yaml_field.hpp"
+#include "dualeye/errors.hpp"
+#include "host/files/yaml_field.hpp"
 
 #include "engine/model/shown.hpp"
 

@@ -1,4 +1,4 @@
-#include "host/io/file_keys.hpp"
+#include "host/files/file_keys.hpp"
 
 #include "dualeye/camera.hpp"
 #include "engine/model/config_keys.hpp"

@@ -1,4 +1,4 @@
-#include "host/io/config_file.hpp"
+#include "host/files/config_file.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -6,9 +6,9 @@
 
 #include "dualeye/camera.hpp"
 #include "engine/model/config_keys.hpp"
-#include "host/io/config_reader.hpp"
-#include "host/io/errors.hpp"
-#include "host/io/file_keys.hpp"
+#include "host/files/config_reader.hpp"
+#include "dualeye/errors.hpp"
+#include "host/files/file_keys.hpp"
 
 namespace dualeye {
 namespace {
