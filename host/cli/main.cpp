@@ -14,6 +14,7 @@
 
 #include "host/cli/commands.hpp"
 #include "dualeye/errors.hpp"
+#include "dualeye/version.hpp"
 
 namespace {
 
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
 
   CLI::App app{"dualeye: real-time stereo pose tracking of a three-sphere marker (RM-GA, model-based)"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("dualeye ") + dualeye::version(), "print the version and exit");
   std::map<CLI::App*, dualeye::cli::Runner> runners;
   // Each adder creates exactly one subcommand: the newest one is its.
   auto add = [&](dualeye::cli::Runner (*adder)(CLI::App&)) {
@@ -62,6 +64,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     return report(e.what(), 2);

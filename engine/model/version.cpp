@@ -1,0 +1,7 @@
+#include "dualeye/version.hpp"
+
+namespace dualeye {
+
+const char* version() { return DUALEYE_VERSION_STRING; }
+
+}  // namespace dualeye
