@@ -8,6 +8,11 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
+# Every layer also goes into shared objects (libdualeye.so, the Python module), so all code is position
+# independent. -fno-semantic-interposition keeps GCC inlining and calling a library's own functions directly, as
+# it does in an executable: nobody is meant to interpose on dualeye's internals.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(DualeyeSanitize)  # DUALEYE_SANITIZE, DUALEYE_FUZZ: before any target, so every layer is instrumented

@@ -33,13 +33,12 @@ dualeye_host_library(dualeye_hil hil dualeye_dock dualeye_io dualeye_net)
 dualeye_host_library(dualeye_perf perf dualeye_sim dualeye_io Threads::Threads)
 dualeye_host_library(dualeye_analysis analysis dualeye_sim dualeye_io)
 dualeye_host_library(dualeye_baseline baseline dualeye_internal dualeye_opencv)
-# net and mavlink stand outside the engine and OpenCV, and are position independent, so the MAVLink driver
-# plug-in (plugins/mavlink_driver) links them into its shared library. mavlink takes only to_rpy_deg from the
+# net and mavlink stand outside the engine and OpenCV, so the MAVLink driver plug-in (plugins/mavlink_driver)
+# links them into its shared library. mavlink takes only to_rpy_deg from the
 # engine's core; the plug-in's objects do not reach it.
 dualeye_host_library(dualeye_net net)
 target_include_directories(dualeye_net PUBLIC ${PROJECT_SOURCE_DIR})
 dualeye_host_library(dualeye_mavlink mavlink dualeye_net dualeye_core Eigen3::Eigen)
-set_target_properties(dualeye_net dualeye_mavlink PROPERTIES POSITION_INDEPENDENT_CODE ON)
 dualeye_host_library(dualeye_live live dualeye_io Threads::Threads)
 dualeye_host_library(dualeye_servo servo dualeye_dock dualeye_live dualeye_mavlink)
 
