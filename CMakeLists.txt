@@ -28,10 +28,14 @@ find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
 # Layers, each its own CMake file: shaders/ (SPIR-V headers), engine/ (the public library and its parts),
 # host/ (files, video, OpenCV, the simulator, the docking loop, the binary). Only include/ is a public include
 # path; host/, tests/ and bench/ reach the engine's internal headers through dualeye_internal.
+# include/dualeye/version.hpp is generated from the project's version, beside the public headers.
+set(DUALEYE_GENERATED_INCLUDE ${PROJECT_BINARY_DIR}/generated/include)
+configure_file(cmake/version.hpp.in ${DUALEYE_GENERATED_INCLUDE}/dualeye/version.hpp @ONLY)
 add_subdirectory(shaders)
 add_subdirectory(engine)
 add_subdirectory(host)
 add_subdirectory(plugins)
+include(DualeyeInstall)  # libdualeye.so, the install rules and the packages: after the targets they name
 
 option(DUALEYE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 if(DUALEYE_BUILD_BENCH)

@@ -18,10 +18,6 @@
 # it, so the engine computes as it is written wherever its arithmetic runs.
 add_compile_options(-ffp-contract=off)
 
-# include/dualeye/version.hpp is generated from the project's version, beside the public headers.
-set(DUALEYE_GENERATED_INCLUDE ${PROJECT_BINARY_DIR}/generated/include)
-configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in ${DUALEYE_GENERATED_INCLUDE}/dualeye/version.hpp @ONLY)
-
 # A layer sees include/ publicly and the repository root (engine/... internal headers) privately.
 function(dualeye_engine_layer target)
   add_library(${target} STATIC ${ARGN})
