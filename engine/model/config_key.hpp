@@ -39,7 +39,7 @@ std::string rule_text(const Bounds& bounds, bool integer);
 // "islands or wide", "p, p-onoff, pid, sta or plugin".
 std::string words_text(const std::vector<std::string>& words);
 
-// What a key allows beyond its type, and whether the contract (../shared/spec/INTERFACE.md) defines it.
+// What a key allows beyond its type, and whether the contract (docs/interface.md) defines it.
 struct Rule {
   Bounds bounds{};                  // numbers, integers, every number of a list
   std::vector<std::string> words{};  // text: the values allowed; none: any text

@@ -26,7 +26,7 @@ void add_pose(std::vector<Field>& out, const std::string& prefix, const Transfor
   for (const auto& [name, value] : columns) out.push_back({prefix + name, value});
 }
 
-// The one list of columns, in the contract's order, then the extensions (INTERFACE.md: new columns after the
+// The one list of columns, in the contract's order, then the extensions (docs/interface.md: new columns after the
 // contract's); the CSV header and the JSON keys both come from it. docs/config.md says what each one is.
 std::vector<Field> fields(const PoseRow& row) {
   const TrackResult& r = row.result;
