@@ -108,6 +108,20 @@ TEST_F(CalibrationFile, NonFiniteValueNamesTheKey) {
   EXPECT_EQ(error_of<UsageError>([&] { load_calibration(path); }), path + ": key T: non-finite value");
 }
 
+// A stereoCalibrate run with the board's square size in metres gives T in metres: 0.12 read as millimetres would
+// track nothing. The bounds are |T| in [1, 5000] mm; the rig itself (120 mm) sits well inside them.
+TEST_F(CalibrationFile, TranslationThatLooksLikeAnotherUnitIsRejected) {
+  const std::string metres = write(with(calibration_keys(), "T", matrix(3, 1, "-0.12, 0, 0")));
+  EXPECT_EQ(error_of<UsageError>([&] { load_calibration(metres); }),
+            metres + ": key T: baseline 0.12 mm is under 1 mm: the calibration looks like metres; dualeye's is in "
+                     "millimetres (multiply T by 1000)");
+  const std::string too_long = write(with(calibration_keys(), "T", matrix(3, 1, "-120000, 0, 0")));
+  EXPECT_CONTAINS(error_of<UsageError>([&] { load_calibration(too_long); }),
+                  too_long + ": key T: baseline 120000 mm is over 5000 mm: no stereo rig is that wide");
+  for (const char* within : {"-1, 0, 0", "0, 0, 5000"})
+    EXPECT_NO_THROW(load_calibration(write(with(calibration_keys(), "T", matrix(3, 1, within))))) << within;
+}
+
 TEST_F(CalibrationFile, DistortionOfAnUnknownLengthIsRejected) {
   const std::string path = write(with(calibration_keys(), "D2", matrix(1, 3, "0, 0, 0")));
   const std::string message = error_of<UsageError>([&] { load_calibration(path); });

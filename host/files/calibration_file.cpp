@@ -13,6 +13,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "dualeye/errors.hpp"
+#include "host/files/rig_checks.hpp"
+#include "host/files/ros_camera_info.hpp"
 #include "host/files/storage_xml.hpp"
 #include "host/files/text_file.hpp"
 #include "host/files/yaml_field.hpp"
@@ -147,6 +149,18 @@ class CalibrationFiles {
     return std::nullopt;
   }
 
+  // The files as a ROS camera_info pair (left, right) when any of them is one; nullopt when none is.
+  std::optional<std::pair<YamlField, YamlField>> ros_pair() const {
+    const auto is_ros = [](const auto& file) { return is_ros_camera_info(file.second); };
+    const auto ros = std::count_if(files_.begin(), files_.end(), is_ros);
+    if (ros == 0) return std::nullopt;
+    if (files_.size() != 2 || ros != 2)
+      throw UsageError(paths_ + ": a ROS camera_info file describes one camera: give the left and the right camera's "
+                                "files as left.yaml,right.yaml");
+    return std::pair{YamlField::root(files_[0].second, files_[0].first),
+                     YamlField::root(files_[1].second, files_[1].first)};
+  }
+
   Entry require(std::initializer_list<const char*> names) const {
     if (auto entry = find(names)) return *entry;
     std::string key = *names.begin();
@@ -187,21 +201,20 @@ Eigen::Quaterniond read_rotation(const Entry& entry) {
   Eigen::Matrix3d R;
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) R(r, c) = R_file.at(r, c);
-  const double error = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
-  if (error > 1e-3 || R.determinant() < 0)
-    entry.fail("not a rotation matrix (|R^T R - I| = " + std::to_string(error) +
-               ", det = " + std::to_string(R.determinant()) + ")");
+  if (const auto defect = rotation_defect(R)) entry.fail(*defect);
   return canonical(Eigen::Quaterniond(R));
 }
 
 Eigen::Vector3d read_translation(const Entry& entry) {
   const Matrix T = entry.matrix();
   if (T.total() != 3 || (T.rows != 1 && T.cols != 1)) entry.fail("expected 3x1, got " + T.shape());
-  return {T.values[0], T.values[1], T.values[2]};
+  const Eigen::Vector3d T_mm(T.values[0], T.values[1], T.values[2]);
+  if (const auto defect = baseline_defect(
+          T_mm.norm(), "the calibration looks like metres; dualeye's is in millimetres (multiply T by 1000)",
+          "no stereo rig is that wide: dualeye's T is in millimetres (was the board's square size in a smaller unit?)"))
+    entry.fail(*defect);
+  return T_mm;
 }
-
-// Frames larger than this are no camera's; the bound keeps width x height from overflowing downstream.
-constexpr int kMaxImageSide = 1 << 15;
 
 int read_size(const Entry& entry) {
   const int size = positive_integer(entry.node, kMaxImageSide);
@@ -240,6 +253,7 @@ cv::Mat distortion_row(const CameraIntrinsics& camera) {
 
 StereoRig load_calibration(const std::string& paths) {
   const CalibrationFiles files(paths);
+  if (const auto ros = files.ros_pair()) return read_ros_stereo_pair(ros->first, ros->second);
   StereoRig rig;
   rig.left = read_camera(files, "M1", "K1", "D1");
   rig.right = read_camera(files, "M2", "K2", "D2");

@@ -23,6 +23,8 @@ class YamlField {
   // The document's root, read through read_text_file; UsageError "<file>: cannot open/parse: ..." when it cannot
   // be read.
   static YamlField load_file(const std::string& file);
+  // The root of a document `file` holds, parsed already (the calibration loader parses first to tell formats apart).
+  static YamlField root(YAML::Node document, const std::string& file) { return YamlField(std::move(document), file, ""); }
 
   bool present() const { return node_.IsDefined() && !node_.IsNull(); }
 
