@@ -50,6 +50,8 @@ std::string png_claiming(int width, int height, const std::string& real_png) {
   return png + real_png.substr(33, 64);
 }
 
+std::string ros_example(const std::string& file);
+
 class BadInputs : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -78,6 +80,13 @@ class BadInputs : public ::testing::Test {
     test::write_text(t / "binary.yml", png);
     test::write_text(t / "huge-matrix.yml", replaced(calib, "rows: 3", "rows: 200000000"));
     test::write_text(t / "nan-matrix.yml", "M1: [.nan, 0, 320, 0, 800, 240, 0, 0, 1]\n");
+    test::write_text(t / "metres.yml", replaced(calib, "data: [ -150., 5.0000000000000000e-01, 1. ]", "data: [ -0.15, 0.0005, 0.001 ]"));
+    // ROS camera_info pairs: the checked-in one (tests/data/ros), spoilt one key at a time.
+    const std::string ros_left = bytes_of(ros_example("left.yaml")), ros_right = bytes_of(ros_example("right.yaml"));
+    test::write_text(t / "ros-fisheye.yaml", replaced(ros_left, "plumb_bob", "equidistant"));
+    test::write_text(t / "ros-short.yaml", replaced(ros_left, "700.00000, 0.00000, 319.50000", "700.00000, 319.50000"));
+    test::write_text(t / "ros-no-P.yaml", replaced(ros_right, "projection_matrix:", "projection:"));
+    test::write_text(t / "ros-P-in-mm.yaml", replaced(ros_right, "-104.47153", "-104471.53"));
     test::write_text(t / "empty.yml", "");
     test::write_text(t / "bad.xml", "<?xml version=\"1.0\"?>\n<opencv_storage>\n<M1>3</M2>\n</opencv_storage>\n");
     test::write_text(t / "overlap.yml",
@@ -152,6 +161,8 @@ std::string pair_of(const std::string& name) {
   return "--left '{tmp}/" + name + "/left/%04d.png' --right '{tmp}/" + name + "/right/%04d.png'";
 }
 
+std::string ros_example(const std::string& file) { return (test::tests_dir() / "data" / "ros" / file).string(); }
+
 std::vector<Row> rows() {
   std::vector<Row> r;
   // Calibrations: every reproducer found from outside, then what a parser must survive.
@@ -179,6 +190,19 @@ std::vector<Row> rows() {
   r.push_back({"calib missing", track("", "{tmp}/nope.yml"), 2, "nope.yml: cannot open/parse: no such file"});
   r.push_back({"calib is a folder", track("", "{tmp}"), 2, "cannot open/parse: no such file or not readable"});
   r.push_back({"calib second missing", track("", "{seq}/calib.yml,{tmp}/nope.yml"), 2, "nope.yml: cannot open/parse"});
+  r.push_back({"calib T in metres", track("", "{tmp}/metres.yml"), 2,
+               "metres.yml: key T: baseline 0.150004 mm is under 1 mm: the calibration looks like metres"});
+  r.push_back({"calib ROS pair swapped", track("", ros_example("right.yaml") + "," + ros_example("left.yaml")), 2,
+               "right.yaml: projection_matrix: the first camera's P has an offset"});
+  r.push_back({"calib ROS unknown model", track("", "{tmp}/ros-fisheye.yaml," + ros_example("right.yaml")), 2,
+               "ros-fisheye.yaml: distortion_model: unsupported distortion model 'equidistant'"});
+  r.push_back({"calib ROS data length", track("", "{tmp}/ros-short.yaml," + ros_example("right.yaml")), 2,
+               "ros-short.yaml: camera_matrix.data: has 8 values, rows x cols = 3x3 needs 9"});
+  r.push_back({"calib ROS missing key", track("", ros_example("left.yaml") + ",{tmp}/ros-no-P.yaml"), 2,
+               "ros-no-P.yaml: projection_matrix: missing"});
+  r.push_back({"calib ROS P in mm", track("", ros_example("left.yaml") + ",{tmp}/ros-P-in-mm.yaml"), 2,
+               "ros-P-in-mm.yaml: projection_matrix: baseline 150004 mm is over 5000 mm"});
+  r.push_back({"calib one ROS file", track("", ros_example("left.yaml")), 2, "a ROS camera_info file describes one camera"});
   r.push_back({"calib wrong image size", track("", "{seq}/calib.yml", "{seq}/marker.yml", "--sbs '{tmp}/half.png'"),
                2, "do not match the frames"});
 

@@ -9,6 +9,7 @@
 
 #include "dualeye/errors.hpp"
 #include "dualeye/files.hpp"
+#include "host/sim/scene.hpp"
 #include "support/expect_error.hpp"
 #include "support/ros_pair.hpp"
 #include "support/test_support.hpp"
@@ -61,6 +62,21 @@ class RosCameraInfo : public ::testing::Test {
 TEST_F(RosCameraInfo, RigFromThePairIsTheRigItWasRectifiedFrom) {
   const StereoRig truth = truth_rig();
   expect_same_rig(load_calibration(write_pair(test::ros_pair_of(truth))), truth);
+}
+
+// tests/data/ros: the pool scenario's rig as camera_calibration writes it, 5 decimals, so the extrinsics come back
+// to within what 5 decimals of R and P hold (1e-5 of a 150 mm baseline, 1e-5 rad).
+TEST_F(RosCameraInfo, ExamplePairInTestDataIsThePoolRig) {
+  const std::string data = (test::tests_dir() / "data" / "ros").string();
+  const StereoRig rig = load_calibration(data + "/left.yaml," + data + "/right.yaml");
+  const StereoRig pool = sim::default_scene().rig;
+  EXPECT_EQ(rig.left.fx_px, pool.left.fx_px);
+  EXPECT_EQ(rig.right.cy_px, pool.right.cy_px);
+  EXPECT_EQ(rig.right.distortion, pool.right.distortion);
+  EXPECT_EQ(rig.left.width_px, 640);
+  EXPECT_LT((rig.T_right_left.translation_mm - pool.T_right_left.translation_mm).norm(), 5e-3)
+      << rig.T_right_left.translation_mm.transpose();
+  EXPECT_LT(rotation_angle_deg(rig.T_right_left.rotation, pool.T_right_left.rotation) * M_PI / 180, 2e-5);
 }
 
 TEST_F(RosCameraInfo, RationalPolynomialKeepsItsEightCoefficients) {
