@@ -1,6 +1,7 @@
 // Fuzz target: the stereo calibration loader (host/files/calibration_file.hpp), as `track --calib` uses it. The
 // input is one file, its extension picked from its first character as FileStorage would (< XML, { JSON, else
-// YAML); an input holding a line "%%%%" is two files, passed comma-joined (intrinsics.yml,extrinsics.yml).
+// YAML); an input holding a line "%%%%" is two files, passed comma-joined (intrinsics.yml,extrinsics.yml, or a
+// ROS camera_info pair left.yaml,right.yaml).
 #include <string>
 #include <string_view>
 

@@ -22,6 +22,9 @@ awk '/^R:/ {print "%%%%"; print "%YAML:1.0"; print "---"} {print}' "$work/render
 g++ -std=c++17 -O1 -I/usr/include/opencv4 "$here/opencv_seeds.cpp" -o "$work/opencv_seeds" \
   -lopencv_imgcodecs -lopencv_imgproc -lopencv_core
 "$work/opencv_seeds" "$work/render/calib.yml" "$work/render/left/0000.png" "$corpus"
+# The ROS camera_info pair of the same rig (tests/data/ros), joined as two files.
+{ cat "$root/tests/data/ros/left.yaml"; echo "%%%%"; cat "$root/tests/data/ros/right.yaml"; } \
+  > "$corpus/calibration/ros-camera-info-pair.yml"
 
 # Marker: the one render writes.
 cp "$work/render/marker.yml" "$corpus/marker/rgb-three-sphere.yml"
