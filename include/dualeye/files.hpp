@@ -16,8 +16,10 @@
 namespace dualeye {
 
 // A stereo calibration: one OpenCV FileStorage file (YAML, XML or JSON: M1 D1 M2 D2 R T, T in mm), two joined by
-// a comma (intrinsics.yml,extrinsics.yml), or a pair of ROS camera_info files (left.yaml,right.yaml; the
-// baseline from the right camera's P). Image sizes are 0 when the file has none: check_image_size fills them.
+// a comma (intrinsics.yml,extrinsics.yml), or a pair of ROS camera_info files (left.yaml,right.yaml, told apart by
+// their camera_matrix/projection_matrix keys; in metres, converted to mm; the baseline from the right camera's
+// P). A baseline outside [1, 5000] mm is a UsageError (a calibration in another unit). docs/calibration.md has
+// both formats. Image sizes are 0 when the file has none: check_image_size fills them.
 // T_H_cam is default_T_H_cam(); a config file's rig.T_H_cam replaces it (load_tracker_setup).
 StereoRig load_calibration(const std::string& paths);
 
