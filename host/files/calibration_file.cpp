@@ -178,13 +178,7 @@ CameraIntrinsics read_camera(const CalibrationFiles& files, const char* matrix_k
   const Entry matrix_entry = files.require({matrix_key, alias_key});
   const Matrix M = matrix_entry.matrix_of_shape(3, 3);
   CameraIntrinsics camera;
-  camera.fx_px = M.at(0, 0);
-  camera.fy_px = M.at(1, 1);
-  camera.cx_px = M.at(0, 2);
-  camera.cy_px = M.at(1, 2);
-  if (!(camera.fx_px > 0 && camera.fy_px > 0))
-    matrix_entry.fail("focal lengths must be > 0, got fx " + std::to_string(camera.fx_px) + ", fy " +
-                      std::to_string(camera.fy_px));
+  if (const auto defect = set_pinhole(M.values, camera)) matrix_entry.fail(*defect);
 
   const Entry distortion_entry = files.require({distortion_key});
   const Matrix D = distortion_entry.matrix();

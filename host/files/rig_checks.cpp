@@ -17,6 +17,15 @@ std::string short_number(double x) {
 
 }  // namespace
 
+std::optional<std::string> set_pinhole(const std::vector<double>& K_row_major, CameraIntrinsics& camera) {
+  camera.fx_px = K_row_major.at(0);
+  camera.fy_px = K_row_major.at(4);
+  camera.cx_px = K_row_major.at(2);
+  camera.cy_px = K_row_major.at(5);
+  if (camera.fx_px > 0 && camera.fy_px > 0) return std::nullopt;
+  return "focal lengths must be > 0, got fx " + std::to_string(camera.fx_px) + ", fy " + std::to_string(camera.fy_px);
+}
+
 std::optional<std::string> rotation_defect(const Eigen::Matrix3d& R) {
   const double error = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   if (error <= 1e-3 && R.determinant() > 0) return std::nullopt;

@@ -1,12 +1,15 @@
-// What every calibration format must meet once read into dualeye's units: a proper rotation, a baseline in
-// millimetres, an image size a camera can have. Shared by the OpenCV FileStorage and ROS camera_info readers, so
+// What every calibration format must meet once read into dualeye's units: a pinhole camera, a proper rotation, a
+// baseline in millimetres, an image size a camera can have. Shared by the OpenCV FileStorage and ROS camera_info readers, so
 // both refuse the same rigs.
 #pragma once
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
+
+#include "dualeye/camera.hpp"
 
 namespace dualeye {
 
@@ -18,6 +21,10 @@ inline constexpr int kMaxImageSide = 1 << 15;
 // would otherwise track nothing, silently.
 inline constexpr double kMinBaselineMm = 1;
 inline constexpr double kMaxBaselineMm = 5000;
+
+// The camera's fx, fy, cx, cy from a 3x3 camera matrix (its 9 values row-major); nullopt, or what is wrong (a
+// focal length not > 0).
+std::optional<std::string> set_pinhole(const std::vector<double>& K_row_major, CameraIntrinsics& camera);
 
 // nullopt for a rotation matrix (|R^T R - I| <= 1e-3, det > 0); else what is wrong with it, for the message.
 std::optional<std::string> rotation_defect(const Eigen::Matrix3d& R);

@@ -1,6 +1,5 @@
 #include "host/files/ros_camera_info.hpp"
 
-#include <cmath>
 #include <string>
 #include <vector>
 
@@ -66,13 +65,7 @@ CameraIntrinsics read_intrinsics(const YamlField& file) {
   const YamlField K_field = file["camera_matrix"];
   const RosMatrix K = read_matrix_of_shape(K_field, 3, 3);
   CameraIntrinsics camera;
-  camera.fx_px = K.at(0, 0);
-  camera.fy_px = K.at(1, 1);
-  camera.cx_px = K.at(0, 2);
-  camera.cy_px = K.at(1, 2);
-  if (!(camera.fx_px > 0 && camera.fy_px > 0))
-    K_field.fail("focal lengths must be > 0, got fx " + std::to_string(camera.fx_px) + ", fy " +
-                 std::to_string(camera.fy_px));
+  if (const auto defect = set_pinhole(K.data, camera)) K_field.fail(*defect);
   const std::size_t expected = coefficients_of(file["distortion_model"]);
   const YamlField D_field = file["distortion_coefficients"];
   const RosMatrix D = read_matrix(D_field);
