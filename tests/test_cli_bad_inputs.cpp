@@ -80,7 +80,8 @@ class BadInputs : public ::testing::Test {
     test::write_text(t / "binary.yml", png);
     test::write_text(t / "huge-matrix.yml", replaced(calib, "rows: 3", "rows: 200000000"));
     test::write_text(t / "nan-matrix.yml", "M1: [.nan, 0, 320, 0, 800, 240, 0, 0, 1]\n");
-    test::write_text(t / "metres.yml", replaced(calib, "data: [ -150., 5.0000000000000000e-01, 1. ]", "data: [ -0.15, 0.0005, 0.001 ]"));
+    test::write_text(t / "metres.yml",
+                     replaced(calib, "data: [ -150., 5.0000000000000000e-01, 1. ]", "data: [ -0.15, 0.0005, 0.001 ]"));
     // ROS camera_info pairs: the checked-in one (tests/data/ros), spoilt one key at a time.
     const std::string ros_left = bytes_of(ros_example("left.yaml")), ros_right = bytes_of(ros_example("right.yaml"));
     test::write_text(t / "ros-fisheye.yaml", replaced(ros_left, "plumb_bob", "equidistant"));
@@ -202,7 +203,8 @@ std::vector<Row> rows() {
                "ros-no-P.yaml: projection_matrix: missing"});
   r.push_back({"calib ROS P in mm", track("", ros_example("left.yaml") + ",{tmp}/ros-P-in-mm.yaml"), 2,
                "ros-P-in-mm.yaml: projection_matrix: baseline 150004 mm is over 5000 mm"});
-  r.push_back({"calib one ROS file", track("", ros_example("left.yaml")), 2, "a ROS camera_info file describes one camera"});
+  r.push_back({"calib one ROS file", track("", ros_example("left.yaml")), 2,
+               "a ROS camera_info file describes one camera"});
   r.push_back({"calib wrong image size", track("", "{seq}/calib.yml", "{seq}/marker.yml", "--sbs '{tmp}/half.png'"),
                2, "do not match the frames"});
 

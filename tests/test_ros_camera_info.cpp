@@ -136,24 +136,34 @@ TEST_F(RosCameraInfo, EveryBadPairIsOneLineNamingFileAndKey) {
   struct Row {
     std::string name, left, right, order, expected;
   };
+  const std::string K = "[800, 0, 320, 0, 800, 240, 0, 0, 1]", I = "[1, 0, 0, 0, 1, 0, 0, 0, 1]";
   const std::vector<Row> rows = {
-      {"swapped", left, right, "rl", "r.yaml: projection_matrix: the first camera's P has an offset (Tx/fx' = -0.120000 m)"},
-      {"right Tx > 0", left, replaced(right, "-96", "96"), "lr", "r.yaml: projection_matrix: Tx > 0 puts the second camera 0.120000 m left of the first: the pair looks swapped"},
+      {"swapped", left, right, "rl",
+       "r.yaml: projection_matrix: the first camera's P has an offset (Tx/fx' = -0.120000 m)"},
+      {"right Tx > 0", left, replaced(right, "-96", "96"), "lr",
+       "r.yaml: projection_matrix: Tx > 0 puts the second camera 0.120000 m left of the first: the pair looks "
+       "swapped"},
       {"P in millimetres", left, replaced(right, "-96", "-96000"), "lr",
-       "r.yaml: projection_matrix: baseline 120000 mm is over 5000 mm: ROS camera_info is in metres (REP 103) and this P looks like millimetres (divide Tx by 1000)"},
-      {"baseline 0", left, replaced(right, "-96", "0"), "lr", "r.yaml: projection_matrix: baseline 0 mm is under 1 mm"},
+       "r.yaml: projection_matrix: baseline 120000 mm is over 5000 mm: ROS camera_info is in metres (REP 103) and "
+       "this P looks like millimetres (divide Tx by 1000)"},
+      {"baseline 0", left, replaced(right, "-96", "0"), "lr",
+       "r.yaml: projection_matrix: baseline 0 mm is under 1 mm"},
       {"unknown model", replaced(left, "plumb_bob", "equidistant"), right, "lr",
        "l.yaml: distortion_model: unsupported distortion model 'equidistant' (plumb_bob or rational_polynomial)"},
       {"model without its coefficients", left, replaced(right, "plumb_bob", "rational_polynomial"), "lr",
        "r.yaml: distortion_coefficients: distortion_model rational_polynomial has 8 coefficients, got 1x5"},
-      {"data shorter than rows x cols", replaced(left, "[800, 0, 320, 0, 800, 240, 0, 0, 1]", "[800, 0, 320, 0, 800, 240, 0, 0]"), right, "lr",
+      {"data shorter than rows x cols", replaced(left, K, "[800, 0, 320, 0, 800, 240, 0, 0]"), right, "lr",
        "l.yaml: camera_matrix.data: has 8 values, rows x cols = 3x3 needs 9"},
-      {"missing key", left, replaced(right, "rectification_matrix:", "rectification:"), "lr", "r.yaml: rectification_matrix: missing"},
-      {"missing model", replaced(left, "distortion_model: plumb_bob\n", ""), right, "lr", "l.yaml: distortion_model: missing"},
-      {"non-finite", left, replaced(right, "[0, 0, 0, 0, 0]", "[0, .nan, 0, 0, 0]"), "lr", "r.yaml: distortion_coefficients.data[1]: non-finite value"},
-      {"not a rotation", replaced(left, "[1, 0, 0, 0, 1, 0, 0, 0, 1]", "[1, 0, 0, 0, 1, 0, 0, 0, -1]"), right, "lr",
+      {"missing key", left, replaced(right, "rectification_matrix:", "rectification:"), "lr",
+       "r.yaml: rectification_matrix: missing"},
+      {"missing model", replaced(left, "distortion_model: plumb_bob\n", ""), right, "lr",
+       "l.yaml: distortion_model: missing"},
+      {"non-finite", left, replaced(right, "[0, 0, 0, 0, 0]", "[0, .nan, 0, 0, 0]"), "lr",
+       "r.yaml: distortion_coefficients.data[1]: non-finite value"},
+      {"not a rotation", replaced(left, I, "[1, 0, 0, 0, 1, 0, 0, 0, -1]"), right, "lr",
        "l.yaml: rectification_matrix: not a rotation matrix"},
-      {"4x3 P", left, replaced(right, "rows: 3\n  cols: 4", "rows: 4\n  cols: 3"), "lr", "r.yaml: projection_matrix: expected 3x4, got 4x3"},
+      {"4x3 P", left, replaced(right, "rows: 3\n  cols: 4", "rows: 4\n  cols: 3"), "lr",
+       "r.yaml: projection_matrix: expected 3x4, got 4x3"},
       {"no image size", replaced(left, "image_width: 640\n", ""), right, "lr", "l.yaml: image_width: missing"},
   };
   for (const Row& row : rows) {

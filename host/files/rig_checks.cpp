@@ -29,10 +29,12 @@ std::optional<std::string> set_pinhole(const std::vector<double>& K_row_major, C
 std::optional<std::string> rotation_defect(const Eigen::Matrix3d& R) {
   const double error = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   if (error <= 1e-3 && R.determinant() > 0) return std::nullopt;
-  return "not a rotation matrix (|R^T R - I| = " + std::to_string(error) + ", det = " + std::to_string(R.determinant()) + ")";
+  const std::string det = std::to_string(R.determinant());
+  return "not a rotation matrix (|R^T R - I| = " + std::to_string(error) + ", det = " + det + ")";
 }
 
-std::optional<std::string> baseline_defect(double baseline_mm, const std::string& if_short, const std::string& if_long) {
+std::optional<std::string> baseline_defect(double baseline_mm, const std::string& if_short,
+                                           const std::string& if_long) {
   const std::string baseline = "baseline " + short_number(baseline_mm) + " mm is ";
   if (baseline_mm < kMinBaselineMm) return baseline + "under " + short_number(kMinBaselineMm) + " mm: " + if_short;
   if (baseline_mm > kMaxBaselineMm) return baseline + "over " + short_number(kMaxBaselineMm) + " mm: " + if_long;

@@ -1,6 +1,6 @@
 // What every calibration format must meet once read into dualeye's units: a pinhole camera, a proper rotation, a
-// baseline in millimetres, an image size a camera can have. Shared by the OpenCV FileStorage and ROS camera_info readers, so
-// both refuse the same rigs.
+// baseline in millimetres, an image size a camera can have. Shared by the OpenCV FileStorage and ROS camera_info
+// readers, so both refuse the same rigs.
 #pragma once
 
 #include <optional>

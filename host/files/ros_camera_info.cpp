@@ -48,7 +48,8 @@ RosMatrix read_matrix_of_shape(const YamlField& field, int rows, int cols) {
 
 int read_size(const YamlField& field) {
   const long long size = field.integer();
-  if (size < 1 || size > kMaxImageSide) field.fail("expected a positive integer up to " + std::to_string(kMaxImageSide));
+  if (size < 1 || size > kMaxImageSide)
+    field.fail("expected a positive integer up to " + std::to_string(kMaxImageSide));
   return static_cast<int>(size);
 }
 
@@ -134,7 +135,8 @@ StereoRig read_ros_stereo_pair(const YamlField& left, const YamlField& right) {
   // camera's file, given first.
   if (const Eigen::Vector3d t_left = read_projection_offset_m(left); t_left.norm() != 0)
     left["projection_matrix"].fail("the first camera's P has an offset (Tx/fx' = " + metres(t_left.x()) +
-                                   "): this is a right camera's file; the pair looks swapped (give left.yaml,right.yaml)");
+                                   "): this is a right camera's file; the pair looks swapped "
+                                   "(give left.yaml,right.yaml)");
   const Eigen::Vector3d t_rect = read_projection_offset_m(right);
   const YamlField right_P = right["projection_matrix"];
   if (t_rect.x() > 0)

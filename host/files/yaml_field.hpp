@@ -24,7 +24,9 @@ class YamlField {
   // be read.
   static YamlField load_file(const std::string& file);
   // The root of a document `file` holds, parsed already (the calibration loader parses first to tell formats apart).
-  static YamlField root(YAML::Node document, const std::string& file) { return YamlField(std::move(document), file, ""); }
+  static YamlField root(YAML::Node document, const std::string& file) {
+    return YamlField(std::move(document), file, "");
+  }
 
   bool present() const { return node_.IsDefined() && !node_.IsNull(); }
 
