@@ -106,5 +106,17 @@ TEST(InterfaceDoc, ASectionRunsToTheNextHeadingOfItsLevel) {
   EXPECT_EQ(section_of(page, "doc"), "");
 }
 
+// The binary's version is the newest one the CHANGELOG describes: a release bumped in CMakeLists.txt without its
+// entry, or an entry without the bump, fails here.
+TEST(Changelog, NewestEntryIsTheBinarysVersion) {
+  const std::string log = test::read_text((test::tests_dir().parent_path() / "CHANGELOG.md").string());
+  std::smatch newest;
+  ASSERT_TRUE(std::regex_search(log, newest, std::regex("\\n## \\[([0-9]+\\.[0-9]+\\.[0-9]+)\\]")))
+      << "CHANGELOG.md has no '## [x.y.z]' entry";
+  const test::CommandResult version = run_dualeye("--version");
+  ASSERT_EQ(version.exit_code, 0) << version.err;
+  EXPECT_EQ(version.out, "dualeye " + newest[1].str() + "\n");
+}
+
 }  // namespace
 }  // namespace dualeye
