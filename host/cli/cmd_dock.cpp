@@ -29,38 +29,12 @@ namespace dualeye::cli {
 namespace {
 
 struct DockOptions {
-  std::string scenario = "pool-docking", out = "dock-out", backend, config, vehicle, law;
+  std::string scenario = "pool-docking", out = "dock-out";
+  dock::DockChoices choices;
   int runs = 1;
-  std::uint64_t seed = 1;
   int threads = 0;
-  double duration_s = 0;
   bool video = false;
 };
-
-dock::DockSettings settings_from(const DockOptions& o) {
-  dock::DockSettings settings;
-  if (!o.config.empty()) dock::apply_config_file(settings, o.config);
-  if (!o.backend.empty()) settings.tracker.backend = o.backend;
-  if (!o.vehicle.empty()) settings.vehicle = o.vehicle;
-  if (!o.law.empty()) {
-    settings.control.law = o.law;
-    settings.law_from_user = true;
-  }
-  settings.seed = o.seed;
-  settings.duration_s = o.duration_s;
-  return settings;
-}
-
-std::string describe(const dock::DockOutcome& run) {
-  char text[160];
-  if (run.docked)
-    std::snprintf(text, sizeof text, "docked at %.1f s, rod %.1f mm off the hole's axis", run.time_to_dock_s,
-                  run.final_error_mm);
-  else
-    std::snprintf(text, sizeof text, "not docked (%s: %s), %.0f mm from the setpoint", to_string(run.final_state),
-                  run.final_reason.c_str(), run.final_error_mm);
-  return text;
-}
 
 // One run into `dir`. progress_line: a per-frame progress line (single runs only).
 dock::DockOutcome run_one(const dock::DockScenario& scenario, const dock::DockSettings& settings,
@@ -86,7 +60,7 @@ dock::DockOutcome run_one(const dock::DockScenario& scenario, const dock::DockSe
   });
   if (progress) progress->finish(outcome.frames);
   write_figure_png(report.figure(scenario.name + " (seed " + std::to_string(settings.seed) + "): " +
-                                 describe(outcome)),
+                                 dock::describe(outcome)),
                    (dir / "report.png").string());
   return outcome;
 }
@@ -106,7 +80,7 @@ void run_many(const DockOptions& o, const dock::DockScenario& scenario, const do
     for (int i = next++; i < o.runs; i = next++) {
       try {
         dock::DockSettings settings = base;
-        settings.seed = o.seed + i;
+        settings.seed = o.choices.seed + i;
         const auto dir = make_output_dir(out / ("run-" + std::to_string(settings.seed)));
         std::string controller;
         const dock::DockOutcome outcome = run_one(scenario, settings, dir, o.video, false, &controller);
@@ -114,7 +88,7 @@ void run_many(const DockOptions& o, const dock::DockScenario& scenario, const do
         summary.runs[i] = outcome;
         summary.controller = controller;
         std::fprintf(stderr, "\nseed %llu: %s\n", static_cast<unsigned long long>(settings.seed),
-                     describe(outcome).c_str());
+                     dock::describe(outcome).c_str());
         progress.update(++finished);
       } catch (...) {
         const std::lock_guard<std::mutex> guard(lock);
@@ -141,15 +115,15 @@ void print_stats(const std::string& scenario, const std::vector<dock::DockOutcom
 
 int run_dock(const DockOptions& o) {
   const dock::DockScenario& scenario = dock::find_dock_scenario(o.scenario);
-  const dock::DockSettings base = settings_from(o);
+  const dock::DockSettings base = dock::dock_settings(o.choices);
   const std::filesystem::path out = make_output_dir(o.out);
   dock::DockSummary summary;
   summary.scenario = scenario.name;
   summary.vehicle = base.vehicle.empty() ? scenario.vehicle : base.vehicle;
-  summary.seed = o.seed;
+  summary.seed = o.choices.seed;
   if (o.runs == 1) {
     summary.runs.push_back(run_one(scenario, base, out, o.video, true, &summary.controller));
-    std::printf("%s: %s\n", scenario.name.c_str(), describe(summary.runs.back()).c_str());
+    std::printf("%s: %s\n", scenario.name.c_str(), dock::describe(summary.runs.back()).c_str());
   } else {
     run_many(o, scenario, base, out, summary);
     print_stats(scenario.name, summary.runs);
@@ -167,16 +141,16 @@ Runner add_dock_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("dock", "closed-loop docking simulation: the vehicle sees the marker and docks");
   cmd->add_option("--scenario", o->scenario, "scenario name (see `dualeye scenarios`)")->capture_default_str();
   cmd->add_option("--out", o->out, "output folder, created if missing")->capture_default_str();
-  cmd->add_option("--backend", o->backend, "fitness backend (auto | cpu | reference | simd | vulkan)");
+  cmd->add_option("--backend", o->choices.backend, "fitness backend (auto | cpu | reference | simd | vulkan)");
   cmd->add_option("--runs", o->runs, "number of seeded runs (seeds S..S+N-1)")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
-  cmd->add_option("--seed", o->seed, "seed of the first run: start pose, station, noise, GA")->capture_default_str();
-  cmd->add_option("--config", o->config, "config YAML: tracker keys plus control, docking, vehicle");
-  cmd->add_option("--vehicle", o->vehicle, "vehicle profile (papers-rov | bluerov2); default: the scenario's");
-  cmd->add_option("--law", o->law, "control law (p | p-onoff | pid | sta | plugin); default: the scenario's");
+  cmd->add_option("--seed", o->choices.seed, "seed of the first run: start pose, station, noise, GA")->capture_default_str();
+  cmd->add_option("--config", o->choices.config, "config YAML: tracker keys plus control, docking, vehicle");
+  cmd->add_option("--vehicle", o->choices.vehicle, "vehicle profile (papers-rov | bluerov2); default: the scenario's");
+  cmd->add_option("--law", o->choices.law, "control law (p | p-onoff | pid | sta | plugin); default: the scenario's");
   cmd->add_option("--threads", o->threads, "parallel runs for --runs (default: all cores)")->check(CLI::Range(1, 256));
-  cmd->add_option("--duration", o->duration_s, "longest run in seconds (default: the scenario's)")
+  cmd->add_option("--duration", o->choices.duration_s, "longest run in seconds (default: the scenario's)")
       ->check(positive_up_to(kMaxDockDurationS));
   cmd->add_flag("--video", o->video, "also write video.avi: the stereo view with the estimated model drawn");
   return [o] { return run_dock(*o); };

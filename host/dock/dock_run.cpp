@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <future>
 #include <optional>
 #include <string>
@@ -155,6 +156,17 @@ DockOutcome DockRun::run(const FrameSink& sink) {
   m.conclude(outcome, frame, dt, world.truth);
   outcome.wall_s = ms_since(wall_start) / 1000.0;
   return outcome;
+}
+
+std::string describe(const DockOutcome& outcome) {
+  char text[160];
+  if (outcome.docked)
+    std::snprintf(text, sizeof text, "docked at %.1f s, rod %.1f mm off the hole's axis", outcome.time_to_dock_s,
+                  outcome.final_error_mm);
+  else
+    std::snprintf(text, sizeof text, "not docked (%s: %s), %.0f mm from the setpoint", to_string(outcome.final_state),
+                  outcome.final_reason.c_str(), outcome.final_error_mm);
+  return text;
 }
 
 }  // namespace dualeye::dock

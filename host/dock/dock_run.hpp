@@ -73,6 +73,10 @@ struct DockOutcome {
   double wall_s = 0;
 };
 
+// The outcome in one line, as `dualeye dock` prints it: "docked at 7.0 s, rod 2.8 mm off the hole's axis", or
+// "not docked (servo: ...), 40 mm from the setpoint".
+std::string describe(const DockOutcome& outcome);
+
 // Stand-ins for the controller and the driver the settings would make (tests, a program that embeds the loop):
 // a null member keeps what the settings make.
 struct DockParts {

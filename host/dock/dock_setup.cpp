@@ -33,6 +33,20 @@ ConfigFile apply_config_file(DockSettings& settings, const std::string& path) {
   return file;
 }
 
+DockSettings dock_settings(const DockChoices& choices) {
+  DockSettings settings;
+  if (!choices.config.empty()) apply_config_file(settings, choices.config);
+  if (!choices.backend.empty()) settings.tracker.backend = choices.backend;
+  if (!choices.vehicle.empty()) settings.vehicle = choices.vehicle;
+  if (!choices.law.empty()) {
+    settings.control.law = choices.law;
+    settings.law_from_user = true;
+  }
+  settings.seed = choices.seed;
+  settings.duration_s = choices.duration_s;
+  return settings;
+}
+
 Eigen::Vector3d dock_rod_tip_H_mm(const StationGeometry& station, const DockingParams& params) {
   Setpoint dock_setpoint = params.servo;
   dock_setpoint.x_mm = params.dock_x_mm;

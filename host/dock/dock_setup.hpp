@@ -2,6 +2,7 @@
 // naming the key or option, when a setting is unusable (dock_run.hpp).
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,6 +17,19 @@
 #include "host/sim/vehicle.hpp"
 
 namespace dualeye::dock {
+
+// What a dock run takes from its caller (`dualeye dock`'s options, the Python module's run_dock arguments);
+// an empty text keeps the config's or else the scenario's choice.
+struct DockChoices {
+  std::string config;   // config YAML: tracker keys plus control, docking, vehicle ("": the defaults)
+  std::string backend;  // the tracker's fitness backend
+  std::string vehicle;  // vehicle profile
+  std::string law;      // control law
+  std::uint64_t seed = 1;
+  double duration_s = 0;  // > 0: the longest run, s
+};
+// The settings the choices make (apply_config_file's UsageError for an unusable config).
+DockSettings dock_settings(const DockChoices& choices);
 
 // The tracker, control, docking, vehicle and driver keys of the config file at `path` (load_config's
 // UsageError when it is unusable), over the settings' defaults; returns the whole file (its servo keys).

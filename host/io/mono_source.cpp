@@ -1,25 +1,21 @@
 #include "host/io/mono_source.hpp"
 
-#include <array>
 #include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <regex>
-#include <string_view>
 #include <utility>
 
 #include <opencv2/core/utils/logger.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "host/io/captured_stderr.hpp"
 #include "host/io/gstreamer_pipeline.hpp"
+#include "host/io/image_file.hpp"
 #include "dualeye/errors.hpp"
 
 namespace dualeye {
@@ -29,25 +25,6 @@ std::string reason(const std::string& library_line) { return library_line.empty(
 
 // Longer paths than the system's own limit cannot name a file; checked before any pattern is matched.
 constexpr std::size_t kMaxSourceLength = 4096;
-
-// Frames larger than this (8192 x 8192) are no camera's; OpenCV's own default limit (2^30 pixels) would let a
-// 20 kB PNG header ask for gigabytes before its data is found to be missing.
-constexpr const char* kMaxImagePixels = "67108864";
-
-// The image formats a camera or a renderer writes. Anything else is refused by its first bytes, so a file of
-// another kind never reaches one of the many decoders imread would try (a fuzzed file with "DICM" at byte 128
-// kept OpenCV's DICOM decoder busy for over 10 s). The signatures are whole, as OpenCV's decoders for these
-// formats check them, and those come before the others in its search, so imread picks one of these.
-bool is_known_image(const std::string& path) {
-  std::array<char, 8> head{};
-  std::ifstream(path, std::ios::binary).read(head.data(), head.size());
-  const std::string_view h(head.data(), head.size());
-  const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
-  return h.starts_with(std::string_view("\x89PNG\r\n\x1a\n", 8)) || h.starts_with("\xff\xd8\xff") ||
-         h.starts_with("BM") || h.starts_with(std::string_view("II*\0", 4)) ||
-         h.starts_with(std::string_view("MM\0*", 4)) ||
-         (h[0] == 'P' && h[1] >= '1' && h[1] <= '6' && space(h[2]));  // PBM, PGM, PPM
-}
 
 // A printf pattern of image files read with imread, rather than OpenCV's CAP_IMAGES, which ends silently at
 // a missing or corrupt file. The stream ends after the last file of the pattern in its folder: a missing file
@@ -66,7 +43,6 @@ class ImageSequence final : public MonoSource {
     first_ = first.value_or(exists(0) ? 0 : 1);
     while (exists(first_ + count_)) ++count_;
     last_ = last_index();
-    ::setenv("OPENCV_IO_MAX_IMAGE_PIXELS", kMaxImagePixels, 0);  // read by OpenCV at its first decode
   }
 
   bool grab(long frame) override {
@@ -75,12 +51,9 @@ class ImageSequence final : public MonoSource {
     return false;
   }
   cv::Mat retrieve(long frame) override {
-    const std::string path = file(first_ + frame);
-    if (!is_known_image(path)) fail(frame, "is not a PNG, JPEG, BMP, TIFF or PNM image");
-    CapturedStderr library_lines;  // libpng and imread print their own complaints
-    cv::Mat image = cv::imread(path, cv::IMREAD_COLOR);  // always 8-bit BGR
-    if (image.empty()) fail(frame, "cannot be decoded" + reason(library_lines.first_line()));
-    return image;
+    ImageFile read = read_image_file(file(first_ + frame));
+    if (!read.problem.empty()) fail(frame, read.problem);
+    return read.image;
   }
   double fps() const override { return 0; }
   long frame_count() const override { return count_; }
