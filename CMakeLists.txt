@@ -43,3 +43,9 @@ if(DUALEYE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# After tests/: the Python package's tests join the same ctest suite (python/CMakeLists.txt).
+option(DUALEYE_BUILD_PYTHON "Build the Python package dualeye (pybind11)" ON)
+if(DUALEYE_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
