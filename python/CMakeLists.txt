@@ -28,14 +28,18 @@ install(DIRECTORY ${DUALEYE_PYTHON_PACKAGE_DIR}/ DESTINATION ${DUALEYE_PYTHON_IN
         FILES_MATCHING PATTERN "*.py")
 
 # One ctest test per test file (python_test_tracker, ...), so a failing area is visible by name; they need the
-# binary (its --version, render and dock are the truth the module is compared with).
+# binary (its --version, render and dock are the truth the module is compared with). The rendered sequence
+# several files track is rendered once, by a fixture test, rather than by each file's session.
 if(DUALEYE_BUILD_TESTS)
   math(EXPR timeout "120 * ${DUALEYE_TEST_TIMEOUT_FACTOR}")
+  set(sequence ${CMAKE_CURRENT_BINARY_DIR}/test-sequence)
+  add_test(NAME python_render_sequence COMMAND dualeye render --scenario pool --frames 10 --out ${sequence})
+  set_tests_properties(python_render_sequence PROPERTIES LABELS python FIXTURES_SETUP python_sequence)
   file(GLOB DUALEYE_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
   foreach(test_file IN LISTS DUALEYE_PYTHON_TESTS)
     get_filename_component(name ${test_file} NAME_WE)
     add_test(NAME python_${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file})
-    set_tests_properties(python_${name} PROPERTIES LABELS python TIMEOUT ${timeout}
-      ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};DUALEYE_BINARY=$<TARGET_FILE:dualeye>;DUALEYE_PYTHON_EXAMPLES=${CMAKE_CURRENT_SOURCE_DIR}/examples")
+    set_tests_properties(python_${name} PROPERTIES LABELS python TIMEOUT ${timeout} FIXTURES_REQUIRED python_sequence
+      ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};DUALEYE_BINARY=$<TARGET_FILE:dualeye>;DUALEYE_PYTHON_SEQUENCE=${sequence};DUALEYE_PYTHON_EXAMPLES=${CMAKE_CURRENT_SOURCE_DIR}/examples")
   endforeach()
 endif()

@@ -15,6 +15,10 @@ packages=(
   # GStreamer's base and good plug-ins (appsrc/appsink, videotestsrc, RTP raw video over UDP) and its tools:
   # `dualeye servo` reads live pipelines, and its tests stream a rendered vehicle over 127.0.0.1.
   gstreamer1.0-plugins-base gstreamer1.0-plugins-good gstreamer1.0-tools
+  # The Python package (python/): pybind11 builds the module against Python's headers, numpy carries the frames
+  # and poses, pytest runs python/tests from ctest. Not python3-opencv or python3-matplotlib (about 180 and 350 MB
+  # installed): the module reads images itself (read_image), and the example plots only when matplotlib is there.
+  python3-dev python3-pybind11 python3-numpy python3-pytest
 )
 # `install-deps.sh sanitize`: also clang, its sanitizer and libFuzzer runtimes (libclang-rt-dev:
 # libclang_rt.asan/ubsan/fuzzer) and llvm (llvm-symbolizer, for the stacks), for scripts/sanitize.sh and fuzz.sh.

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <string_view>
 
@@ -34,6 +35,8 @@ bool is_known_image(const std::string& path) {
 }  // namespace
 
 ImageFile read_image_file(const std::string& path) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) return {{}, "cannot open: no such file"};
   if (!is_known_image(path)) return {{}, "is not a PNG, JPEG, BMP, TIFF or PNM image"};
   ::setenv("OPENCV_IO_MAX_IMAGE_PIXELS", kMaxImagePixels, 0);  // read by OpenCV at its first decode
   CapturedStderr library_lines;  // libpng and imread print their own complaints

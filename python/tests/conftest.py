@@ -33,7 +33,11 @@ def cli_message(stderr):
 
 @pytest.fixture(scope="session")
 def sequence(binary, tmp_path_factory):
-    """`dualeye render --scenario pool --frames 10`: left/, right/, calib.yml, marker.yml, truth.csv."""
+    """`dualeye render --scenario pool --frames 10`: left/, right/, calib.yml, marker.yml, truth.csv. ctest
+    renders it once for every file (DUALEYE_PYTHON_SEQUENCE); the tests only read it."""
+    shared = os.environ.get("DUALEYE_PYTHON_SEQUENCE")
+    if shared and (Path(shared) / "truth.csv").is_file():
+        return Path(shared)
     out = tmp_path_factory.mktemp("pool")
     run_cli(binary, "render", "--scenario", "pool", "--frames", 10, "--out", out)
     return out
