@@ -1,9 +1,21 @@
 # The Python package `dualeye`: the compiled module _dualeye (pybind11) and the pure-Python files around it,
 # laid out in <build>/python/dualeye so that PYTHONPATH=<build>/python finds it. docs/python.md.
 #
-# The interpreter the module is built for, and the tests run with, is the first python3 found; a different one
-# (say the system's /usr/bin/python3, which Debian's python3-numpy and python3-pytest install into, when a pyenv
-# shim comes first on PATH) is chosen with -DPython3_EXECUTABLE=...
+# The interpreter the module is built for, and the tests run with: -DPython3_EXECUTABLE=... when given, else the
+# first python3 on PATH that imports numpy. Debian's python3-numpy and python3-pytest go into the system's
+# interpreter, and a pyenv shim or virtualenv ahead of it on PATH (as on the development machines) usually lacks them.
+if(NOT Python3_EXECUTABLE)
+  string(REPLACE ":" ";" path_folders "$ENV{PATH}")
+  foreach(folder IN LISTS path_folders)
+    if(EXISTS ${folder}/python3)
+      execute_process(COMMAND ${folder}/python3 -c "import numpy" RESULT_VARIABLE import_failed OUTPUT_QUIET ERROR_QUIET)
+      if(import_failed EQUAL 0)
+        set(Python3_EXECUTABLE ${folder}/python3 CACHE FILEPATH "the Python the module is built for")
+        break()
+      endif()
+    endif()
+  endforeach()
+endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.10 REQUIRED CONFIG)
 
@@ -24,8 +36,8 @@ endforeach()
 set(DUALEYE_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
     "where `cmake --install` puts the Python package dualeye, relative to the prefix")
 install(TARGETS _dualeye LIBRARY DESTINATION ${DUALEYE_PYTHON_INSTALL_DIR}/dualeye)
-install(DIRECTORY ${DUALEYE_PYTHON_PACKAGE_DIR}/ DESTINATION ${DUALEYE_PYTHON_INSTALL_DIR}/dualeye
-        FILES_MATCHING PATTERN "*.py")
+list(TRANSFORM DUALEYE_PYTHON_FILES PREPEND dualeye/)
+install(FILES ${DUALEYE_PYTHON_FILES} DESTINATION ${DUALEYE_PYTHON_INSTALL_DIR}/dualeye)
 
 # One ctest test per test file (python_test_tracker, ...), so a failing area is visible by name; they need the
 # binary (its --version, render and dock are the truth the module is compared with). The rendered sequence
