@@ -16,7 +16,7 @@ namespace py = pybind11;
 namespace dualeye::python {
 namespace {
 
-// `image` must be uint8 (height, width, 3) with each row's pixels packed (strides (any >= 3 width, 3, 1));
+// `image` must be uint8 (height, width, 3) with each row's pixels packed: strides (s >= 3 width, 3, 1);
 // ValueError naming the argument otherwise. The view is valid while `image` is alive and unchanged in shape.
 ImageViewBGR view_of(const py::array& image, const char* name) {
   const bool packed_rows = image.ndim() == 3 && image.shape(2) == 3 && image.strides(2) == 1 &&
@@ -28,8 +28,8 @@ ImageViewBGR view_of(const py::array& image, const char* name) {
       strides += (d ? ", " : "") + std::to_string(image.strides(d));
     }
     throw py::value_error(std::string(name) +
-                          ": must be a uint8 numpy array (height, width, 3), BGR, each row's pixels contiguous "
-                          "(a slice of rows and columns is fine); got dtype " +
+                          ": must be a uint8 numpy array (height, width, 3), BGR, rows top to bottom and each row's "
+                          "pixels contiguous (a slice of rows and columns is fine); got dtype " +
                           py::str(image.dtype()).cast<std::string>() + ", shape (" + shape + "), strides (" + strides +
                           ")");
   }

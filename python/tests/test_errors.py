@@ -59,7 +59,8 @@ def tracker_and_frame(sequence):
     lambda image: np.ascontiguousarray(image[:, :, ::-1][:, :, :2]),  # two channels
     lambda image: image[:, ::-1],                          # columns reversed: not packed
     lambda image: image[:, ::2],                           # every other column: not packed
-], ids=["float32", "grey", "two-channels", "reversed-columns", "strided-columns"])
+    lambda image: image[::-1],                             # rows bottom to top
+], ids=["float32", "grey", "two-channels", "reversed-columns", "strided-columns", "reversed-rows"])
 def test_bad_frame_is_a_value_error_naming_the_argument(tracker_and_frame, argument, bad):
     tracker, image = tracker_and_frame
     frames = {"left": image, "right": image, argument: bad(image)}
