@@ -44,8 +44,15 @@ if(DUALEYE_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# After tests/: the Python package's tests join the same ctest suite (python/CMakeLists.txt).
-option(DUALEYE_BUILD_PYTHON "Build the Python package dualeye (pybind11)" ON)
+# After tests/: the Python package's tests join the same ctest suite (python/CMakeLists.txt). Off by default in
+# a sanitizer build: an instrumented module does not load into an uninstrumented python3 (the sanitizer's
+# runtime must come first in the process).
+if(DUALEYE_SANITIZE)
+  set(python_default OFF)
+else()
+  set(python_default ON)
+endif()
+option(DUALEYE_BUILD_PYTHON "Build the Python package dualeye (pybind11)" ${python_default})
 if(DUALEYE_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
