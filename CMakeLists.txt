@@ -60,3 +60,13 @@ option(DUALEYE_BUILD_PYTHON "Build the Python package dualeye (pybind11)" ${pyth
 if(DUALEYE_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
+
+# The install as a user gets it (tests/package/test_package.sh): `cmake --install` into a fresh prefix, and
+# examples/ (and the Python package, with the interpreter it was built for) used from that prefix alone. Last, so
+# every installed target exists; the full build makes them all.
+if(DUALEYE_BUILD_TESTS)
+  add_test(NAME package_install COMMAND bash ${PROJECT_SOURCE_DIR}/tests/package/test_package.sh ${PROJECT_BINARY_DIR}
+                                        ${PROJECT_SOURCE_DIR} "${Python3_EXECUTABLE}")
+  math(EXPR package_timeout "600 * ${DUALEYE_TEST_TIMEOUT_FACTOR}")
+  set_tests_properties(package_install PROPERTIES TIMEOUT ${package_timeout})
+endif()

@@ -111,9 +111,3 @@ add_subdirectory(fuzz)
 if(DUALEYE_TEST_ENVIRONMENT)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${environment_script})
 endif()
-
-# ---- The install as a user gets it (tests/package/test_package.sh): `cmake --install` into a fresh prefix, and
-# examples/ built against that prefix alone and run. Needs every installed target, which the full build makes.
-add_test(NAME package_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/test_package.sh ${PROJECT_BINARY_DIR}
-                                      ${PROJECT_SOURCE_DIR})
-set_tests_properties(package_install PROPERTIES TIMEOUT ${DUALEYE_TEST_TIMEOUT})

@@ -3,13 +3,15 @@
 # against that prefix alone (find_package(dualeye 0.2), pkg-config dualeye), build, and run:
 #   - examples/track_sequence tracks a rendered sequence; every frame after the first 5 within 3 mm of the truth;
 #   - examples/controller_plugin, loaded by the installed `dualeye dock`, docks the vehicle in pool-docking;
+#   - the installed Python package (when the build has one) imports from the prefix and reports the version;
 #   - a one-file program built with nothing but `pkg-config --cflags --libs dualeye` reports the version.
 # A broken install rule, export, version file, pkg-config file or missing header fails here.
 #
-#   test_package.sh BUILD_DIR SOURCE_DIR
+#   test_package.sh BUILD_DIR SOURCE_DIR [PYTHON]   (PYTHON: the interpreter the Python package was built for)
 set -euo pipefail
 build=$(realpath "$1")
 source=$(realpath "$2")
+python=${3:-}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 prefix="$work/prefix"
@@ -53,6 +55,13 @@ summary="$work/dock/summary.json"
 grep -q '"controller": "plugin' "$summary" || { echo "the loop did not run the plug-in:"; cat "$summary"; exit 1; }
 grep -q '"docked": true' "$summary" || { echo "the plug-in did not dock:"; cat "$summary"; exit 1; }
 echo "controller_plugin: docked, $(grep -o '"time_to_dock_s": [0-9.]*' "$summary")"
+
+# ---- the Python package from the prefix, where the build tree is not on the path
+if [ -n "$python" ]; then
+  got=$(cd "$work" && PYTHONPATH="$prefix/lib/python3/dist-packages" "$python" -m dualeye --version)
+  echo "python: $got"
+  [ "$got" = "$version" ] || { echo "expected '$version' from the installed Python package"; exit 1; }
+fi
 
 # ---- pkg-config alone
 cat >"$work/version.cpp" <<'CPP'
