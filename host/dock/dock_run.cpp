@@ -158,14 +158,18 @@ DockOutcome DockRun::run(const FrameSink& sink) {
   return outcome;
 }
 
+std::string describe_docked(double time_to_dock_s, double rod_offset_mm) {
+  char text[96];
+  std::snprintf(text, sizeof text, "docked at %.1f s, rod %.1f mm off the hole's axis", time_to_dock_s,
+                rod_offset_mm);
+  return text;
+}
+
 std::string describe(const DockOutcome& outcome) {
+  if (outcome.docked) return describe_docked(outcome.time_to_dock_s, outcome.final_error_mm);
   char text[160];
-  if (outcome.docked)
-    std::snprintf(text, sizeof text, "docked at %.1f s, rod %.1f mm off the hole's axis", outcome.time_to_dock_s,
-                  outcome.final_error_mm);
-  else
-    std::snprintf(text, sizeof text, "not docked (%s: %s), %.0f mm from the setpoint", to_string(outcome.final_state),
-                  outcome.final_reason.c_str(), outcome.final_error_mm);
+  std::snprintf(text, sizeof text, "not docked (%s: %s), %.0f mm from the setpoint", to_string(outcome.final_state),
+                outcome.final_reason.c_str(), outcome.final_error_mm);
   return text;
 }
 

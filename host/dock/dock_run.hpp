@@ -76,6 +76,8 @@ struct DockOutcome {
 // The outcome in one line, as `dualeye dock` prints it: "docked at 7.0 s, rod 2.8 mm off the hole's axis", or
 // "not docked (servo: ...), 40 mm from the setpoint".
 std::string describe(const DockOutcome& outcome);
+// The docked half of that line, shared with `dualeye hil`'s: "docked at 7.0 s, rod 2.8 mm off the hole's axis".
+std::string describe_docked(double time_to_dock_s, double rod_offset_mm);
 
 // Stand-ins for the controller and the driver the settings would make (tests, a program that embeds the loop):
 // a null member keeps what the settings make.

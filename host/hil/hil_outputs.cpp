@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "dualeye/errors.hpp"
+#include "host/dock/dock_run.hpp"
 #include "host/io/json_text.hpp"
 #include "host/io/number_format.hpp"
 
@@ -46,16 +47,13 @@ void write_hil_summary_json(const std::string& path, const HilOutcome& o) {
 }
 
 std::string describe(const HilOutcome& o) {
-  char text[200];
-  if (o.docked)
-    std::snprintf(text, sizeof text, "docked at %.1f s, rod %.1f mm off the hole's axis", o.time_to_dock_s,
-                  o.final_error_mm);
-  else
-    std::snprintf(text, sizeof text, "not docked, %.0f mm from the servo setpoint", o.final_error_mm);
+  char text[96];
+  std::snprintf(text, sizeof text, "not docked, %.0f mm from the servo setpoint", o.final_error_mm);
+  const std::string outcome = o.docked ? dock::describe_docked(o.time_to_dock_s, o.final_error_mm) : text;
   char run[200];
   std::snprintf(run, sizeof run, "; %d frames (%d late, work median %.1f ms), %ld commands, ended by %s", o.frames,
                 o.late_frames, o.work_ms_median, o.commands_received, o.ended.c_str());
-  return std::string(text) + run;
+  return outcome + run;
 }
 
 }  // namespace dualeye::hil
