@@ -6,6 +6,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <regex>
 #include <sstream>
 #include <vector>
 
@@ -13,6 +15,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "engine/stats/quantile.hpp"
 #include "host/io/csv_table.hpp"
@@ -26,6 +29,24 @@ using test::run_dualeye;
 using test::ScratchDir;
 
 constexpr int kFrames = 40;
+
+// The summary line a run that succeeded ends with on stderr, read back.
+struct Summary {
+  long frames = 0, detected = 0;
+  double median_fitness = 0, median_frame_ms = 0;
+};
+std::optional<Summary> summary_of(const std::string& err) {
+  static const std::regex line(R"(track: (\d+) frames, (\d+) detected, median fitness ([0-9.]+), median ([0-9.]+) ms per frame\n)");
+  std::smatch m;
+  if (!std::regex_search(err, m, line)) return std::nullopt;
+  return Summary{std::stol(m[1]), std::stol(m[2]), std::stod(m[3]), std::stod(m[4])};
+}
+
+std::vector<double> column(const CsvTable& table, const std::string& name) {
+  std::vector<double> out;
+  for (std::size_t i = 0; i < table.rows(); ++i) out.push_back(table.at(i, table.column(name)));
+  return out;
+}
 
 class TrackCli : public ::testing::Test {
  protected:
@@ -116,6 +137,92 @@ TEST_F(TrackCli, OutDashStreamsJsonlToStdout) {
     ++frame;
   }
   EXPECT_EQ(frame, 4);
+  ASSERT_TRUE(summary_of(r.err)) << "the summary goes to stderr: " << r.err;
+  EXPECT_EQ(summary_of(r.err)->frames, 4);
+}
+
+// The summary line's numbers are the pose file's: its rows, its detected 1s, the medians of its fitness and
+// frame_ms columns (to the line's decimals).
+TEST_F(TrackCli, EndsWithASummaryLineThatMatchesThePoseFile) {
+  const std::string out = tmp_ / "poses.csv";
+  const auto r = run_dualeye(track() + " --frames 20 --out '" + out + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::optional<Summary> summary = summary_of(r.err);
+  ASSERT_TRUE(summary) << r.err;
+  const CsvTable poses(out);
+  EXPECT_EQ(summary->frames, 20);
+  EXPECT_EQ(summary->frames, static_cast<long>(poses.rows()));
+  const std::vector<double> detected = column(poses, "detected");
+  EXPECT_EQ(summary->detected, std::count(detected.begin(), detected.end(), 1.0));
+  EXPECT_GT(summary->detected, 10) << "a sequence the tracker follows";
+  EXPECT_NEAR(summary->median_fitness, stats::median(column(poses, "fitness")), 0.0005 + 1e-9);
+  EXPECT_NEAR(summary->median_frame_ms, stats::median(column(poses, "frame_ms")), 0.05 + 1e-9);
+  EXPECT_EQ(r.err.substr(r.err.size() - 1), "\n");
+  EXPECT_NE(r.err.rfind("track: 20 frames, "), std::string::npos);
+  EXPECT_EQ(r.err.find("track: 20 frames, ", r.err.rfind('\n', r.err.size() - 2)), r.err.rfind('\n', r.err.size() - 2) + 1)
+      << "the last line: " << r.err;
+}
+
+// A video's frame times are its own: frame / its rate (12.5 fps here, not the 30 an image sequence defaults to,
+// nor --fps, which is for image sequences).
+TEST_F(TrackCli, TimeIsTheVideosFrameOverItsRate) {
+  constexpr int kVideoFrames = 6;
+  for (const char* side : {"left", "right"}) {
+    cv::VideoWriter writer(tmp_ / (std::string(side) + ".avi"), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 12.5,
+                           {640, 480});
+    ASSERT_TRUE(writer.isOpened());
+    for (int i = 0; i < kVideoFrames; ++i) {
+      char name[32];
+      std::snprintf(name, sizeof name, "%s/%04d.png", side, i);
+      writer.write(cv::imread(seq(name)));
+    }
+  }
+  const std::string out = tmp_ / "poses.csv";
+  const auto r = run_dualeye(track(seq("calib.yml"), seq("marker.yml"), tmp_ / "left.avi", tmp_ / "right.avi") +
+                             " --fps 7 --out '" + out + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const CsvTable poses(out);
+  ASSERT_EQ(poses.rows(), static_cast<std::size_t>(kVideoFrames));
+  for (std::size_t i = 0; i < poses.rows(); ++i) {
+    EXPECT_EQ(poses.at(i, poses.column("frame")), static_cast<double>(i));
+    EXPECT_NEAR(poses.at(i, poses.column("time_s")), i / 12.5, 1e-6) << "frame " << i;
+  }
+}
+
+// A pipeline's times are the pipeline's own (the appsink's position, OpenCV's CAP_PROP_POS_MSEC, on the steady
+// clock as servo stamps it: host/io/source_clock.hpp). A live source whose sink keeps only the newest buffer, as a
+// camera's pipeline should: a frame's time is its buffer's running time, so the times step by whole frames of
+// 80 ms (12.5 fps; more than one where the tracker was busy when the next came), but for the one correction the
+// clock makes when a frame comes sooner after its own time than the first ones did (they waited in the sink while
+// the tracker was built). Not frame / 30, nor the moments the frames were grabbed. A pipeline that is not live,
+// into a sink that syncs and queues: the sink's position when each frame is taken, which only increases.
+TEST_F(TrackCli, APipelinesTimesAreThePipelinesOwn) {
+  constexpr double kPeriodS = 0.08;
+  constexpr int kPipelineFrames = 10;
+  const std::string caps = " ! video/x-raw,format=BGR,width=1280,height=480,framerate=25/2 ! ";
+  const std::string live = "videotestsrc is-live=true" + caps + "appsink sync=false max-buffers=1 drop=true";
+  const std::string synced = "videotestsrc" + caps + "appsink";
+  for (const std::string& pipeline : {live, synced}) {
+    SCOPED_TRACE(pipeline);
+    const std::string out = tmp_ / "poses.csv";
+    const auto r = run_dualeye("track --calib '" + seq("calib.yml") + "' --marker '" + seq("marker.yml") +
+                               "' --sbs '" + pipeline + "' --frames " + std::to_string(kPipelineFrames) +
+                               " --out '" + out + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::vector<double> t = column(CsvTable(out), "time_s");
+    ASSERT_EQ(t.size(), static_cast<std::size_t>(kPipelineFrames));
+    EXPECT_EQ(t[0], 0);
+    int whole = 0;
+    for (std::size_t i = 1; i < t.size(); ++i) {
+      EXPECT_GT(t[i], t[i - 1]) << "frame " << i;
+      const double frames = (t[i] - t[i - 1]) / kPeriodS;
+      if (pipeline != live) continue;
+      EXPECT_GE(std::round(frames), 1) << "frame " << i;
+      EXPECT_NEAR(frames, std::round(frames), 0.015 / kPeriodS) << "frame " << i;
+      whole += std::abs(frames - std::round(frames)) < 0.0005 / kPeriodS;
+    }
+    if (pipeline == live) EXPECT_GE(whole, kPipelineFrames / 2) << "gaps of exactly whole frames";
+  }
 }
 
 struct BadCase {
@@ -195,6 +302,7 @@ TEST_F(TrackCli, UnreadableFrameIsExit3AndTheRowsBeforeStayValid) {
   expect_failure(r, {3, "frame 5"});
   const CsvTable rows(out);  // parses, header and all: the file is valid
   EXPECT_EQ(rows.rows(), 5u);
+  EXPECT_FALSE(summary_of(r.err)) << "no summary after a failure: " << r.err;
 }
 
 TEST_F(TrackCli, LeftAndRightSizesThatDifferAreExit3) {

@@ -189,5 +189,26 @@ TEST_F(FrameSource, VideoThatEndsBeforeTheOtherIsNamed) {
   EXPECT_EQ(error_of<InputError>([&] { source->read(left, right); }), dir_ / "right.avi" + ": frame 2 missing");
 }
 
+// A video's times are its own (frame / its rate), whatever rate an image sequence would be given; a sequence's
+// are frame / the rate it was opened with.
+TEST_F(FrameSource, AVideosTimesAreItsFramesOverItsRateAndASequencesOverTheGivenRate) {
+  for (const char* side : {"left.avi", "right.avi"}) {
+    cv::VideoWriter writer(dir_ / side, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 12.5, {64, 48});
+    ASSERT_TRUE(writer.isOpened());
+    for (int i = 0; i < 4; ++i) writer.write(cv::Mat(48, 64, CV_8UC3, shade(0, i)));
+  }
+  write_frames("left", 4);
+  write_frames("right", 4);
+  const auto video = open_stereo_pair(dir_ / "left.avi", dir_ / "right.avi", 7);
+  const auto sequence = open_stereo_pair(pattern("left"), pattern("right"), 7);
+  cv::Mat left, right;
+  for (int i = 0; i < 4; ++i) {
+    ASSERT_TRUE(video->read(left, right));
+    ASSERT_TRUE(sequence->read(left, right));
+    EXPECT_NEAR(video->time_s(), i / 12.5, 1e-9) << "frame " << i;
+    EXPECT_NEAR(sequence->time_s(), i / 7.0, 1e-9) << "frame " << i;
+  }
+}
+
 }  // namespace
 }  // namespace dualeye

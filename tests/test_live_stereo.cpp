@@ -18,9 +18,9 @@
 #include <opencv2/videoio.hpp>
 
 #include "dualeye/errors.hpp"
+#include "host/io/source_clock.hpp"
 #include "host/live/live_stereo.hpp"
 #include "host/live/pairing.hpp"
-#include "host/live/source_clock.hpp"
 #include "support/expect_error.hpp"
 #include "support/test_support.hpp"
 

@@ -24,10 +24,10 @@ TrackerConfig tracker_config(const StereoInputOptions& o, StereoRig& rig) {
 std::unique_ptr<StereoSource> open_source(const StereoInputOptions& o) {
   if (!o.sbs.empty()) {
     if (!o.left.empty() || !o.right.empty()) throw UsageError("--sbs excludes --left/--right");
-    return open_side_by_side(o.sbs);
+    return open_side_by_side(o.sbs, o.fps);
   }
   if (o.left.empty() || o.right.empty()) throw UsageError("need --left and --right, or --sbs");
-  return open_stereo_pair(o.left, o.right);
+  return open_stereo_pair(o.left, o.right, o.fps);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@ namespace dualeye::cli {
 
 struct StereoInputOptions {
   std::string calib, marker, config, left, right, sbs, backend;
+  double fps = kDefaultFps;  // the rate of an image sequence, which has none of its own, for its frames' times
   TrackerConfig start;  // what the --config file's keys go over (gasweep: the papers' preset)
 };
 

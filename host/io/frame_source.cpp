@@ -1,22 +1,50 @@
 #include "host/io/frame_source.hpp"
 
+#include <chrono>
 #include <string>
 #include <tuple>
 #include <utility>
 
 #include "dualeye/errors.hpp"
 #include "host/io/mono_source.hpp"
+#include "host/io/source_clock.hpp"
 
 namespace dualeye {
 namespace {
 
+using Clock = std::chrono::steady_clock;
+
+// One source's frame times, by the live capture's rules: a file's own, a camera's or pipeline's clock on
+// the steady clock. grab() is timed here, so the grab's moment is the one SourceClock falls back to.
+class Stamped {
+ public:
+  Stamped(std::unique_ptr<MonoSource> source, double fps) : source_(std::move(source)), fps_(fps) {}
+
+  bool grab(long frame) {
+    if (!source_->grab(frame)) return false;
+    const Clock::time_point grabbed = Clock::now();
+    time_s_ = source_->real_time() ? clock_.time_s(source_->time_s(frame), grabbed)
+                                   : file_time_s(*source_, frame, fps_);
+    return true;
+  }
+  MonoSource& operator*() const { return *source_; }
+  MonoSource* operator->() const { return source_.get(); }
+  double time_s() const { return time_s_; }  // of the last frame grabbed
+
+ private:
+  std::unique_ptr<MonoSource> source_;
+  double fps_;
+  SourceClock clock_;
+  double time_s_ = 0;
+};
+
 class StereoPair final : public StereoSource {
  public:
-  StereoPair(std::unique_ptr<MonoSource> left, std::unique_ptr<MonoSource> right)
-      : left_(std::move(left)), right_(std::move(right)) {}
+  StereoPair(std::unique_ptr<MonoSource> left, std::unique_ptr<MonoSource> right, double fps)
+      : left_(std::move(left), fps), right_(std::move(right), fps) {}
 
   bool read(cv::Mat& left, cv::Mat& right) override {
-    const bool has_left = left_->grab(frame_), has_right = right_->grab(frame_);
+    const bool has_left = left_.grab(frame_), has_right = right_.grab(frame_);
     if (!has_left && !has_right) return false;
     if (!has_left) left_->fail(frame_, "missing");
     if (!has_right) right_->fail(frame_, "missing");
@@ -30,41 +58,43 @@ class StereoPair final : public StereoSource {
   }
   double fps() const override { return left_->fps(); }
   long frame_count() const override { return left_->frame_count(); }
+  double time_s() const override { return (left_.time_s() + right_.time_s()) / 2; }
 
  private:
-  std::unique_ptr<MonoSource> left_, right_;
+  Stamped left_, right_;
   long frame_ = 0;
 };
 
 class SideBySide final : public StereoSource {
  public:
-  explicit SideBySide(std::unique_ptr<MonoSource> source) : source_(std::move(source)) {}
+  SideBySide(std::unique_ptr<MonoSource> source, double fps) : source_(std::move(source), fps) {}
 
   // The halves are views into one freshly decoded frame, so no copy is made and none is overwritten later.
   bool read(cv::Mat& left, cv::Mat& right) override {
-    if (!source_->grab(frame_)) return false;
+    if (!source_.grab(frame_)) return false;
     std::tie(left, right) = split_halves(*source_, frame_, source_->retrieve(frame_));
     ++frame_;
     return true;
   }
   double fps() const override { return source_->fps(); }
   long frame_count() const override { return source_->frame_count(); }
+  double time_s() const override { return source_.time_s(); }
 
  private:
-  std::unique_ptr<MonoSource> source_;
+  Stamped source_;
   long frame_ = 0;
 };
 
 }  // namespace
 
-std::unique_ptr<StereoSource> open_stereo_pair(const std::string& left, const std::string& right) {
+std::unique_ptr<StereoSource> open_stereo_pair(const std::string& left, const std::string& right, double fps) {
   auto left_source = open_mono(left);
   auto right_source = open_mono(right, left_source->first_index());
-  return std::make_unique<StereoPair>(std::move(left_source), std::move(right_source));
+  return std::make_unique<StereoPair>(std::move(left_source), std::move(right_source), fps);
 }
 
-std::unique_ptr<StereoSource> open_side_by_side(const std::string& source) {
-  return std::make_unique<SideBySide>(open_mono(source));
+std::unique_ptr<StereoSource> open_side_by_side(const std::string& source, double fps) {
+  return std::make_unique<SideBySide>(open_mono(source), fps);
 }
 
 }  // namespace dualeye

@@ -12,6 +12,9 @@
 
 namespace dualeye {
 
+// The rate a source without one of its own (an image sequence) is taken to have when the user gives none.
+inline constexpr double kDefaultFps = 30;
+
 // Reading is split into grab and retrieve so that two unsynchronised cameras are grabbed as close together in
 // time as possible, as OpenCV recommends, before either frame is decoded.
 class MonoSource {

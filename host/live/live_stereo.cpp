@@ -12,8 +12,8 @@
 
 #include "dualeye/errors.hpp"
 #include "host/io/mono_source.hpp"
+#include "host/io/source_clock.hpp"
 #include "host/live/pairing.hpp"
-#include "host/live/source_clock.hpp"
 
 namespace dualeye::live {
 namespace {
@@ -48,7 +48,7 @@ struct State {
 
 double play_rate(const MonoSource& source, const LiveOptions& options) {
   if (source.fps() > 0) return source.fps();
-  return options.fps > 0 ? options.fps : 30;
+  return options.fps > 0 ? options.fps : kDefaultFps;
 }
 
 void deliver(State& state, Camera camera, LiveFrame frame) {
@@ -65,7 +65,7 @@ void capture(const std::shared_ptr<State>& state, Feed& feed, Clock::time_point 
     for (long frame = 0;; ++frame) {
       std::optional<double> due_s;
       if (!source.real_time()) {
-        const double at = source.time_s(frame).value_or(static_cast<double>(frame) / feed.fps);
+        const double at = file_time_s(source, frame, feed.fps);
         const auto due = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(at));
         std::unique_lock lock(state->mutex);
         if (state->changed.wait_until(lock, due, [&] { return state->stop.load(); })) break;

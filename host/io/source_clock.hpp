@@ -1,4 +1,5 @@
-// A live source's frame times on the steady clock.
+// Every frame's time, as dualeye stamps its sources: `track` (host/io/frame_source) and the live capture
+// (host/live) both take them from here, by the same rules.
 #pragma once
 
 #include <algorithm>
@@ -6,10 +7,18 @@
 #include <limits>
 #include <optional>
 
-namespace dualeye::live {
+#include "host/io/mono_source.hpp"
+
+namespace dualeye {
 
 inline double steady_s(std::chrono::steady_clock::time_point at) {
   return std::chrono::duration<double>(at.time_since_epoch()).count();
+}
+
+// A file's frame time, s from its first frame: a video's own (MonoSource::time_s: index / its rate), an image
+// sequence's index / `fps`, since a sequence has no rate of its own.
+inline double file_time_s(MonoSource& source, long frame, double fps) {
+  return source.time_s(frame).value_or(static_cast<double>(frame) / fps);
 }
 
 // A camera's or pipeline's own time (each pipeline has its own base) is moved onto the steady clock by an
@@ -33,4 +42,4 @@ class SourceClock {
   std::optional<double> last_source_s_;
 };
 
-}  // namespace dualeye::live
+}  // namespace dualeye
