@@ -17,8 +17,12 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "dualeye/camera.hpp"
+#include "dualeye/control.hpp"
 #include "engine/stats/quantile.hpp"
 #include "host/io/csv_table.hpp"
+#include "host/io/sequence_writer.hpp"
+#include "host/sim/renderer.hpp"
 #include "support/test_support.hpp"
 
 namespace dualeye {
@@ -222,6 +226,61 @@ TEST_F(TrackCli, APipelinesTimesAreThePipelinesOwn) {
       whole += std::abs(frames - std::round(frames)) < 0.0005 / kPeriodS;
     }
     if (pipeline == live) EXPECT_GE(whole, kPipelineFrames / 2) << "gaps of exactly whole frames";
+  }
+}
+
+// A still marker 650 mm ahead with R_H_marker = R_yaw * facing, rendered with fresh noise each frame.
+void render_still(const std::string& dir, double yaw_deg, int frames) {
+  const sim::Scene scene = sim::default_scene();
+  const sim::StereoRenderer renderer(scene);
+  const Eigen::Quaterniond facing = default_T_H_cam().rotation;
+  const Eigen::Quaterniond R_H_marker(Eigen::AngleAxisd(yaw_deg * M_PI / 180, Eigen::Vector3d::UnitZ()) * facing);
+  const Transform T_cam_marker = scene.rig.T_H_cam.inverse() * Transform{R_H_marker, Eigen::Vector3d(650, 0, 20)};
+  SequenceWriter writer(dir, scene.rig, scene.marker);
+  for (int i = 0; i < frames; ++i) {
+    const sim::StereoFrame frame = renderer.render(T_cam_marker, 100 + i);
+    writer.write(i, i / 30.0, T_cam_marker, frame.left, frame.right);
+  }
+  writer.finish();
+}
+
+// yaw, pitch, roll as track's CSV gives them (medians after the cold start), and the controller's yaw
+// (axis_pose, as dock and servo compute it) of the same rows' poses.
+struct Angles {
+  double yaw = 0, pitch = 0, roll = 0, dock_yaw = 0;
+};
+Angles tracked_angles(const std::string& dir) {
+  const std::string out = dir + "/poses.csv";
+  const auto r = run_dualeye("track --calib '" + dir + "/calib.yml' --marker '" + dir + "/marker.yml' --left '" +
+                             dir + "/left/%04d.png' --right '" + dir + "/right/%04d.png' --out '" + out + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const CsvTable poses(out);
+  std::vector<double> yaw, pitch, roll, dock_yaw;
+  for (std::size_t i = 10; i < poses.rows(); ++i) {
+    const auto at = [&](const char* name) { return poses.at(i, poses.column(name)); };
+    EXPECT_EQ(at("detected"), 1) << "frame " << i;
+    yaw.push_back(at("yaw_deg"));
+    pitch.push_back(at("pitch_deg"));
+    roll.push_back(at("roll_deg"));
+    const Transform T_cam_marker{Eigen::Quaterniond(at("qw"), at("qx"), at("qy"), at("qz")),
+                                 Eigen::Vector3d(at("x_mm"), at("y_mm"), at("z_mm"))};
+    dock_yaw.push_back(axis_pose(default_T_H_cam() * T_cam_marker, default_T_H_cam().rotation).yaw_deg);
+  }
+  return {stats::median(yaw), stats::median(pitch), stats::median(roll), stats::median(dock_yaw)};
+}
+
+// The columns' convention (docs/frames.md): a marker facing the cameras squarely is 0, 0, 0 (before issue 14:
+// yaw 90, roll 90), and one turned +20 degrees about H's z is yaw +20, as dock and servo say it.
+TEST_F(TrackCli, AnglesAreRelativeToFacingSquarelyAndAgreeWithDock) {
+  for (const double yaw_deg : {0.0, 20.0}) {
+    SCOPED_TRACE("yaw " + std::to_string(yaw_deg));
+    const std::string dir = tmp_ / ("yaw" + std::to_string(static_cast<int>(yaw_deg)));
+    render_still(dir, yaw_deg, 16);
+    const Angles a = tracked_angles(dir);
+    EXPECT_NEAR(a.yaw, yaw_deg, yaw_deg == 0 ? 1.0 : 1.5);
+    EXPECT_NEAR(a.pitch, 0, 1.0);
+    EXPECT_NEAR(a.roll, 0, 1.0);
+    EXPECT_NEAR(a.dock_yaw, a.yaw, 0.01) << "track and dock agree on the same pose";
   }
 }
 

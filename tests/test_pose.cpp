@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "dualeye/camera.hpp"
+#include "dualeye/control.hpp"
 #include "dualeye/pose.hpp"
 
 namespace dualeye {
@@ -109,6 +110,30 @@ TEST(Camera, DefaultMountingMapsCameraAxesIntoVehicleFrame) {
   EXPECT_NEAR(T_H_cam.rotation.norm(), 1.0, 1e-12);
   EXPECT_LT((T_H_cam.apply(Eigen::Vector3d(1, 2, 3)) - Eigen::Vector3d(3, 1, 2)).norm(), 1e-12);
   EXPECT_LT(T_H_cam.translation_mm.norm(), 1e-15);
+}
+
+// The one convention for printed angles: relative to facing the vehicle squarely, Z-Y-X about H's axes. Each
+// rotation is built about an H axis by hand and applied to the facing attitude (the default camera's).
+TEST(Camera, MarkerAttitudeIsZeroFacingSquarelyAndEachAngleIsAboutItsHAxis) {
+  const Eigen::Quaterniond facing = default_T_H_cam().rotation;
+  const auto about = [](const Eigen::Vector3d& axis_H, double deg) {
+    return Eigen::Quaterniond(Eigen::AngleAxisd(rad(deg), axis_H));
+  };
+  const EulerDeg square = marker_attitude_rpy_deg(facing);
+  EXPECT_NEAR(square.yaw_deg, 0, 1e-9);
+  EXPECT_NEAR(square.pitch_deg, 0, 1e-9);
+  EXPECT_NEAR(square.roll_deg, 0, 1e-9);
+  const EulerDeg yawed = marker_attitude_rpy_deg(about(Eigen::Vector3d::UnitZ(), 20) * facing);
+  EXPECT_NEAR(yawed.yaw_deg, 20, 1e-9);
+  EXPECT_NEAR(yawed.pitch_deg, 0, 1e-9);
+  EXPECT_NEAR(yawed.roll_deg, 0, 1e-9);
+  EXPECT_NEAR(marker_attitude_rpy_deg(about(Eigen::Vector3d::UnitY(), 15) * facing).pitch_deg, 15, 1e-9);
+  EXPECT_NEAR(marker_attitude_rpy_deg(about(Eigen::Vector3d::UnitX(), -25) * facing).roll_deg, -25, 1e-9);
+  // The controller's yaw (axis_pose, dock's and servo's run.csv) is this yaw.
+  const Transform T_H_marker{about(Eigen::Vector3d::UnitZ(), 20) * about(Eigen::Vector3d::UnitY(), 5) * facing,
+                             Eigen::Vector3d(600, 0, -67)};
+  EXPECT_NEAR(axis_pose(T_H_marker, facing).yaw_deg, 20, 1e-9);
+  EXPECT_NEAR(marker_attitude_rpy_deg(T_H_marker.rotation).yaw_deg, 20, 1e-9);
 }
 
 }  // namespace

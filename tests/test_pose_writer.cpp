@@ -71,7 +71,6 @@ PoseRow sample_row() {
 std::map<std::string, double> expected_values(const PoseRow& row) {
   const TrackResult& r = row.result;
   const Eigen::Quaterniond q = canonical(r.T_cam_marker.rotation);
-  const EulerDeg rpy = to_rpy_deg(r.T_H_marker.rotation);
   return {{"frame", 7},
           {"time_s", row.time_s},
           {"fitness", r.fitness},
@@ -86,9 +85,10 @@ std::map<std::string, double> expected_values(const PoseRow& row) {
           {"hx_mm", 500},
           {"hy_mm", 12.5},
           {"hz_mm", -3.25},
-          {"yaw_deg", rpy.yaw_deg},
-          {"pitch_deg", rpy.pitch_deg},
-          {"roll_deg", rpy.roll_deg},
+          // Turned 30 degrees about the optical axis, which is H's x: relative to facing squarely, a roll of 30.
+          {"yaw_deg", 0},
+          {"pitch_deg", 0},
+          {"roll_deg", 30},
           {"generations", 9},
           {"evaluations", 540},
           {"frame_ms", 12.345},

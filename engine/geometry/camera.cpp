@@ -12,4 +12,9 @@ Transform default_T_H_cam() {
   return {canonical(Eigen::Quaterniond(R_H_cam)), Eigen::Vector3d::Zero()};
 }
 
+EulerDeg marker_attitude_rpy_deg(const Eigen::Quaterniond& R_H_marker, const Eigen::Quaterniond& R_H_marker_facing) {
+  // Relative to facing and written in H, so each angle is about H's own axes whatever the marker frame's are.
+  return to_rpy_deg(R_H_marker * R_H_marker_facing.conjugate());
+}
+
 }  // namespace dualeye

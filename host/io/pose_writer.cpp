@@ -4,6 +4,7 @@
 #include <utility>
 #include <vector>
 
+#include "dualeye/camera.hpp"
 #include "dualeye/errors.hpp"
 #include "host/io/json_text.hpp"
 #include "host/io/number_format.hpp"
@@ -31,7 +32,7 @@ void add_pose(std::vector<Field>& out, const std::string& prefix, const Transfor
 std::vector<Field> fields(const PoseRow& row) {
   const TrackResult& r = row.result;
   const Eigen::Vector3d& h = r.T_H_marker.translation_mm;
-  const EulerDeg rpy = to_rpy_deg(r.T_H_marker.rotation);
+  const EulerDeg rpy = marker_attitude_rpy_deg(r.T_H_marker.rotation);
   std::vector<Field> out = {{"frame", std::to_string(row.frame)},
                             {"time_s", fixed(row.time_s, 6)},
                             {"fitness", fixed(r.fitness, 5)},

@@ -24,4 +24,13 @@ struct StereoRig {
 // The contract's default mounting: cam z = H x, cam x = H y, cam y = H z, at the vehicle origin.
 Transform default_T_H_cam();
 
+// Yaw, pitch and roll of the marker as dualeye prints them everywhere (track's columns, servo's JSON lines, dock's
+// and servo's run.csv, the overlay; docs/frames.md): the marker's attitude relative to facing the vehicle
+// squarely, R_H_marker * R_H_marker_facing^-1, as Z-Y-X angles about H's axes (Fossen's, to_rpy_deg). So a marker
+// facing the vehicle squarely is 0, 0, 0; yaw is about H z (down), positive from x (forward) toward y
+// (starboard), the sign of the yaw the controller regulates (axis_pose). R_H_marker_facing: the marker's attitude
+// in H when it faces the vehicle squarely; the default marker frame then lies like the default camera frame.
+EulerDeg marker_attitude_rpy_deg(const Eigen::Quaterniond& R_H_marker,
+                                 const Eigen::Quaterniond& R_H_marker_facing = default_T_H_cam().rotation);
+
 }  // namespace dualeye
