@@ -22,6 +22,7 @@
 #include "host/dock/dock_setup.hpp"
 #include "dualeye/errors.hpp"
 #include "host/io/output_dir.hpp"
+#include "host/io/overlay_drawing.hpp"
 #include "host/io/overlay_writer.hpp"
 #include "host/io/progress.hpp"
 
@@ -80,8 +81,8 @@ dock::DockOutcome run_one(const dock::DockScenario& scenario, const dock::DockSe
     csv.write(row);
     report.add(row);
     if (overlay)
-      overlay->write(images.left, images.right, tracker.marker(), tracker.project(row.T_cam_marker_estimate),
-                     row.fitness);
+      overlay->write(draw_overlay(images.left, images.right, tracker,
+                                  {row.frame, row.time_s, row.T_cam_marker_estimate, row.fitness, row.detected}));
     if (progress) progress->update(row.frame + 1);
   });
   if (progress) progress->finish(outcome.frames);

@@ -12,6 +12,7 @@
 #include "host/cli/stereo_inputs.hpp"
 #include "host/io/image_view.hpp"
 #include "host/io/number_format.hpp"
+#include "host/io/overlay_drawing.hpp"
 #include "host/io/overlay_writer.hpp"
 #include "host/io/pose_writer.hpp"
 #include "host/io/progress.hpp"
@@ -66,7 +67,8 @@ int run_track(const TrackOptions& o) {
     writer.write(row);
     summary.add(row.result);
     if (overlay)
-      overlay->write(in.left, in.right, in.marker, tracker.project(row.result.T_cam_marker), row.result.fitness);
+      overlay->write(draw_overlay(in.left, in.right, tracker,
+                                  {frame, time_s, row.result.T_cam_marker, row.result.fitness, row.result.detected}));
     progress.update(++frame);
   } while ((o.frames < 0 || frame < o.frames) && in.source->read(in.left, in.right));
   progress.finish(frame);

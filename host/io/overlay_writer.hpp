@@ -1,24 +1,18 @@
-// Writes the stereo frames with the best model drawn: dashed circles per sphere in its class colour, as in the
-// papers' figures, left and right side by side. A path ending in .avi/.mp4/.mkv is a video, else a PNG folder.
+// Writes the overlay pictures (host/io/overlay_drawing): a path ending in .avi/.mp4/.mkv is a video, else a
+// folder of PNGs, 0000.png on.
 #pragma once
 
-#include <memory>
 #include <string>
-#include <vector>
 
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
-
-#include "dualeye/marker.hpp"
-#include "dualeye/tracker.hpp"
 
 namespace dualeye {
 
 class OverlayWriter {
  public:
   OverlayWriter(const std::string& path, double fps);  // InputError when it cannot be created
-  void write(const cv::Mat& left, const cv::Mat& right, const Marker& marker,
-             const std::vector<ProjectedSphere>& model, double fitness);
+  void write(const cv::Mat& canvas);  // InputError when it cannot be written
 
  private:
   std::string path_;
