@@ -161,10 +161,8 @@ TEST_F(TrackCli, EndsWithASummaryLineThatMatchesThePoseFile) {
   EXPECT_GT(summary->detected, 10) << "a sequence the tracker follows";
   EXPECT_NEAR(summary->median_fitness, stats::median(column(poses, "fitness")), 0.0005 + 1e-9);
   EXPECT_NEAR(summary->median_frame_ms, stats::median(column(poses, "frame_ms")), 0.05 + 1e-9);
-  EXPECT_EQ(r.err.substr(r.err.size() - 1), "\n");
-  EXPECT_NE(r.err.rfind("track: 20 frames, "), std::string::npos);
-  EXPECT_EQ(r.err.find("track: 20 frames, ", r.err.rfind('\n', r.err.size() - 2)), r.err.rfind('\n', r.err.size() - 2) + 1)
-      << "the last line: " << r.err;
+  const std::size_t last_line = r.err.rfind('\n', r.err.size() - 2) + 1;  // r.err ends with the line's newline
+  EXPECT_EQ(r.err.compare(last_line, 18, "track: 20 frames, "), 0) << "the last line: " << r.err;
 }
 
 // A video's frame times are its own: frame / its rate (12.5 fps here, not the 30 an image sequence defaults to,
