@@ -50,12 +50,14 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/dualeye ${DUALEYE_GENERATED_INCL
 set(DUALEYE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/dualeye)
 install(EXPORT dualeyeTargets NAMESPACE dualeye:: DESTINATION ${DUALEYE_CMAKE_DIR} COMPONENT development)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/dualeyeConfig.cmake.in
-                              ${PROJECT_BINARY_DIR}/package/dualeyeConfig.cmake INSTALL_DESTINATION ${DUALEYE_CMAKE_DIR})
+                              ${PROJECT_BINARY_DIR}/package/dualeyeConfig.cmake
+                              INSTALL_DESTINATION ${DUALEYE_CMAKE_DIR})
 # 0.2.x answers find_package(dualeye 0.2): before 1.0 a new minor version is a new interface.
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/package/dualeyeConfigVersion.cmake
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/package/dualeyeConfig.cmake
-              ${PROJECT_BINARY_DIR}/package/dualeyeConfigVersion.cmake DESTINATION ${DUALEYE_CMAKE_DIR} COMPONENT development)
+              ${PROJECT_BINARY_DIR}/package/dualeyeConfigVersion.cmake
+        DESTINATION ${DUALEYE_CMAKE_DIR} COMPONENT development)
 
 file(RELATIVE_PATH DUALEYE_PC_TO_PREFIX /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
 string(REGEX REPLACE "/$" "" DUALEYE_PC_TO_PREFIX "${DUALEYE_PC_TO_PREFIX}")

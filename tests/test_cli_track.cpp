@@ -40,7 +40,8 @@ struct Summary {
   double median_fitness = 0, median_frame_ms = 0;
 };
 std::optional<Summary> summary_of(const std::string& err) {
-  static const std::regex line(R"(track: (\d+) frames, (\d+) detected, median fitness ([0-9.]+), median ([0-9.]+) ms per frame\n)");
+  static const std::regex line(
+      R"(track: (\d+) frames, (\d+) detected, median fitness ([0-9.]+), median ([0-9.]+) ms per frame\n)");
   std::smatch m;
   if (!std::regex_search(err, m, line)) return std::nullopt;
   return Summary{std::stol(m[1]), std::stol(m[2]), std::stod(m[3]), std::stod(m[4])};
@@ -223,7 +224,9 @@ TEST_F(TrackCli, APipelinesTimesAreThePipelinesOwn) {
       EXPECT_NEAR(frames, std::round(frames), 0.015 / kPeriodS) << "frame " << i;
       whole += std::abs(frames - std::round(frames)) < 0.0005 / kPeriodS;
     }
-    if (pipeline == live) EXPECT_GE(whole, kPipelineFrames / 2) << "gaps of exactly whole frames";
+    if (pipeline == live) {
+      EXPECT_GE(whole, kPipelineFrames / 2) << "gaps of exactly whole frames";
+    }
   }
 }
 

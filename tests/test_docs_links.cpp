@@ -30,7 +30,8 @@ std::string without_code(const std::string& page) {
     if (end == std::string::npos) end = page.size();
     std::string line = page.substr(start, end - start);
     const auto text = line.find_first_not_of(' ');
-    const bool fence = text != std::string::npos && (line.compare(text, 3, "```") == 0 || line.compare(text, 3, "~~~") == 0);
+    const bool fence =
+        text != std::string::npos && (line.compare(text, 3, "```") == 0 || line.compare(text, 3, "~~~") == 0);
     if (fence || fenced) {
       if (fence) fenced = !fenced;
       line.clear();

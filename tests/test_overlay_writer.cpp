@@ -98,7 +98,8 @@ TEST_F(OverlayDrawing, AxesStartAtTheMarkerOriginAndOnlyTheExpectedPixelsChange)
     cv::rectangle(expected, {camera * width + width - 40, 0}, {camera * width + width - 1, 42}, 255, cv::FILLED);
   }
   for (const ProjectedSphere& p : tracker_.project(T_cam_marker_))
-    if (p.visible) cv::circle(expected, {cvRound(p.cx_px) + p.camera * width, cvRound(p.cy_px)}, cvRound(p.r_px), 255, 9);
+    if (p.visible)
+      cv::circle(expected, {cvRound(p.cx_px) + p.camera * width, cvRound(p.cy_px)}, cvRound(p.r_px), 255, 9);
   const cv::Rect text(0, 0, 540, 84);
   expected(text).setTo(255);
   EXPECT_GT(cv::countNonZero(changed_(text)), 300) << "the text block is drawn";
@@ -112,7 +113,8 @@ TEST_F(OverlayDrawing, OutlinesAreNotInTheirSpheresOwnClass) {
   cv::Mat axes(drawn_.size(), CV_8UC1, cv::Scalar(0));  // near the axes, where their own colours are drawn
   for (int camera = 0; camera < 2; ++camera)
     for (int axis = 0; axis < 3; ++axis)
-      cv::line(axes, project(camera, Eigen::Vector3d::Zero()), project(camera, Eigen::Vector3d::Unit(axis) * 90), 255, 9);
+      cv::line(axes, project(camera, Eigen::Vector3d::Zero()), project(camera, Eigen::Vector3d::Unit(axis) * 90),
+               255, 9);
   for (const ProjectedSphere& p : tracker_.project(T_cam_marker_)) {
     if (!p.visible) continue;
     const Sphere& sphere = scene_.marker.spheres[p.sphere];

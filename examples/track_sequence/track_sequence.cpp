@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include <dualeye/files.hpp>
@@ -51,6 +52,9 @@ int main(int argc, char** argv) {
       std::printf("%d,%.3f,%.3f,%.3f,%.4f\n", frame, t.x(), t.y(), t.z(), r.fitness);
     }
   } catch (const dualeye::UsageError& e) {  // a calibration, marker or config file that will not do
+    std::fprintf(stderr, "track_sequence: %s\n", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {  // the Tracker's: a rig or frames it cannot use, named
     std::fprintf(stderr, "track_sequence: %s\n", e.what());
     return 2;
   }

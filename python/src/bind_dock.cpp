@@ -65,7 +65,8 @@ void bind_dock(py::module_& m) {
       .def_property_readonly("final_error_mm", [](const DockResult& r) { return r.outcome.final_error_mm; },
                              "docked: the rod's offset from the hole's axis as it went in; else the true marker's "
                              "distance from the setpoint at the end, mm")
-      .def_property_readonly("final_state", [](const DockResult& r) { return std::string(to_string(r.outcome.final_state)); })
+      .def_property_readonly("final_state",
+                             [](const DockResult& r) { return std::string(to_string(r.outcome.final_state)); })
       .def_property_readonly("final_reason", [](const DockResult& r) { return r.outcome.final_reason; })
       .def_property_readonly("frames", [](const DockResult& r) { return r.outcome.frames; })
       .def_property_readonly("sim_time_s", [](const DockResult& r) { return r.outcome.sim_time_s; })

@@ -61,9 +61,10 @@ optical axis), marker (the marker's own), H (the vehicle: x forward, y starboard
       .def(py::self * py::self, "T_a_c = T_a_b * T_b_c")
       .def("__repr__", [](const Transform& T) {
         char text[200];
-        std::snprintf(text, sizeof text, "Transform(rotation=(%.6f, %.6f, %.6f, %.6f), translation_mm=(%.3f, %.3f, %.3f))",
-                      T.rotation.w(), T.rotation.x(), T.rotation.y(), T.rotation.z(), T.translation_mm.x(),
-                      T.translation_mm.y(), T.translation_mm.z());
+        std::snprintf(text, sizeof text,
+                      "Transform(rotation=(%.6f, %.6f, %.6f, %.6f), translation_mm=(%.3f, %.3f, %.3f))", T.rotation.w(),
+                      T.rotation.x(), T.rotation.y(), T.rotation.z(), T.translation_mm.x(), T.translation_mm.y(),
+                      T.translation_mm.z());
         return std::string(text);
       });
 }

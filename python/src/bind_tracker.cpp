@@ -47,8 +47,10 @@ void bind_result(py::module_& m) {
   py::class_<PoseUncertainty>(m, "PoseUncertainty", R"doc(
 How well the pose is pinned down, from the spread of the GA's elites; not a calibrated covariance.)doc")
       .def_readonly("sigma_mm", &PoseUncertainty::sigma_mm,
-                    "standard deviation of the elites' positions along x, y, z of the left camera frame, numpy (3,), mm")
-      .def_readonly("sigma_deg", &PoseUncertainty::sigma_deg, "RMS rotation angle of the elites from the pose, degrees");
+                    "standard deviation of the elites' positions along x, y, z of the left camera frame, numpy "
+                    "(3,), mm")
+      .def_readonly("sigma_deg", &PoseUncertainty::sigma_deg,
+                    "RMS rotation angle of the elites from the pose, degrees");
   py::class_<TrackResult>(m, "TrackResult", "one frame's pose and how it was found")
       .def_readonly("T_cam_marker", &TrackResult::T_cam_marker,
                     "the reported pose: marker frame into the left camera frame, mm (refined when refine.enabled)")
@@ -94,7 +96,8 @@ frames 1/30 s apart. The GIL is released while it runs.)doc")
       .def_property_readonly("backend_name", &Tracker::backend_name, "the fitness backend in use (e.g. simd, vulkan)")
       .def_property_readonly("rig", &Tracker::rig, py::return_value_policy::copy, "a copy of the rig")
       .def_property_readonly("marker", &Tracker::marker, py::return_value_policy::copy)
-      .def_property_readonly("config", &Tracker::config, py::return_value_policy::copy, "a copy of the config in force");
+      .def_property_readonly("config", &Tracker::config, py::return_value_policy::copy,
+                             "a copy of the config in force");
 }
 
 }  // namespace dualeye::python
