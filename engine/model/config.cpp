@@ -119,6 +119,10 @@ Keys pose_keys() {
                                             "one sphere hidden: keep the angle about the visible pair's axis"),
       key<refine, &R::hidden_score>("refine.hidden_score", fraction,
                                     "a sphere scoring under this in both images counts as hidden"),
+      key<refine, &R::max_scale_change>("refine.max_scale_change", {.bounds = closed(0, 0.5)},
+                                        "each camera's silhouette scale is searched within 1 +- this (0: fixed)"),
+      key<refine, &R::unmix_edges>("refine.unmix_edges", flag,
+                                   "edge pixels count by the share the sphere covers, unmixed from their colour"),
       key<filter, &P::enabled>("filter.enabled", flag, "temporal filter; its pose goes to the filt_* columns only"),
       key<filter, &P::alpha>("filter.alpha", gain, "position gain on the innovation"),
       // Stable for beta < 4 - 2 alpha, which is >= 2 for every alpha in (0, 1].

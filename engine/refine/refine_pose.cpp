@@ -13,6 +13,11 @@ namespace dualeye {
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
+// The unmixed patch reaches past the ring by this factor, so that silhouette scales up to max_scale_change
+// and a pose error of a few pixels keep the ring inside it.
+constexpr double kEdgeReach = 1.3;
+// The silhouette scales' initial step: 1 % of the radius, a quarter pixel on a 25 px disk.
+constexpr double kScaleStep = 0.01;
 // A dof's step grows after a success (the optimum is farther than one step) and halves after a failure both
 // ways; the search ends when every step is this fraction of its initial one: 1/32 mm, far under the error left.
 constexpr double kGrow = 1.5, kShrink = 0.5, kMinStepFraction = 1.0 / 32;
@@ -27,6 +32,12 @@ struct MoveBasis {
                                                Eigen::Vector3d::UnitZ()};
   int rotations = 3;  // 2 when the rotation about the visible spheres' axis is frozen
   int dofs() const { return 3 + rotations; }
+};
+
+// The search's point: the pose's dofs (3 translations, then the rotations) and each camera's silhouette scale.
+struct SearchPoint {
+  std::array<double, 6> pose{};
+  SilhouetteScale scale{1, 1};
 };
 
 Transform moved(const Transform& base, const MoveBasis& basis, const std::array<double, 6>& x) {
@@ -83,20 +94,28 @@ void hold_hidden_rotation(const Marker& marker, const Transform& previous, int h
   basis.rotations = 2;
 }
 
-// Coordinate-wise pattern search from `base` over the basis's dofs, starting at fitness `best`; returns the
-// offsets of the best pose found and sets `best` to its fitness.
-std::array<double, 6> pattern_search(const SmoothFitness& fitness, const Transform& base, const MoveBasis& basis,
-                                     const RefineParams& params, double& best, int& evaluations) {
-  std::array<double, 6> x{}, initial{}, step{};
-  for (int i = 0; i < basis.dofs(); ++i) initial[i] = i < 3 ? params.step_mm : params.step_deg * kDegToRad;
+// Coordinate-wise pattern search from `base` over the basis's dofs and, with max_scale_change > 0, the two
+// silhouette scales, starting at fitness `best`; returns the best point found and sets `best` to its fitness.
+SearchPoint pattern_search(const SmoothFitness& fitness, const Transform& base, const MoveBasis& basis,
+                           const RefineParams& params, double& best, int& evaluations) {
+  const int pose_dofs = basis.dofs(), dofs = pose_dofs + (params.max_scale_change > 0 ? 2 : 0);
+  std::array<double, 8> initial{}, step{};
+  for (int i = 0; i < dofs; ++i)
+    initial[i] = i < 3 ? params.step_mm : i < pose_dofs ? params.step_deg * kDegToRad : kScaleStep;
   step = initial;
+  const auto coordinate = [&](SearchPoint& p, int i) -> double& {
+    return i < pose_dofs ? p.pose[i] : p.scale[i - pose_dofs];
+  };
+  SearchPoint x;
   for (int iteration = 0; iteration < params.max_iterations; ++iteration) {
-    for (int i = 0; i < basis.dofs(); ++i) {
+    for (int i = 0; i < dofs; ++i) {
       bool improved = false;
       for (double sign : {1.0, -1.0}) {
-        std::array<double, 6> trial = x;
-        trial[i] += sign * step[i];
-        const double value = fitness(moved(base, basis, trial));
+        SearchPoint trial = x;
+        double& value_i = coordinate(trial, i);
+        value_i += sign * step[i];
+        if (i >= pose_dofs && std::abs(value_i - 1) > params.max_scale_change) continue;
+        const double value = fitness(moved(base, basis, trial.pose), trial.scale);
         ++evaluations;
         if (value > best) {
           best = value, x = trial, improved = true;
@@ -106,7 +125,7 @@ std::array<double, 6> pattern_search(const SmoothFitness& fitness, const Transfo
       step[i] = improved ? std::min(step[i] * kGrow, initial[i] * kMaxStepFactor) : step[i] * kShrink;
     }
     bool converged = true;
-    for (int i = 0; i < basis.dofs(); ++i) converged = converged && step[i] < initial[i] * kMinStepFraction;
+    for (int i = 0; i < dofs; ++i) converged = converged && step[i] < initial[i] * kMinStepFraction;
     if (converged) break;
   }
   return x;
@@ -116,8 +135,21 @@ std::array<double, 6> pattern_search(const SmoothFitness& fitness, const Transfo
 
 RefineResult refine_pose(const StereoModel& stereo, const Marker& marker, const SegmentedImage& left,
                          const SegmentedImage& right, double ring_scale, const Transform& start_T_cam_marker,
-                         const RefineParams& params, const Transform* previous_T_cam_marker) {
-  const SmoothFitness fitness(stereo, marker, left, right, ring_scale);
+                         const RefineParams& params, const Transform* previous_T_cam_marker,
+                         const std::array<ImageViewBGR, 2>* images) {
+  EdgeCoverages edges;
+  if (params.unmix_edges && images) {
+    const MarkerSilhouettes silhouettes = project_marker(stereo, marker, start_T_cam_marker);
+    const SegmentedImage* segmented[2] = {&left, &right};
+    for (int cam = 0; cam < 2; ++cam)
+      for (std::size_t i = 0; i < marker.spheres.size(); ++i) {
+        const SphereSilhouette& s = silhouettes[cam][i];
+        edges[cam].push_back(s.visible ? EdgeCoverage((*images)[cam], *segmented[cam], marker.spheres[i].class_index,
+                                                      s.circle, kEdgeReach * ring_scale)
+                                       : EdgeCoverage());
+      }
+  }
+  const SmoothFitness fitness(stereo, marker, left, right, ring_scale, params.unmix_edges ? &edges : nullptr);
   RefineResult result;
   result.T_cam_marker = start_T_cam_marker;
   SphereScores scores;
@@ -143,8 +175,9 @@ RefineResult refine_pose(const StereoModel& stereo, const Marker& marker, const 
   }
 
   double best = result.smooth_fitness;
-  const std::array<double, 6> x = pattern_search(fitness, base, basis, params, best, result.evaluations);
-  result.T_cam_marker = moved(base, basis, x);
+  const SearchPoint x = pattern_search(fitness, base, basis, params, best, result.evaluations);
+  result.T_cam_marker = moved(base, basis, x.pose);
+  result.silhouette_scale = x.scale;
   result.smooth_fitness = best;
   return result;
 }

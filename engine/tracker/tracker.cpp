@@ -76,6 +76,7 @@ struct Tracker::Impl {
   std::unique_ptr<FitnessBackend> backend;
   std::unique_ptr<PoseSearch> ga;  // after the backend: a device search must go before the device it runs on
   SegmentedImage segmented[2];
+  std::array<ImageViewBGR, 2> frames;  // this frame's images, for the refinement's edge unmixing
   HueAdaptation adaptation;
   PoseFilter filter;
   std::optional<double> last_time_s;
@@ -99,7 +100,8 @@ struct Tracker::Impl {
     Transform gene = codec.decode(ga->best());
     gene.rotation = canonical(gene.rotation);
     const RefineResult refined = refine_pose(stereo, marker, segmented[0], segmented[1], config.fitness.ring_scale,
-                                             gene, config.refine, last_fully_seen ? &*last_fully_seen : nullptr);
+                                             gene, config.refine, last_fully_seen ? &*last_fully_seen : nullptr,
+                                             &frames);
     result.T_cam_marker_gene = gene;
     result.T_cam_marker = refined.T_cam_marker;  // canonical: the gene itself, or refine_pose's canonical moves of it
     result.hidden_sphere = refined.hidden_sphere;
@@ -145,6 +147,7 @@ TrackResult Tracker::track(const ImageViewBGR& left, const ImageViewBGR& right, 
   result.hue_classes = {s.adaptation.classes(0), s.adaptation.classes(1)};
   segment_into(left, result.hue_classes[0], s.segmented[0]);
   segment_into(right, result.hue_classes[1], s.segmented[1]);
+  s.frames = {left, right};
   const auto t1 = Clock::now();
 
   // Step 2: evolve the surviving population on this frame (ga.search picks the GA).

@@ -64,6 +64,13 @@ struct RefineParams {
   double step_deg = 0.5;       // initial rotation step, degrees
   bool hold_hidden_rotation = true;
   double hidden_score = 0.3;   // a sphere scoring under this in both images counts as hidden
+  // Each camera's silhouette scale (the apparent size of every sphere in it) searched beside the pose, within
+  // 1 +- max_scale_change: blur, compression, dark limbs and highlights then cannot slide the pose in depth,
+  // which comes from the disks' positions in both views instead. 0: the marker's own sizes, as before.
+  double max_scale_change = 0.2;
+  // Each sphere's edge pixels counted by the share of them it covers, unmixed from their colour between the
+  // sphere's and the water's (engine/refine/edge_coverage.hpp), rather than whole by the hue classes.
+  bool unmix_edges = true;
 };
 
 // Temporal filter on the reported pose (engine/filter/pose_filter.hpp has the equations). Off by default: the

@@ -1,0 +1,100 @@
+#include "engine/refine/edge_coverage.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Core>
+
+namespace dualeye {
+namespace {
+
+constexpr int kSectors = 8;
+constexpr double kSphereInner = 0.55, kSphereOuter = 0.85, kWaterInner = 1.6;
+// Colours closer than this (squared, 0..255 per channel) are not two things to unmix: noise would decide.
+constexpr double kMinContrast2 = 30.0 * 30.0;
+
+struct Mean {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int n = 0;
+  void add(const std::uint8_t* p) { sum += Eigen::Vector3d(p[0], p[1], p[2]), ++n; }
+  Eigen::Vector3d value() const { return sum / std::max(n, 1); }
+};
+
+// The sector of direction (dx, dy) and the weight of the next one. Binned with shift 0; blended with shift 0.5,
+// so that a sector's colour stands at its middle and the blend varies smoothly round the centre.
+void sector_of(double dx, double dy, double shift, int& sector, double& next_weight) {
+  const double u = (std::atan2(dy, dx) / (2 * std::numbers::pi) + 1.0) * kSectors - shift + kSectors;
+  const double f = std::floor(u);
+  sector = static_cast<int>(f) % kSectors;
+  next_weight = u - f;
+}
+
+}  // namespace
+
+EdgeCoverage::EdgeCoverage(const ImageViewBGR& image, const SegmentedImage& segmented, int class_index,
+                           const Circle& circle, double reach) {
+  const double r = circle.r_px;
+  if (!(r > 0) || !std::isfinite(circle.cx_px) || !std::isfinite(circle.cy_px)) return;
+  const double extent = reach * r;
+  x0_ = std::max(0, static_cast<int>(std::floor(circle.cx_px - extent)));
+  y0_ = std::max(0, static_cast<int>(std::floor(circle.cy_px - extent)));
+  const int x1 = std::min(image.width_px - 1, static_cast<int>(std::ceil(circle.cx_px + extent)));
+  const int y1 = std::min(image.height_px - 1, static_cast<int>(std::ceil(circle.cy_px + extent)));
+  if (x1 < x0_ || y1 < y0_) return;
+  width_ = x1 - x0_ + 1, height_ = y1 - y0_ + 1;
+
+  std::array<Mean, kSectors> sphere, water;
+  Mean sphere_all;
+  const std::uint8_t* labels = segmented.labels().data();
+  for (int y = y0_; y <= y1; ++y)
+    for (int x = x0_; x <= x1; ++x) {
+      const double dx = x - circle.cx_px, dy = y - circle.cy_px, d = std::hypot(dx, dy) / r;
+      const bool in_class = segmented.row_count(class_index, y, x, x) > 0;
+      int s;
+      double unused;
+      sector_of(dx, dy, 0, s, unused);
+      if (in_class && d >= kSphereInner && d <= kSphereOuter) sphere[s].add(image.pixel(x, y)), sphere_all.add(image.pixel(x, y));
+      else if (!in_class && labels[static_cast<std::size_t>(y) * segmented.width() + x] == 0 && d >= kWaterInner &&
+               d <= reach)
+        water[s].add(image.pixel(x, y));
+    }
+  Mean water_all;
+  for (const Mean& m : water) water_all.sum += m.sum, water_all.n += m.n;
+  if (sphere_all.n == 0 || water_all.n == 0) return;
+  std::array<Eigen::Vector3d, kSectors> c, w;
+  for (int s = 0; s < kSectors; ++s) {
+    c[s] = sphere[s].n > 0 ? sphere[s].value() : sphere_all.value();
+    w[s] = water[s].n > 0 ? water[s].value() : water_all.value();
+    if ((c[s] - w[s]).squaredNorm() < kMinContrast2) return;
+  }
+
+  prefix_.assign(static_cast<std::size_t>(height_) * (width_ + 1), 0.0);
+  for (int y = y0_; y <= y1; ++y) {
+    double* prefix = &prefix_[static_cast<std::size_t>(y - y0_) * (width_ + 1)];
+    for (int x = x0_; x <= x1; ++x) {
+      int s;
+      double t;
+      sector_of(x - circle.cx_px, y - circle.cy_px, 0.5, s, t);
+      const int n = (s + 1) % kSectors;
+      const Eigen::Vector3d cs = (1 - t) * c[s] + t * c[n], ws = (1 - t) * w[s] + t * w[n];
+      const std::uint8_t* p = image.pixel(x, y);
+      // The distance from the water, not the position along the line to the sphere's colour: the limb darkens
+      // towards the edge, past the colour sampled inside it, and along the line a darker sphere pixel reads as
+      // less sphere (the edge moves towards the lamp); its distance from the water stays large.
+      const double alpha = (Eigen::Vector3d(p[0], p[1], p[2]) - ws).norm() / (cs - ws).norm();
+      prefix[x - x0_ + 1] = prefix[x - x0_] + std::clamp(alpha, 0.0, 1.0);
+    }
+  }
+}
+
+double EdgeCoverage::left_of(int row, double x) const {
+  if (row < y0_ || row >= y0_ + height_) return 0;
+  const double* prefix = &prefix_[static_cast<std::size_t>(row - y0_) * (width_ + 1)];
+  const double u = std::clamp(x + 0.5 - x0_, 0.0, static_cast<double>(width_));
+  const int c = std::min(static_cast<int>(u), width_ - 1);
+  return prefix[c] + (u - c) * (prefix[c + 1] - prefix[c]);
+}
+
+}  // namespace dualeye
