@@ -5,30 +5,12 @@
 
 #include <Eigen/Geometry>
 
+#include "host/sim/sway.hpp"
+
 namespace dualeye::sim {
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
-
-// A slow drift about a rest pose: each translation axis and each angle a sinusoid of its own period, so the
-// motion never repeats within a sequence. Angles turn the marker about the camera's y (yaw), x (pitch), z (roll).
-struct Sway {
-  Eigen::Vector3d rest_mm, amplitude_mm, period_s;
-  Eigen::Vector3d angle_amplitude_deg{8, 8, 8}, angle_period_s{7, 9, 6.5};  // yaw, pitch, roll
-
-  Transform operator()(double t) const {
-    auto wave = [t](double amplitude, double period) { return amplitude * std::sin(2 * std::numbers::pi * t / period); };
-    Transform T;
-    for (int k = 0; k < 3; ++k) T.translation_mm[k] = rest_mm[k] + wave(amplitude_mm[k], period_s[k]);
-    const double yaw = wave(angle_amplitude_deg[0], angle_period_s[0]) * kDegToRad;
-    const double pitch = wave(angle_amplitude_deg[1], angle_period_s[1]) * kDegToRad;
-    const double roll = wave(angle_amplitude_deg[2], angle_period_s[2]) * kDegToRad;
-    T.rotation = canonical(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY()) *
-                           Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitX()) *
-                           Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ()));
-    return T;
-  }
-};
 
 RenderScenario pool() {
   return {"pool", "clear pool water, default rig and marker drifting slowly around 650 mm", default_scene(), 150,
@@ -92,11 +74,11 @@ std::string known_names() {
   return names;
 }
 
+}  // namespace
+
 // Different seeds give unrelated noise in every frame; the golden-ratio multiplier keeps (seed, frame) pairs
 // from colliding as seed + frame would.
 std::uint64_t frame_seed(std::uint64_t seed, int frame) { return seed * 0x9E3779B97F4A7C15ull + frame; }
-
-}  // namespace
 
 const std::vector<RenderScenario>& render_scenarios() {
   static const std::vector<RenderScenario> scenarios = {pool(), turbid(), wide_lens(), big_marker(), dim(),

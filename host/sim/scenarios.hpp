@@ -35,6 +35,9 @@ struct SequenceFrame {
   StereoFrame images;
 };
 
+// The sensor noise seed of frame `frame` of a sequence rendered with `seed`.
+std::uint64_t frame_seed(std::uint64_t seed, int frame);
+
 // Renders frames 0 .. frames-1 of the scenario, 1/fps apart, and hands each to `sink` in order. Frame f's sensor
 // noise comes from (seed, f) alone, so a frame is the same whichever frames are rendered around it.
 void render_sequence(const RenderScenario& scenario, int frames, std::uint64_t seed,
