@@ -19,6 +19,9 @@ packages=(
   # and poses, pytest runs python/tests from ctest. Not python3-opencv or python3-matplotlib (about 180 and 350 MB
   # installed): the module reads images itself (read_image), and the example plots only when matplotlib is there.
   python3-dev python3-pybind11 python3-numpy python3-pytest
+  # POV-Ray 3.7: tests/test_povray and the accuracy tests render the independent corpus (host/sim/povray.hpp,
+  # docs/povray-corpus.md) at test time, imagery that host/sim did not make.
+  povray
 )
 # `install-deps.sh sanitize`: also clang, its sanitizer and libFuzzer runtimes (libclang-rt-dev:
 # libclang_rt.asan/ubsan/fuzzer) and llvm (llvm-symbolizer, for the stacks), for scripts/sanitize.sh and fuzz.sh.
