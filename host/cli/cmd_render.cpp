@@ -1,7 +1,10 @@
-// `dualeye render`: a synthetic stereo sequence with its truth, in the layout `track` reads. The simulator
-// renders the frames; saving them and reporting progress are the CLI's.
+// `dualeye render`: a synthetic stereo sequence with its truth, in the layout `track` reads. The simulator or
+// POV-Ray (--renderer povray) renders the frames; saving them and reporting progress are the CLI's.
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -9,36 +12,75 @@
 #include "dualeye/errors.hpp"
 #include "host/io/progress.hpp"
 #include "host/io/sequence_writer.hpp"
+#include "host/sim/povray.hpp"
 #include "host/sim/scenarios.hpp"
 
 namespace dualeye::cli {
 namespace {
 
 struct RenderOptions {
-  std::string scenario = "pool", out;
+  std::string renderer = "sim", scenario, out;
   int frames = -1;
   std::uint64_t seed = 1;
   bool list = false;
 };
 
-int run_render(const RenderOptions& o) {
-  if (o.list) {
-    for (const sim::RenderScenario& s : sim::render_scenarios())
-      std::printf("%-12s %s\n", s.name.c_str(), s.description.c_str());
-    return 0;
-  }
-  const sim::RenderScenario& scenario = sim::find_render_scenario(o.scenario);
-  // Not CLI11's required(): --list needs no output folder.
-  if (o.out.empty()) throw UsageError("render: --out DIR is required");
-  const int frames = o.frames < 0 ? scenario.frames : o.frames;
-  SequenceWriter writer(o.out, scenario.scene.rig, scenario.scene.marker);
-  Progress progress("render " + scenario.name, frames);
-  sim::render_sequence(scenario, frames, o.seed, [&](const sim::SequenceFrame& f) {
+template <class Scenarios>
+bool has_name(const Scenarios& scenarios, const std::string& name) {
+  return std::any_of(scenarios.begin(), scenarios.end(), [&](const auto& s) { return s.name == name; });
+}
+
+// An unknown name is refused with the asked renderer's list; a scenario of one renderer asked of the other is a
+// usage error naming both.
+void check_scenario(const RenderOptions& o) {
+  const bool povray = o.renderer == "povray", povray_name = has_name(sim::povray_conditions(), o.scenario);
+  if (!povray_name && !has_name(sim::render_scenarios(), o.scenario))
+    povray ? (void)sim::find_povray_condition(o.scenario) : (void)sim::find_render_scenario(o.scenario);
+  if (povray != povray_name)
+    throw UsageError("render: --scenario " + o.scenario + " is a " + (povray ? "sim" : "povray") +
+                     " scenario, not one of --renderer " + o.renderer + "'s");
+}
+
+void save_sequence(const RenderOptions& o, const std::string& name, int frames, const StereoRig& rig,
+                   const Marker& marker,
+                   const std::function<void(const std::function<void(const sim::SequenceFrame&)>&)>& render) {
+  SequenceWriter writer(o.out, rig, marker);
+  Progress progress("render " + name, frames);
+  render([&](const sim::SequenceFrame& f) {
     writer.write(f.index, f.time_s, f.T_cam_marker, f.images.left, f.images.right);
     progress.update(f.index + 1);
   });
   writer.finish();
   progress.finish(frames);
+}
+
+int run_render(const RenderOptions& o) {
+  if (o.list) {
+    for (const sim::RenderScenario& s : sim::render_scenarios())
+      std::printf("%-12s %s\n", s.name.c_str(), s.description.c_str());
+    for (const sim::PovCondition& c : sim::povray_conditions())
+      std::printf("%-12s %s\n", c.name.c_str(), c.description.c_str());
+    return 0;
+  }
+  RenderOptions opt = o;
+  if (opt.scenario.empty()) opt.scenario = o.renderer == "povray" ? "pov-pool" : "pool";
+  check_scenario(opt);
+  // Not CLI11's required(): --list needs no output folder.
+  if (opt.out.empty()) throw UsageError("render: --out DIR is required");
+  if (opt.renderer == "povray") {
+    const sim::PovCondition& c = sim::find_povray_condition(opt.scenario);
+    const sim::PovSetup setup = sim::povray_setup();
+    const int frames = opt.frames < 0 ? c.frames : opt.frames;
+    // The cache is shared by every render of the corpus on this machine: a rerun renders nothing.
+    const std::string cache = (std::filesystem::temp_directory_path() / "dualeye-povray").string();
+    save_sequence(opt, c.name, frames, setup.rig, setup.marker,
+                  [&](const auto& sink) { sim::render_povray_sequence(c, setup, frames, opt.seed, cache, sink); });
+    return 0;
+  }
+  const sim::RenderScenario& scenario = sim::find_render_scenario(opt.scenario);
+  const int frames = opt.frames < 0 ? scenario.frames : opt.frames;
+  save_sequence(opt, scenario.name, frames, scenario.scene.rig, scenario.scene.marker,
+                [&](const auto& sink) { sim::render_sequence(scenario, frames, opt.seed, sink); });
   return 0;
 }
 
@@ -48,7 +90,10 @@ Runner add_render_command(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand(
       "render", "render a synthetic stereo sequence (left/%04d.png, right/%04d.png, calib.yml, marker.yml, truth.csv)");
-  cmd->add_option("--scenario", o->scenario, "scenario name (see --list)")->capture_default_str();
+  cmd->add_option("--renderer", o->renderer, "sim (the simulator) or povray (the POV-Ray corpus, pov-* scenarios)")
+      ->check(CLI::IsMember({"sim", "povray"}))
+      ->capture_default_str();
+  cmd->add_option("--scenario", o->scenario, "scenario name (see --list; default pool, or pov-pool with povray)");
   cmd->add_option("--out", o->out, "output folder, created if missing");
   cmd->add_option("--frames", o->frames, "number of frames (default: the scenario's)")
       ->check(CLI::Range(1, 1000000));
