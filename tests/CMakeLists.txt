@@ -25,6 +25,8 @@ foreach(source IN LISTS DUALEYE_TEST_SOURCES)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # Tests that run the CLI (test_cli_*) find the binary here.
   target_compile_definitions(${name} PRIVATE DUALEYE_BINARY="$<TARGET_FILE:dualeye>")
+  # The POV-Ray corpus' image cache (host/sim/povray.hpp): in the build tree, so a rerun of the suite renders nothing.
+  target_compile_definitions(${name} PRIVATE DUALEYE_POVRAY_CACHE="${PROJECT_BINARY_DIR}/povray-cache")
   if(name MATCHES "^test_cli_")
     add_dependencies(${name} dualeye)
   endif()
