@@ -10,10 +10,9 @@
 #include <cstring>
 #include <filesystem>
 #include <numbers>
+#include <opencv2/imgcodecs.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/imgcodecs.hpp>
 
 #include "dualeye/errors.hpp"
 #include "dualeye/files.hpp"
@@ -112,10 +111,10 @@ TEST(PovrayCamera, SilhouettesMatchThePinholeModelInBothCameras) {
       const double area = std::numbers::pi * e.semi_major * e.semi_minor * k.fx_px * k.fy_px;
       const Silhouette seen = measure(camera == 0 ? frame.left : frame.right);
       const double offset = std::hypot(seen.cx - px, seen.cy - py), area_error = seen.area / area - 1;
-      std::printf("camera %d at (%.0f, %.0f, %.0f): centroid (%.3f, %.3f) vs (%.3f, %.3f), off %.4f px; area %.1f vs "
-                  "%.1f px^2 (%+.3f %%)\n",
-                  camera, place.x(), place.y(), place.z(), seen.cx, seen.cy, px, py, offset, seen.area, area,
-                  100 * area_error);
+      std::printf(
+          "camera %d at (%.0f, %.0f, %.0f): centroid (%.3f, %.3f) vs (%.3f, %.3f), off %.4f px; area %.1f vs "
+          "%.1f px^2 (%+.3f %%)\n",
+          camera, place.x(), place.y(), place.z(), seen.cx, seen.cy, px, py, offset, seen.area, area, 100 * area_error);
       EXPECT_LT(offset, 0.1) << "camera " << camera;
       EXPECT_LT(std::abs(area_error), 0.01) << "camera " << camera;
       worst_offset = std::max(worst_offset, offset);
@@ -152,6 +151,24 @@ TEST(PovrayCorpus, BlobBaselineOnAWrittenPoolSequenceIsWithinMillimetres) {
     std::printf("frame %d: baseline position error %.2f mm\n", f, errors.back());
   }
   EXPECT_LT(stats::median(errors), 4.0);
+}
+
+// Each condition looks the part without leaving the hue classes: the veil, the dim lamp, the highlights and the
+// blur still leave every sphere a blob the baseline finds in both views, and its pose within a centimetre.
+TEST(PovrayCorpus, EveryConditionsSpheresAreFoundByTheBlobBaseline) {
+  const sim::PovSetup setup = sim::povray_setup();
+  const baseline::BlobTriangulation blobs(setup.rig, setup.marker);
+  for (const sim::PovCondition& c : sim::povray_conditions())
+    for (const double t : {0.0, 3.0}) {
+      const Transform truth = c.T_cam_marker(t);
+      const sim::StereoFrame frame = sim::render_povray(c, setup, truth, 1, kCache);
+      const baseline::BlobPose pose = blobs.estimate(view_of(frame.left), view_of(frame.right));
+      ASSERT_TRUE(pose.T_cam_marker.has_value()) << c.name << " at " << t << " s: " << pose.failure;
+      const double error = (pose.T_cam_marker->translation_mm - truth.translation_mm).norm();
+      std::printf("%-12s t %.0f s: baseline position error %.2f mm at z %.0f mm\n", c.name.c_str(), t, error,
+                  truth.translation_mm.z());
+      EXPECT_LT(error, 10) << c.name << " at " << t << " s";
+    }
 }
 
 TEST(PovrayCli, RendersTheSequenceLayout) {

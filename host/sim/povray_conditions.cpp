@@ -87,9 +87,12 @@ PovCondition defocus() {
   PovCondition c =
       pool_look("pov-defocus", "POV-Ray: focal blur, the lens focused 120 mm behind the marker, around 650 mm",
                 Sway{{0, 15, 650}, {40, 20, 30}, {8, 6, 10}});
-  c.aperture_mm = 16;
-  c.blur_samples_min = 8;
-  c.blur_samples_max = 24;
+  // Measured on a bright sphere at 650 mm: the silhouette's edge rises from 10 % to 90 % over 2.8 px (1.5 px in
+  // focus), about a Gaussian PSF of sigma 1 px. (POV-Ray's aperture blurs less than a thin lens of that diameter
+  // would.) Few samples: the adaptive sampler adds them where the blur varies, at the silhouettes.
+  c.aperture_mm = 40;
+  c.blur_samples_min = 4;
+  c.blur_samples_max = 16;
   c.focus_offset_mm = 120;
   return c;
 }
