@@ -19,6 +19,7 @@
 #include "engine/geometry/sphere_projection.hpp"
 #include "engine/stats/quantile.hpp"
 #include "host/baseline/blob_triangulation.hpp"
+#include "host/io/csv_table.hpp"
 #include "host/io/image_view.hpp"
 #include "host/sim/povray.hpp"
 #include "support/test_support.hpp"
@@ -134,20 +135,20 @@ TEST(PovrayCorpus, BlobBaselineOnAWrittenPoolSequenceIsWithinMillimetres) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const StereoRig rig = load_calibration(out + "/calib.yml");
   const baseline::BlobTriangulation blobs(rig, load_marker(out + "/marker.yml"));
-  const std::string truth = test::read_text(out + "/truth.csv");
-  const char* row = std::strchr(truth.c_str(), '\n') + 1;
+  const CsvTable truth(out + "/truth.csv");
+  ASSERT_EQ(truth.rows(), 4u);
   std::vector<double> errors;
-  for (int f = 0; f < 4; ++f, row = std::strchr(row, '\n') + 1) {
-    int frame = -1;
-    double t, x, y, z, qw, qx, qy, qz;
-    ASSERT_EQ(std::sscanf(row, "%d,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &frame, &t, &x, &y, &z, &qw, &qx, &qy, &qz), 9);
+  for (int f = 0; f < 4; ++f) {
+    auto cell = [&](const char* column) { return truth.at(f, truth.column(column)); };
+    const Eigen::Vector3d t_mm(cell("x_mm"), cell("y_mm"), cell("z_mm"));
+    const Eigen::Quaterniond q(cell("qw"), cell("qx"), cell("qy"), cell("qz"));
     char name[16];
     std::snprintf(name, sizeof name, "/%04d.png", f);
     const cv::Mat left = cv::imread(out + "/left" + name), right = cv::imread(out + "/right" + name);
     const baseline::BlobPose pose = blobs.estimate(view_of(left), view_of(right));
     ASSERT_TRUE(pose.T_cam_marker.has_value()) << "frame " << f << ": " << pose.failure;
-    errors.push_back((pose.T_cam_marker->translation_mm - Eigen::Vector3d(x, y, z)).norm());
-    EXPECT_LT(rotation_angle_deg(pose.T_cam_marker->rotation, Eigen::Quaterniond(qw, qx, qy, qz)), 3.0);
+    errors.push_back((pose.T_cam_marker->translation_mm - t_mm).norm());
+    EXPECT_LT(rotation_angle_deg(pose.T_cam_marker->rotation, q), 3.0);
     std::printf("frame %d: baseline position error %.2f mm\n", f, errors.back());
   }
   EXPECT_LT(stats::median(errors), 4.0);
