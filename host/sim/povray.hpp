@@ -34,8 +34,10 @@ PovSetup povray_setup();
 struct PovCondition {
   std::string name, description;
   std::function<Transform(double time_s)> T_cam_marker;  // the truth at each frame time (left camera frame, mm)
-  int frames = 15;                                       // render's default length
-  double fps = 30;
+  // render's default length, and the frame rate: 5 fps, so that a short sequence spans the sway (15 frames, 3 s)
+  // rather than repeating one pose, at the cost of a few mm of motion between frames.
+  int frames = 15;
+  double fps = 5;
   // Scene text, in the world above (the left camera frame, mm): the light sources, the spheres' finish (their
   // pigment is their hue class's paint), what is seen behind them, and an optional participating medium (the
   // contents of an `interior { }`, filling a box from 100 mm in front of the cameras to 2.5 m).

@@ -1,9 +1,10 @@
 // The POV-Ray corpus' conditions: each a trajectory and the scene text that makes its look.
+#include "host/sim/povray.hpp"
+
 #include <sstream>
 #include <stdexcept>
 #include <utility>
 
-#include "host/sim/povray.hpp"
 #include "host/sim/sway.hpp"
 
 namespace dualeye::sim {

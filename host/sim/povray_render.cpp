@@ -1,5 +1,7 @@
 // Rendering the corpus: one `povray` run per camera in a work folder that doubles as a cache, the PNGs read back
 // and given sensor noise.
+#include "host/sim/povray.hpp"
+
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -13,12 +15,13 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <system_error>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
 
 #include "dualeye/errors.hpp"
-#include "host/sim/povray.hpp"
 
 extern char** environ;
 

@@ -1,11 +1,12 @@
 // The corpus' rig and marker, and the POV-Ray scene text of one camera's view of them.
-#include <Eigen/Geometry>
+#include "host/sim/povray.hpp"
+
 #include <iomanip>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
 
-#include "host/sim/povray.hpp"
+#include <Eigen/Geometry>
 
 namespace dualeye::sim {
 namespace {
