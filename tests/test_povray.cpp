@@ -192,6 +192,8 @@ TEST(PovrayCli, ScenarioOfTheOtherRendererIsAUsageError) {
   expect_failure(run_dualeye("render --renderer povray --scenario pool --out '" + (dir / "a") + "'"), 2, "povray");
   expect_failure(run_dualeye("render --scenario pov-pool --out '" + (dir / "b") + "'"), 2, "pov-pool");
   expect_failure(run_dualeye("render --renderer sim --scenario pov-dim --out '" + (dir / "b") + "'"), 2, "sim");
+  // An unknown name is refused with the asked renderer's names.
+  expect_failure(run_dualeye("render --renderer povray --scenario nope --out '" + (dir / "a") + "'"), 2, "pov-turbid");
   EXPECT_FALSE(std::filesystem::exists(dir / "a"));
   const auto list = run_dualeye("render --list");
   ASSERT_EQ(list.exit_code, 0);
