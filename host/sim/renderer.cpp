@@ -8,12 +8,13 @@
 
 #include <opencv2/calib3d.hpp>
 
+#include "host/sim/optics.hpp"
+#include "host/sim/surfaces.hpp"
+
 namespace dualeye::sim {
 namespace {
 
 constexpr int kTilePx = 8;
-// Blinn-Phong highlight of wet paint: small and weak, so the disk keeps its hue around it.
-constexpr double kSpecular = 0.12, kShininess = 60;
 // Brightness of the empty water from the top row to the bottom row: light comes from the surface.
 constexpr double kBackgroundTop = 1.1, kBackgroundBottom = 0.75;
 // An LED sphere's limb is seen through a slanted, longer path in the diffusing shell: it is this much of the
@@ -24,16 +25,9 @@ constexpr double kLimbEmission = 0.75;
 constexpr double kHaloDecay = 0.35;
 const double kHaloReach = kHaloDecay * std::log(512.0);
 
-struct Ball {  // a sphere in one camera's frame
-  Eigen::Vector3d center_mm;
-  double radius_mm;
-  Eigen::Vector3d albedo_bgr;
-  Eigen::Vector3d emission_bgr;  // at the centre, before the water; zero for a passive marker
-};
-
-// What one camera sees this frame: the spheres and the lamp in its frame.
+// What one camera sees this frame: the surfaces and the lamp in its frame.
 struct View {
-  std::vector<Ball> balls;
+  Surfaces surfaces;
   Eigen::Vector3d lamp_mm;
 };
 
@@ -106,29 +100,26 @@ cv::Mat tile_cones(const cv::Mat& rays, int S) {
   return cones;
 }
 
-// A camera inside a sphere sees only its inside, which is not part of the scene: such a sphere is not drawn.
-bool cone_meets_ball(const cv::Vec4d& cone, const Ball& ball) {
-  const double distance = ball.center_mm.norm();
-  if (distance <= ball.radius_mm) return false;
+// Whether a sphere round a camera can meet one of the cone's rays: it can when the camera is inside it.
+bool cone_meets_sphere(const cv::Vec4d& cone, const Eigen::Vector3d& center_mm, double radius_mm) {
+  const double distance = center_mm.norm();
+  if (distance <= radius_mm) return true;
   const Eigen::Vector3d axis(cone[0], cone[1], cone[2]);
-  return angle_between(axis, ball.center_mm) <= cone[3] + std::asin(ball.radius_mm / distance);
+  return angle_between(axis, center_mm) <= cone[3] + std::asin(radius_mm / distance);
 }
 
-struct Hit {
-  const Ball* ball = nullptr;
-  double t_mm = 0;  // distance from the camera along the unit ray
-};
-
-Hit nearest_hit(const Eigen::Vector3d& ray, const std::vector<const Ball*>& balls) {
-  Hit best;
-  for (const Ball* ball : balls) {
-    const double b = ray.dot(ball->center_mm);
-    const double disc = b * b - (ball->center_mm.squaredNorm() - ball->radius_mm * ball->radius_mm);
-    if (b <= 0 || disc < 0) continue;
-    const double t = b - std::sqrt(disc);
-    if (!best.ball || t < best.t_mm) best = {ball, t};
-  }
-  return best;
+// A camera inside a marker sphere sees only its inside, which is not part of the scene: such a sphere is not
+// drawn. Rods and panels are tested by their bounds, which may hold the camera.
+void tile_candidates(const cv::Vec4d& cone, const Surfaces& surfaces, Candidates& candidates) {
+  candidates.clear();
+  for (const Ball& ball : surfaces.balls)
+    if (ball.center_mm.norm() > ball.radius_mm && cone_meets_sphere(cone, ball.center_mm, ball.radius_mm))
+      candidates.balls.push_back(&ball);
+  for (const Cylinder& rod : surfaces.rods)
+    if (const Bound b = bound(rod); cone_meets_sphere(cone, b.center_mm, b.radius_mm)) candidates.rods.push_back(&rod);
+  for (const Rectangle& panel : surfaces.panels)
+    if (const Bound b = bound(panel); cone_meets_sphere(cone, b.center_mm, b.radius_mm))
+      candidates.panels.push_back(&panel);
 }
 
 Eigen::Vector3d background_bgr(const Water& water, double row_fraction) {
@@ -141,7 +132,7 @@ Eigen::Vector3d beer_lambert(const Water& water, double path_m) {
 
 Eigen::Vector3d shade(const Scene& scene, const View& view, const Eigen::Vector3d& ray, const Hit& hit) {
   const Eigen::Vector3d point = ray * hit.t_mm;
-  const Eigen::Vector3d normal = (point - hit.ball->center_mm) / hit.ball->radius_mm;
+  const Eigen::Vector3d& normal = hit.normal;
   const Eigen::Vector3d to_lamp = view.lamp_mm - point;
   const double lamp_m = to_lamp.norm() / 1000.0, view_m = hit.t_mm / 1000.0;
   const Eigen::Vector3d light_dir = to_lamp.normalized();
@@ -149,10 +140,13 @@ Eigen::Vector3d shade(const Scene& scene, const View& view, const Eigen::Vector3
   // Inverse-square falloff normalised at 1 m; the floor keeps a sphere touching the lamp finite.
   const double falloff = scene.lighting.lamp_intensity / std::max(lamp_m * lamp_m, 1e-4);
   const Eigen::Vector3d half_vector = (light_dir - ray).normalized();
+  const Highlight& gloss = scene.highlight;
   const double highlight =
-      cos_in > 0 ? kSpecular * falloff * std::pow(std::max(0.0, normal.dot(half_vector)), kShininess) : 0.0;
+      hit.paint->glossy && cos_in > 0
+          ? gloss.strength * falloff * std::pow(std::max(0.0, normal.dot(half_vector)), gloss.exponent)
+          : 0.0;
   const double irradiance = falloff * cos_in;
-  const Eigen::Vector3d& albedo = hit.ball->albedo_bgr;
+  const Eigen::Vector3d& albedo = hit.paint->albedo_bgr;
   const Eigen::Vector3d lamp_path = beer_lambert(scene.water, lamp_m + view_m);
   // Ambient light is already in the water around the sphere: only the way back to the camera dims it.
   const Eigen::Vector3d view_path = beer_lambert(scene.water, view_m);
@@ -162,35 +156,35 @@ Eigen::Vector3d shade(const Scene& scene, const View& view, const Eigen::Vector3
                              scene.water.veil_bgr.cwiseProduct(Eigen::Vector3d::Ones() - view_path);
   if (scene.active_marker) {
     const double facing = std::max(0.0, -normal.dot(ray));
-    radiance += hit.ball->emission_bgr.cwiseProduct(view_path) * (kLimbEmission + (1 - kLimbEmission) * facing);
+    radiance += hit.paint->emission_bgr.cwiseProduct(view_path) * (kLimbEmission + (1 - kLimbEmission) * facing);
   }
   return radiance;
 }
 
-// Mean radiance over the pixel's S x S sub-samples: a sphere edge gets its fractional coverage. Inside a disk
+// Mean radiance over the pixel's S x S sub-samples: an edge gets its fractional coverage. Inside one surface
 // the shading varies little across one pixel, so the middle sample stands for all of them there.
 Eigen::Vector3d pixel_radiance(const Scene& scene, const View& view, const cv::Mat& rays, int row, int col,
-                               const std::vector<const Ball*>& balls, const Eigen::Vector3d& background) {
+                               const Candidates& candidates, const Eigen::Vector3d& background) {
   const int S = scene.supersampling;
   thread_local std::vector<Hit> hits;
   hits.clear();
-  bool one_ball = true;
+  bool one_surface = true;
   for (int j = 0; j < S; ++j)
     for (int i = 0; i < S; ++i) {
-      hits.push_back(nearest_hit(ray_at(rays, row * S + j, col * S + i), balls));
-      one_ball = one_ball && hits.back().ball && hits.back().ball == hits.front().ball;
+      hits.push_back(nearest_hit(ray_at(rays, row * S + j, col * S + i), candidates));
+      one_surface = one_surface && hits.back().paint && hits.back().paint == hits.front().paint;
     }
-  if (one_ball) {
+  if (one_surface) {
     const int middle = S / 2;
     return shade(scene, view, ray_at(rays, row * S + middle, col * S + middle), hits[middle * S + middle]);
   }
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int k = 0; k < S * S; ++k)
-    sum += hits[k].ball ? shade(scene, view, ray_at(rays, row * S + k / S, col * S + k % S), hits[k]) : background;
+    sum += hits[k].paint ? shade(scene, view, ray_at(rays, row * S + k / S, col * S + k % S), hits[k]) : background;
   return sum / (S * S);
 }
 
-// Linear radiance image (CV_32FC3): the water everywhere, then the spheres in the tiles they can touch.
+// Linear radiance image (CV_32FC3): the water everywhere, then the surfaces in the tiles they can touch.
 cv::Mat radiance_image(const Scene& scene, const View& view, const cv::Mat& rays, const cv::Mat& cones) {
   const int S = scene.supersampling, rows = rays.rows / S, cols = rays.cols / S;
   cv::Mat image(rows, cols, CV_32FC3);
@@ -199,12 +193,10 @@ cv::Mat radiance_image(const Scene& scene, const View& view, const cv::Mat& rays
     background[r] = background_bgr(scene.water, rows > 1 ? r / (rows - 1.0) : 0.0);
     image.row(r).setTo(cv::Scalar(background[r].x(), background[r].y(), background[r].z()));
   }
-  std::vector<const Ball*> candidates;
+  Candidates candidates;
   for (int tr = 0; tr < cones.rows; ++tr)
     for (int tc = 0; tc < cones.cols; ++tc) {
-      candidates.clear();
-      for (const Ball& ball : view.balls)
-        if (cone_meets_ball(cones.at<cv::Vec4d>(tr, tc), ball)) candidates.push_back(&ball);
+      tile_candidates(cones.at<cv::Vec4d>(tr, tc), view.surfaces, candidates);
       if (candidates.empty()) continue;
       const TileSpan span = tile_span(rays, S, tr, tc);
       for (int r = span.row0 / S; r < span.row1 / S; ++r)
@@ -221,13 +213,13 @@ cv::Mat radiance_image(const Scene& scene, const View& view, const cv::Mat& rays
 // water in front of the sphere scatters it too.
 void add_halos(const Scene& scene, const View& view, const cv::Mat& rays, const cv::Mat& cones, cv::Mat& image) {
   const int S = scene.supersampling, middle = S / 2;
-  for (const Ball& ball : view.balls) {
+  for (const Ball& ball : view.surfaces.balls) {
     const double distance = ball.center_mm.norm();
     if (distance <= ball.radius_mm) continue;
     const double angular_radius = std::asin(ball.radius_mm / distance), view_m = (distance - ball.radius_mm) / 1000;
     const double scattered = 1 - std::exp(-scene.water.attenuation_per_m.mean() * view_m);
     const Eigen::Vector3d rim =
-        scene.halo * scattered * ball.emission_bgr.cwiseProduct(beer_lambert(scene.water, view_m));
+        scene.halo * scattered * ball.paint.emission_bgr.cwiseProduct(beer_lambert(scene.water, view_m));
     const double reach = angular_radius * (1 + kHaloReach);
     for (int tr = 0; tr < cones.rows; ++tr)
       for (int tc = 0; tc < cones.cols; ++tc) {
@@ -300,9 +292,13 @@ cv::Mat sensor_image(const cv::Mat& radiance, SensorNoise& noise) {
   return out;
 }
 
-View make_view(const Scene& scene, const Transform& T_view_marker, const Eigen::Vector3d& lamp_mm,
-               const std::vector<int>& hidden) {
+// The marker (less its hidden spheres) with its rods and mount, and the occluders, in one camera's frame;
+// T_view_cam takes the left camera's frame, the occluders', into it.
+View make_view(const Scene& scene, const Transform& T_view_marker, const Transform& T_view_cam,
+               const Eigen::Vector3d& lamp_mm, const std::vector<int>& hidden,
+               const std::vector<Panel>& occluders_cam) {
   View view{{}, lamp_mm};
+  Surfaces& surfaces = view.surfaces;
   const auto& spheres = scene.marker.spheres;
   for (int i = 0; i < static_cast<int>(spheres.size()); ++i) {
     if (std::find(hidden.begin(), hidden.end(), i) != hidden.end()) continue;
@@ -310,10 +306,25 @@ View make_view(const Scene& scene, const Transform& T_view_marker, const Eigen::
     // The paint filters the LED light: the sphere glows in the paint's colour, its strongest channel at `emission`.
     const Eigen::Vector3d emission =
         scene.active_marker ? Eigen::Vector3d(scene.emission * albedo / albedo.maxCoeff()) : Eigen::Vector3d::Zero();
-    view.balls.push_back({T_view_marker.apply(spheres[i].center_marker_mm), spheres[i].diameter_mm / 2, albedo,
-                          emission});
+    surfaces.balls.push_back({T_view_marker.apply(spheres[i].center_marker_mm), spheres[i].diameter_mm / 2,
+                              {albedo, emission, true}});
   }
+  for (const Rod& rod : scene.rods)
+    surfaces.rods.push_back(make_cylinder(T_view_marker.apply(rod.from_marker_mm),
+                                          T_view_marker.apply(rod.to_marker_mm), rod.diameter_mm / 2, {rod.albedo_bgr}));
+  for (const Panel& panel : scene.mount_panels)
+    surfaces.panels.push_back(
+        make_rectangle(T_view_marker * panel.T_frame_panel, panel.width_mm, panel.height_mm, {panel.albedo_bgr}));
+  for (const Panel& panel : occluders_cam)
+    surfaces.panels.push_back(
+        make_rectangle(T_view_cam * panel.T_frame_panel, panel.width_mm, panel.height_mm, {panel.albedo_bgr}));
   return view;
+}
+
+void check_panels(const std::vector<Panel>& panels, const char* what) {
+  for (const Panel& panel : panels)
+    if (!(panel.width_mm > 0 && panel.height_mm > 0))
+      throw std::invalid_argument(std::string("renderer: ") + what + " need a width and height > 0");
 }
 
 void check_scene(const Scene& scene) {
@@ -324,6 +335,15 @@ void check_scene(const Scene& scene) {
   for (const Sphere& sphere : scene.marker.spheres)
     if (sphere.class_index < 0 || sphere.class_index >= static_cast<int>(scene.albedo_bgr.size()))
       throw std::invalid_argument("renderer: no albedo for sphere colour '" + sphere.color + "'");
+  if (scene.highlight.strength < 0 || scene.highlight.exponent < 0)
+    throw std::invalid_argument("renderer: highlight strength and exponent must be >= 0");
+  if (scene.optics.blur_sigma_px < 0) throw std::invalid_argument("renderer: blur sigma must be >= 0");
+  if (scene.optics.jpeg_quality < 0 || scene.optics.jpeg_quality > 100)
+    throw std::invalid_argument("renderer: JPEG quality must be 0 (none) or 1..100");
+  for (const Rod& rod : scene.rods)
+    if (!(rod.diameter_mm > 0) || (rod.to_marker_mm - rod.from_marker_mm).norm() == 0)
+      throw std::invalid_argument("renderer: a rod needs a diameter > 0 and two different ends");
+  check_panels(scene.mount_panels, "mount panels");
 }
 
 }  // namespace
@@ -337,17 +357,20 @@ StereoRenderer::StereoRenderer(const Scene& scene) : scene_(scene) {
 }
 
 StereoFrame StereoRenderer::render(const Transform& T_cam_marker, std::uint64_t noise_seed,
-                                   const std::vector<int>& hidden) const {
+                                   const std::vector<int>& hidden, const std::vector<Panel>& occluders_cam) const {
+  check_panels(occluders_cam, "occluders");
   const Transform& T_right_left = scene_.rig.T_right_left;
-  const View views[2] = {
-      make_view(scene_, T_cam_marker, scene_.lighting.lamp_cam_mm, hidden),
-      make_view(scene_, T_right_left * T_cam_marker, T_right_left.apply(scene_.lighting.lamp_cam_mm), hidden)};
+  const Eigen::Vector3d& lamp_cam_mm = scene_.lighting.lamp_cam_mm;
+  const View views[2] = {make_view(scene_, T_cam_marker, Transform{}, lamp_cam_mm, hidden, occluders_cam),
+                         make_view(scene_, T_right_left * T_cam_marker, T_right_left, T_right_left.apply(lamp_cam_mm),
+                                   hidden, occluders_cam)};
   SensorNoise noise(scene_.water.noise_sigma, noise_seed);
   cv::Mat images[2];
   for (int camera = 0; camera < 2; ++camera) {
     cv::Mat radiance = radiance_image(scene_, views[camera], rays_[camera], tile_cones_[camera]);
     if (scene_.active_marker) add_halos(scene_, views[camera], rays_[camera], tile_cones_[camera], radiance);
-    images[camera] = sensor_image(radiance, noise);
+    apply_psf(radiance, scene_.optics.blur_sigma_px);
+    images[camera] = jpeg_round_trip(sensor_image(radiance, noise), scene_.optics.jpeg_quality);
   }
   return {images[0], images[1]};
 }

@@ -1,10 +1,13 @@
 // What the simulator renders: a stereo rig, a marker, the vehicle lamp and the water between.
 #pragma once
 
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "dualeye/camera.hpp"
 #include "dualeye/marker.hpp"
+#include "dualeye/pose.hpp"
 
 namespace dualeye::sim {
 
@@ -21,6 +24,39 @@ struct Lighting {
   Eigen::Vector3d lamp_cam_mm{0, -80, 0};  // vehicle lamp position in the cam frame
   double lamp_intensity = 1.0;             // radiance scale of the lamp at 1 m before attenuation
   double ambient = 0.25;                   // daylight/ambient fraction reaching the spheres, 0..1
+};
+
+// Blinn-Phong highlight of the spheres' paint: strength times the lamp's falloff (inverse square, 1 at 1 m), added
+// to every channel (white) before the water, times (n . h)^exponent. The defaults are wet paint's small, weak
+// highlight, which leaves the disk its hue around it.
+struct Highlight {
+  double strength = 0.12;
+  double exponent = 60;
+};
+
+// The lens and the camera's encoder. blur_sigma_px: a Gaussian PSF on the linear radiance image, before the
+// sensor's noise and quantisation (0: a sharp lens). jpeg_quality: 1..100 sends each camera's final 8-bit image
+// through a JPEG encoder and decoder at that quality (0: none, the images stay lossless).
+struct Optics {
+  double blur_sigma_px = 0;
+  int jpeg_quality = 0;
+};
+
+// A support rod: a cylinder capped at both ends, from one point to another in the marker frame. Matte: lamp and
+// ambient light alone, like a sphere without its highlight.
+struct Rod {
+  Eigen::Vector3d from_marker_mm, to_marker_mm;
+  double diameter_mm;
+  Eigen::Vector3d albedo_bgr;
+};
+
+// A flat rectangle of width_mm along its x and height_mm along its y, centred at its origin; T_frame_panel places
+// it in the frame it belongs to (the marker frame for a mount, the left camera frame for an occluder).
+// Two-sided and matte.
+struct Panel {
+  Transform T_frame_panel;
+  double width_mm, height_mm;
+  Eigen::Vector3d albedo_bgr;
 };
 
 struct Scene {
@@ -40,6 +76,11 @@ struct Scene {
   // (1 - exp(-c z), c averaged over the channels): clear water glows less than turbid.
   double halo = 0.8;
   int supersampling = 3;  // samples per pixel side; edges get fractional coverage as a real sensor does
+  Highlight highlight;
+  Optics optics;
+  // What holds the marker, in the marker frame: drawn with it and hiding what is behind them, as the spheres do.
+  std::vector<Rod> rods;
+  std::vector<Panel> mount_panels;
 };
 
 // Murky harbour water: strong attenuation, a bright grey veil, more sensor noise.
