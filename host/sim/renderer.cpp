@@ -309,9 +309,11 @@ View make_view(const Scene& scene, const Transform& T_view_marker, const Transfo
     surfaces.balls.push_back({T_view_marker.apply(spheres[i].center_marker_mm), spheres[i].diameter_mm / 2,
                               {albedo, emission, true}});
   }
-  for (const Rod& rod : scene.rods)
-    surfaces.rods.push_back(make_cylinder(T_view_marker.apply(rod.from_marker_mm),
-                                          T_view_marker.apply(rod.to_marker_mm), rod.diameter_mm / 2, {rod.albedo_bgr}));
+  for (const Rod& rod : scene.rods) {
+    const Eigen::Vector3d from_mm = T_view_marker.apply(rod.from_marker_mm);
+    const Eigen::Vector3d to_mm = T_view_marker.apply(rod.to_marker_mm);
+    surfaces.rods.push_back(make_cylinder(from_mm, to_mm, rod.diameter_mm / 2, {rod.albedo_bgr}));
+  }
   for (const Panel& panel : scene.mount_panels)
     surfaces.panels.push_back(
         make_rectangle(T_view_marker * panel.T_frame_panel, panel.width_mm, panel.height_mm, {panel.albedo_bgr}));

@@ -5,6 +5,8 @@
 
 #include <Eigen/Geometry>
 
+#include "host/sim/realism.hpp"
+
 namespace dualeye::sim {
 namespace {
 
@@ -86,6 +88,28 @@ RenderScenario active_dark() {
   return s;
 }
 
+// The simpler renderer: every realism knob at once, on the pool's water and trajectory.
+RenderScenario harsh() {
+  RenderScenario s = pool();
+  s.name = "harsh";
+  s.description = "pool with every realism knob: dark limbs, strong highlights, blur, JPEG, noise 4, 1 spp, rods";
+  apply_realism(s.scene, "all");
+  return s;
+}
+
+// The occlusion: a plate larger than the red sphere (it covers its ring too) for 1.7 s.
+RenderScenario harsh_occluded() {
+  RenderScenario s = harsh();
+  s.name = "harsh-occluded";
+  s.description = "harsh with a dark plate over the red sphere and its ring from 2.0 s to 3.7 s";
+  s.occluders_cam = [scene = s.scene](double time_s, const Transform& T_cam_marker) {
+    constexpr double kFromS = 2.0, kForS = 1.7;
+    if (time_s < kFromS || time_s >= kFromS + kForS) return std::vector<Panel>{};
+    return occluding_plate(scene, T_cam_marker, 0);
+  };
+  return s;
+}
+
 std::string known_names() {
   std::string names;
   for (const RenderScenario& s : render_scenarios()) names += (names.empty() ? "" : ", ") + s.name;
@@ -99,8 +123,8 @@ std::uint64_t frame_seed(std::uint64_t seed, int frame) { return seed * 0x9E3779
 }  // namespace
 
 const std::vector<RenderScenario>& render_scenarios() {
-  static const std::vector<RenderScenario> scenarios = {pool(), turbid(), wide_lens(), big_marker(), dim(),
-                                                          active_dark()};
+  static const std::vector<RenderScenario> scenarios = {
+      pool(), turbid(), wide_lens(), big_marker(), dim(), active_dark(), harsh(), harsh_occluded()};
   return scenarios;
 }
 
@@ -118,7 +142,9 @@ void render_sequence(const RenderScenario& scenario, int frames, std::uint64_t s
     frame.index = f;
     frame.time_s = f / scenario.fps;
     frame.T_cam_marker = scenario.T_cam_marker(frame.time_s);
-    frame.images = renderer.render(frame.T_cam_marker, frame_seed(seed, f));
+    frame.images = renderer.render(frame.T_cam_marker, frame_seed(seed, f), {},
+                                   scenario.occluders_cam ? scenario.occluders_cam(frame.time_s, frame.T_cam_marker)
+                                                          : std::vector<Panel>{});
     sink(frame);
   }
 }
