@@ -3,19 +3,21 @@
 #include <cstdint>
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "host/cli/commands.hpp"
 #include "dualeye/errors.hpp"
 #include "host/io/progress.hpp"
 #include "host/io/sequence_writer.hpp"
+#include "host/sim/realism.hpp"
 #include "host/sim/scenarios.hpp"
 
 namespace dualeye::cli {
 namespace {
 
 struct RenderOptions {
-  std::string scenario = "pool", out;
+  std::string scenario = "pool", out, realism;
   int frames = -1;
   std::uint64_t seed = 1;
   bool list = false;
@@ -24,10 +26,18 @@ struct RenderOptions {
 int run_render(const RenderOptions& o) {
   if (o.list) {
     for (const sim::RenderScenario& s : sim::render_scenarios())
-      std::printf("%-12s %s\n", s.name.c_str(), s.description.c_str());
+      std::printf("%-14s %s\n", s.name.c_str(), s.description.c_str());
+    std::printf("realism knobs (--realism NAME[,NAME...] or all):\n");
+    for (const sim::RealismKnob& k : sim::realism_knobs())
+      std::printf("  %-12s %s\n", k.name.c_str(), k.description.c_str());
     return 0;
   }
-  const sim::RenderScenario& scenario = sim::find_render_scenario(o.scenario);
+  sim::RenderScenario scenario = sim::find_render_scenario(o.scenario);
+  try {
+    if (!o.realism.empty()) sim::apply_realism(scenario.scene, o.realism);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("render: --realism: ") + e.what());
+  }
   // Not CLI11's required(): --list needs no output folder.
   if (o.out.empty()) throw UsageError("render: --out DIR is required");
   const int frames = o.frames < 0 ? scenario.frames : o.frames;
@@ -53,7 +63,8 @@ Runner add_render_command(CLI::App& app) {
   cmd->add_option("--frames", o->frames, "number of frames (default: the scenario's)")
       ->check(CLI::Range(1, 1000000));
   cmd->add_option("--seed", o->seed, "sensor noise seed")->capture_default_str();
-  cmd->add_flag("--list", o->list, "list the scenarios with one line each");
+  cmd->add_option("--realism", o->realism, "realism knobs applied to the scenario's scene, comma-separated, or all");
+  cmd->add_flag("--list", o->list, "list the scenarios and the realism knobs with one line each");
   return [o] { return run_render(*o); };
 }
 
