@@ -81,6 +81,38 @@ TEST(RenderCli, AnUnknownScenarioIsAUsageErrorListingTheKnownOnes) {
   EXPECT_FALSE(std::filesystem::exists(dir / "seq"));
 }
 
+// The realism knobs change the frames, not the layout: every knob at once still writes the sequence.
+TEST(RenderCli, RealismAllWritesTheFramesAndChangesThem) {
+  const ScratchDir dir("render-cli-realism");
+  const auto plain = run_dualeye("render --frames 2 --out '" + (dir / "plain") + "'");
+  const auto harsh = run_dualeye("render --realism all --frames 2 --out '" + (dir / "harsh") + "'");
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  ASSERT_EQ(harsh.exit_code, 0) << harsh.err;
+  for (const char* name : {"left/0000.png", "left/0001.png", "right/0000.png", "right/0001.png"}) {
+    const cv::Mat a = cv::imread(dir / "plain/" + name), b = cv::imread(dir / "harsh/" + name);
+    ASSERT_FALSE(b.empty()) << name;
+    ASSERT_EQ(b.size(), a.size()) << name;
+    EXPECT_GT(cv::norm(a, b, cv::NORM_INF), 0) << name;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "harsh/left/0002.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "harsh/truth.csv"));
+}
+
+TEST(RenderCli, AnUnknownRealismKnobIsAUsageErrorListingTheKnownOnes) {
+  const ScratchDir dir("render-cli-realism-bad");
+  const auto r = run_dualeye("render --realism blur,nope --frames 1 --out '" + (dir / "seq") + "'");
+  expect_failure(r, 2, "'nope'");
+  EXPECT_NE(r.err.find("dark-limbs"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "seq"));
+}
+
+TEST(RenderCli, ListNamesTheScenariosAndTheRealismKnobs) {
+  const auto r = run_dualeye("render --list");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* name : {"pool", "harsh-occluded", "dark-limbs", "highlights", "one-sample", "rods"})
+    EXPECT_NE(r.out.find(name), std::string::npos) << name;
+}
+
 TEST(RenderCli, AnUnwritablePlaceIsAnInputErrorNamingIt) {
   const ScratchDir dir("render-cli-blocked");
   test::write_text(dir / "file", "not a folder");

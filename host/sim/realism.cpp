@@ -45,7 +45,7 @@ const std::vector<RealismKnob>& realism_knobs() {
          s.lighting.ambient = 0.03;
        }},
       // Issue: Blinn-Phong, exponent about 40, 50-100 % of white; 0.6 times the lamp's falloff (2.4 at 650 mm)
-      // clips the core on the red sphere at 500-900 mm.
+      // clips the core white at 500-650 mm and leaves it at 60-90 % of white at 900 mm.
       {"highlights", "Blinn-Phong highlight of strength 0.6 and exponent 40: saturated, colourless cores",
        [](Scene& s) { s.highlight = {0.6, 40}; }},
       // Issue: optical blur, Gaussian PSF sigma 0.7-1.2 px; 1.0 is the middle.

@@ -7,9 +7,11 @@
 // away from the lamp and gets almost nothing but the water's veil, so its silhouette shrinks toward the lit middle
 // in the class segmentation.
 //
-// highlights: a strong, larger Blinn-Phong highlight. Its core saturates the channels the water leaves it and loses
-// its hue (white in all three on the red sphere at 650 mm; the red channel, which the water eats first, falls
-// short of 255 on the green and blue spheres), so a hole opens in the disk where the mirror point is.
+// highlights: a strong, larger Blinn-Phong highlight (strength 0.6, exponent 40). Its core saturates and loses its
+// hue, so a hole opens in the disk's hue class at the mirror point: at 500 mm white on every sphere (65-117 px);
+// at 650 mm white on the red sphere, 255, 255, 212-240 on the green and blue (red, which the water eats first,
+// falls short); at 800-900 mm the lamp's inverse square and the longer path leave it at 60-90 % of white and
+// coloured (red sphere at 900 mm: BGR 157, 180, 226). A strength of about 2 would clip every sphere's core at 900 mm.
 //
 // blur: a Gaussian point spread function of 1 px before the sensor, as a real lens and port have. It spreads each
 // silhouette's edge over about 2.56 sigma (10-90 %) and moves where its class boundary lies.
