@@ -100,26 +100,44 @@ cv::Mat tile_cones(const cv::Mat& rays, int S) {
   return cones;
 }
 
-// Whether a sphere round a camera can meet one of the cone's rays: it can when the camera is inside it.
-bool cone_meets_sphere(const cv::Vec4d& cone, const Eigen::Vector3d& center_mm, double radius_mm) {
-  const double distance = center_mm.norm();
-  if (distance <= radius_mm) return true;
-  const Eigen::Vector3d axis(cone[0], cone[1], cone[2]);
-  return angle_between(axis, center_mm) <= cone[3] + std::asin(radius_mm / distance);
-}
+Eigen::Vector3d cone_axis(const cv::Vec4d& cone) { return {cone[0], cone[1], cone[2]}; }
 
 // A camera inside a marker sphere sees only its inside, which is not part of the scene: such a sphere is not
-// drawn. Rods and panels are tested by their bounds, which may hold the camera.
+// drawn.
+bool cone_meets_ball(const cv::Vec4d& cone, const Ball& ball) {
+  const double distance = ball.center_mm.norm();
+  if (distance <= ball.radius_mm) return false;
+  return angle_between(cone_axis(cone), ball.center_mm) <= cone[3] + std::asin(ball.radius_mm / distance);
+}
+
+// Seen from the camera, the capsule's segment is an arc of directions on a great circle, and the capsule reaches
+// at most asin(radius / d) beyond it, d the segment's least distance from the camera. A capsule holding the camera
+// meets every ray.
+bool cone_meets_capsule(const cv::Vec4d& cone, const Bound& capsule) {
+  const Eigen::Vector3d &a = capsule.from_mm, &b = capsule.to_mm, along = b - a;
+  const double s = along.squaredNorm() > 0 ? std::clamp(-a.dot(along) / along.squaredNorm(), 0.0, 1.0) : 0.0;
+  const double nearest_mm = (a + s * along).norm();
+  if (nearest_mm <= capsule.radius_mm) return true;
+  const Eigen::Vector3d axis = cone_axis(cone);
+  double to_arc = std::min(angle_between(axis, a), angle_between(axis, b));
+  const Eigen::Vector3d circle_normal = a.cross(b);
+  if (circle_normal.squaredNorm() > 0) {
+    // The point of the great circle nearest the axis, when it lies on the arc between a and b.
+    const Eigen::Vector3d foot = axis - axis.dot(circle_normal) / circle_normal.squaredNorm() * circle_normal;
+    if (a.cross(foot).dot(circle_normal) >= 0 && foot.cross(b).dot(circle_normal) >= 0 && foot.squaredNorm() > 0)
+      to_arc = angle_between(axis, foot);
+  }
+  return to_arc <= cone[3] + std::asin(capsule.radius_mm / nearest_mm);
+}
+
 void tile_candidates(const cv::Vec4d& cone, const Surfaces& surfaces, Candidates& candidates) {
   candidates.clear();
   for (const Ball& ball : surfaces.balls)
-    if (ball.center_mm.norm() > ball.radius_mm && cone_meets_sphere(cone, ball.center_mm, ball.radius_mm))
-      candidates.balls.push_back(&ball);
+    if (cone_meets_ball(cone, ball)) candidates.balls.push_back(&ball);
   for (const Cylinder& rod : surfaces.rods)
-    if (const Bound b = bound(rod); cone_meets_sphere(cone, b.center_mm, b.radius_mm)) candidates.rods.push_back(&rod);
+    if (cone_meets_capsule(cone, bound(rod))) candidates.rods.push_back(&rod);
   for (const Rectangle& panel : surfaces.panels)
-    if (const Bound b = bound(panel); cone_meets_sphere(cone, b.center_mm, b.radius_mm))
-      candidates.panels.push_back(&panel);
+    if (cone_meets_capsule(cone, bound(panel))) candidates.panels.push_back(&panel);
 }
 
 Eigen::Vector3d background_bgr(const Water& water, double row_fraction) {
@@ -224,7 +242,7 @@ void add_halos(const Scene& scene, const View& view, const cv::Mat& rays, const 
     for (int tr = 0; tr < cones.rows; ++tr)
       for (int tc = 0; tc < cones.cols; ++tc) {
         const cv::Vec4d& cone = cones.at<cv::Vec4d>(tr, tc);
-        if (angle_between(Eigen::Vector3d(cone[0], cone[1], cone[2]), ball.center_mm) > cone[3] + reach) continue;
+        if (angle_between(cone_axis(cone), ball.center_mm) > cone[3] + reach) continue;
         const TileSpan span = tile_span(rays, S, tr, tc);
         for (int r = span.row0 / S; r < span.row1 / S; ++r)
           for (int c = span.col0 / S; c < span.col1 / S; ++c) {

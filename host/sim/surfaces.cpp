@@ -63,12 +63,15 @@ Rectangle make_rectangle(const Transform& T_cam_rect, double width_mm, double he
   return {T_cam_rect.translation_mm, R.col(0), R.col(1), R.col(2), width_mm / 2, height_mm / 2, paint};
 }
 
-Bound bound(const Cylinder& rod) {
-  return {rod.from_mm + rod.axis * (rod.length_mm / 2), std::hypot(rod.length_mm / 2, rod.radius_mm)};
-}
+Bound bound(const Cylinder& rod) { return {rod.from_mm, rod.from_mm + rod.axis * rod.length_mm, rod.radius_mm}; }
 
+// Round the longer middle line: every point of the rectangle is within half its shorter side of it.
 Bound bound(const Rectangle& panel) {
-  return {panel.center_mm, std::hypot(panel.half_width_mm, panel.half_height_mm)};
+  const bool wide = panel.half_width_mm >= panel.half_height_mm;
+  const Eigen::Vector3d half_line = wide ? Eigen::Vector3d(panel.x_axis * panel.half_width_mm)
+                                         : Eigen::Vector3d(panel.y_axis * panel.half_height_mm);
+  return {panel.center_mm - half_line, panel.center_mm + half_line,
+          wide ? panel.half_height_mm : panel.half_width_mm};
 }
 
 void Candidates::clear() {

@@ -47,9 +47,10 @@ struct Surfaces {
   std::vector<Rectangle> panels;
 };
 
-// A sphere holding the whole surface: what the renderer tests against the cone of a tile's rays.
+// A capsule holding the whole surface, the points within radius_mm of the segment from..to: what the renderer
+// tests against the cone of a tile's rays. Tighter than a bounding sphere round a long rod or a wide panel.
 struct Bound {
-  Eigen::Vector3d center_mm;
+  Eigen::Vector3d from_mm, to_mm;
   double radius_mm;
 };
 Bound bound(const Cylinder& rod);
