@@ -38,8 +38,9 @@ struct SequenceFrame {
   StereoFrame images;
 };
 
-// Renders frames 0 .. frames-1 of the scenario, 1/fps apart, and hands each to `sink` in order. Frame f's sensor
-// noise comes from (seed, f) alone, so a frame is the same whichever frames are rendered around it.
+// Renders frames 0 .. frames-1 of the scenario, 1/fps apart, with its occluders at each frame's time, and hands
+// each to `sink` in order. Frame f's sensor noise comes from (seed, f) alone, so a frame is the same whichever
+// frames are rendered around it.
 void render_sequence(const RenderScenario& scenario, int frames, std::uint64_t seed,
                      const std::function<void(const SequenceFrame&)>& sink);
 
