@@ -13,13 +13,14 @@
 #include "host/io/progress.hpp"
 #include "host/io/sequence_writer.hpp"
 #include "host/sim/povray.hpp"
+#include "host/sim/realism.hpp"
 #include "host/sim/scenarios.hpp"
 
 namespace dualeye::cli {
 namespace {
 
 struct RenderOptions {
-  std::string renderer = "sim", scenario, out;
+  std::string renderer = "sim", scenario, out, realism;
   int frames = -1;
   std::uint64_t seed = 1;
   bool list = false;
@@ -57,9 +58,12 @@ void save_sequence(const RenderOptions& o, const std::string& name, int frames, 
 int run_render(const RenderOptions& o) {
   if (o.list) {
     for (const sim::RenderScenario& s : sim::render_scenarios())
-      std::printf("%-12s %s\n", s.name.c_str(), s.description.c_str());
+      std::printf("%-14s %s\n", s.name.c_str(), s.description.c_str());
     for (const sim::PovCondition& c : sim::povray_conditions())
-      std::printf("%-12s %s\n", c.name.c_str(), c.description.c_str());
+      std::printf("%-14s %s\n", c.name.c_str(), c.description.c_str());
+    std::printf("realism knobs (--realism NAME[,NAME...] or all; sim scenarios only):\n");
+    for (const sim::RealismKnob& k : sim::realism_knobs())
+      std::printf("  %-12s %s\n", k.name.c_str(), k.description.c_str());
     return 0;
   }
   RenderOptions opt = o;
@@ -68,6 +72,8 @@ int run_render(const RenderOptions& o) {
   // Not CLI11's required(): --list needs no output folder.
   if (opt.out.empty()) throw UsageError("render: --out DIR is required");
   if (opt.renderer == "povray") {
+    // POV-Ray's conditions carry their own realism, written into their scene text.
+    if (!opt.realism.empty()) throw UsageError("render: --realism applies to --renderer sim only");
     const sim::PovCondition& c = sim::find_povray_condition(opt.scenario);
     const sim::PovSetup setup = sim::povray_setup();
     const int frames = opt.frames < 0 ? c.frames : opt.frames;
@@ -77,7 +83,12 @@ int run_render(const RenderOptions& o) {
                   [&](const auto& sink) { sim::render_povray_sequence(c, setup, frames, opt.seed, cache, sink); });
     return 0;
   }
-  const sim::RenderScenario& scenario = sim::find_render_scenario(opt.scenario);
+  sim::RenderScenario scenario = sim::find_render_scenario(opt.scenario);
+  try {
+    if (!opt.realism.empty()) sim::apply_realism(scenario.scene, opt.realism);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("render: --realism: ") + e.what());
+  }
   const int frames = opt.frames < 0 ? scenario.frames : opt.frames;
   save_sequence(opt, scenario.name, frames, scenario.scene.rig, scenario.scene.marker,
                 [&](const auto& sink) { sim::render_sequence(scenario, frames, opt.seed, sink); });
@@ -98,7 +109,9 @@ Runner add_render_command(CLI::App& app) {
   cmd->add_option("--frames", o->frames, "number of frames (default: the scenario's)")
       ->check(CLI::Range(1, 1000000));
   cmd->add_option("--seed", o->seed, "sensor noise seed")->capture_default_str();
-  cmd->add_flag("--list", o->list, "list the scenarios with one line each");
+  cmd->add_option("--realism", o->realism,
+                  "realism knobs applied to a sim scenario's scene, comma-separated, or all");
+  cmd->add_flag("--list", o->list, "list the scenarios and the realism knobs with one line each");
   return [o] { return run_render(*o); };
 }
 

@@ -20,6 +20,9 @@ struct RenderScenario {
   int frames = 90;
   double fps = 30;
   std::function<Transform(double time_s)> T_cam_marker;  // the truth at each frame time
+  // Panels in front of the marker at each frame time, in the left camera frame (StereoRenderer::render's
+  // occluders); empty: none.
+  std::function<std::vector<Panel>(double time_s, const Transform& T_cam_marker)> occluders_cam;
 };
 
 // Built-in scenarios; the first is the default.
@@ -38,8 +41,9 @@ struct SequenceFrame {
 // The sensor noise seed of frame `frame` of a sequence rendered with `seed`.
 std::uint64_t frame_seed(std::uint64_t seed, int frame);
 
-// Renders frames 0 .. frames-1 of the scenario, 1/fps apart, and hands each to `sink` in order. Frame f's sensor
-// noise comes from (seed, f) alone, so a frame is the same whichever frames are rendered around it.
+// Renders frames 0 .. frames-1 of the scenario, 1/fps apart, with its occluders at each frame's time, and hands
+// each to `sink` in order. Frame f's sensor noise comes from (seed, f) alone, so a frame is the same whichever
+// frames are rendered around it.
 void render_sequence(const RenderScenario& scenario, int frames, std::uint64_t seed,
                      const std::function<void(const SequenceFrame&)>& sink);
 
