@@ -2,7 +2,8 @@
 // issue 5: other cameras and markers (the render scenarios, the active marker in dark turbid water), a sphere
 // hidden for a second, 60 bubbles per frame, glare, a light sweep, a dimming and a silt plume. Per condition:
 // the share of frames each method reports a pose for, and its median position error against the rendered truth
-// over those frames. `bench_robustness [frames]` prints a Markdown table.
+// over those frames. `bench_robustness [frames]` prints a Markdown table; `bench_robustness realism [frames]
+// [povray-cache]` the realism matrix instead (realism_matrix.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/realism_matrix.hpp"
 #include "dualeye/tracker.hpp"
 #include "engine/stats/quantile.hpp"
 #include "host/baseline/blob_triangulation.hpp"
@@ -81,6 +83,10 @@ void run(const Condition& c, int frames) {
 
 int main(int argc, char** argv) {
   using namespace dualeye;
+  if (argc > 1 && std::string(argv[1]) == "realism") {
+    bench::print_realism_matrix(argc > 2 ? std::atoi(argv[2]) : 90, argc > 3 ? argv[3] : "povray-cache");
+    return 0;
+  }
   const int frames = argc > 1 ? std::atoi(argv[1]) : 90;
   const sim::RenderScenario& pool = sim::find_render_scenario("pool");
   std::vector<Condition> conditions;

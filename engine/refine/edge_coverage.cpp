@@ -10,10 +10,11 @@
 namespace dualeye {
 namespace {
 
-constexpr int kSectors = 8;
+constexpr int kSectors = 24;
 constexpr double kSphereInner = 0.55, kSphereOuter = 0.85, kWaterInner = 1.6;
 // Colours closer than this (squared, 0..255 per channel) are not two things to unmix: noise would decide.
 constexpr double kMinContrast2 = 30.0 * 30.0;
+constexpr double kMinChromaCosine = 0.5;
 
 struct Mean {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -21,6 +22,38 @@ struct Mean {
   void add(const std::uint8_t* p) { sum += Eigen::Vector3d(p[0], p[1], p[2]), ++n; }
   Eigen::Vector3d value() const { return sum / std::max(n, 1); }
 };
+
+// The water's colour round a sphere, per channel the median: a support rod or a neighbour's edge crossing the
+// band would pull a mean.
+struct Median {
+  std::array<std::vector<std::uint8_t>, 3> channels;
+  void add(const std::uint8_t* p) {
+    for (int k = 0; k < 3; ++k) channels[k].push_back(p[k]);
+  }
+  int n() const { return static_cast<int>(channels[0].size()); }
+  Eigen::Vector3d value() {
+    Eigen::Vector3d v;
+    for (int k = 0; k < 3; ++k) {
+      auto& c = channels[k];
+      std::nth_element(c.begin(), c.begin() + c.size() / 2, c.end());
+      v[k] = c[c.size() / 2];
+    }
+    return v;
+  }
+  void merge(const Median& other) {
+    for (int k = 0; k < 3; ++k) channels[k].insert(channels[k].end(), other.channels[k].begin(), other.channels[k].end());
+  }
+};
+
+// Whether a pixel's difference from the water points the sphere's way in colour, brightness aside: the
+// chromatic parts (grey removed) of the two differences within 60 degrees. A blend of sphere and water, and the
+// sphere's limb darkened towards black, do; a grey support rod or mount in front of the water, or a white
+// highlight, differ from it mostly in brightness and do not, so they count as background.
+bool sphere_like(const Eigen::Vector3d& from_water, const Eigen::Vector3d& sphere_way) {
+  const Eigen::Vector3d grey = Eigen::Vector3d::Ones().normalized();
+  const Eigen::Vector3d a = from_water - from_water.dot(grey) * grey, b = sphere_way - sphere_way.dot(grey) * grey;
+  return a.dot(b) >= kMinChromaCosine * a.norm() * b.norm();
+}
 
 // The sector of direction (dx, dy) and the weight of the next one. Binned with shift 0; blended with shift 0.5,
 // so that a sector's colour stands at its middle and the blend varies smoothly round the centre.
@@ -45,7 +78,8 @@ EdgeCoverage::EdgeCoverage(const ImageViewBGR& image, const SegmentedImage& segm
   if (x1 < x0_ || y1 < y0_) return;
   width_ = x1 - x0_ + 1, height_ = y1 - y0_ + 1;
 
-  std::array<Mean, kSectors> sphere, water;
+  std::array<Mean, kSectors> sphere;
+  std::array<Median, kSectors> water;
   Mean sphere_all;
   const std::uint8_t* labels = segmented.labels().data();
   for (int y = y0_; y <= y1; ++y)
@@ -60,13 +94,13 @@ EdgeCoverage::EdgeCoverage(const ImageViewBGR& image, const SegmentedImage& segm
                d <= reach)
         water[s].add(image.pixel(x, y));
     }
-  Mean water_all;
-  for (const Mean& m : water) water_all.sum += m.sum, water_all.n += m.n;
-  if (sphere_all.n == 0 || water_all.n == 0) return;
+  Median water_all;
+  for (const Median& m : water) water_all.merge(m);
+  if (sphere_all.n == 0 || water_all.n() == 0) return;
   std::array<Eigen::Vector3d, kSectors> c, w;
   for (int s = 0; s < kSectors; ++s) {
     c[s] = sphere[s].n > 0 ? sphere[s].value() : sphere_all.value();
-    w[s] = water[s].n > 0 ? water[s].value() : water_all.value();
+    w[s] = water[s].n() > 0 ? water[s].value() : water_all.value();
     if ((c[s] - w[s]).squaredNorm() < kMinContrast2) return;
   }
 
@@ -83,7 +117,9 @@ EdgeCoverage::EdgeCoverage(const ImageViewBGR& image, const SegmentedImage& segm
       // The distance from the water, not the position along the line to the sphere's colour: the limb darkens
       // towards the edge, past the colour sampled inside it, and along the line a darker sphere pixel reads as
       // less sphere (the edge moves towards the lamp); its distance from the water stays large.
-      const double alpha = (Eigen::Vector3d(p[0], p[1], p[2]) - ws).norm() / (cs - ws).norm();
+      const Eigen::Vector3d from_water = Eigen::Vector3d(p[0], p[1], p[2]) - ws, sphere_way = cs - ws;
+      const double distance = from_water.norm(), contrast = sphere_way.norm();
+      const double alpha = sphere_like(from_water, sphere_way) ? distance / contrast : 0.0;
       prefix[x - x0_ + 1] = prefix[x - x0_] + std::clamp(alpha, 0.0, 1.0);
     }
   }

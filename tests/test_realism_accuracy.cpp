@@ -1,0 +1,103 @@
+// Issue 15's done-means on imagery with the physics host/sim's defaults leave out: the tracker's depth bias and
+// position error against the rendered truth, beside the blob-triangulation baseline's on the same frames, on
+// host/sim with every realism knob at once (host/sim/realism) at both ends of the working range, and on every
+// condition of the POV-Ray corpus (host/sim/povray), whose renderer, camera and marker the tracker's constants
+// were not chosen on. bench_robustness's realism matrix has every knob alone as well (docs/robustness.md).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "dualeye/tracker.hpp"
+#include "engine/stats/quantile.hpp"
+#include "host/baseline/blob_triangulation.hpp"
+#include "host/io/image_view.hpp"
+#include "host/sim/povray.hpp"
+#include "host/sim/realism.hpp"
+#include "host/sim/renderer.hpp"
+#include "host/sim/scenarios.hpp"
+
+namespace dualeye {
+namespace {
+
+struct Errors {
+  int scored = 0;
+  std::vector<double> bias_mm, error_mm;
+  void add(const Transform* estimate, const Transform& truth) {
+    ++scored;
+    if (!estimate) return;
+    bias_mm.push_back(estimate->translation_mm.z() - truth.translation_mm.z());
+    error_mm.push_back((estimate->translation_mm - truth.translation_mm).norm());
+  }
+  double detected() const { return scored ? static_cast<double>(error_mm.size()) / scored : 0; }
+};
+
+struct Comparison {
+  Errors ours, theirs;
+};
+
+// Tracks frames in order and scores them from `score_from` on (before: the GA's acquisition).
+class Scorer {
+ public:
+  Scorer(const StereoRig& rig, const Marker& marker, int score_from)
+      : tracker_(rig, marker, TrackerConfig{}), blobs_(rig, marker), score_from_(score_from) {}
+  void frame(int index, const Transform& truth, const sim::StereoFrame& images) {
+    const TrackResult r = tracker_.track(view_of(images.left), view_of(images.right));
+    if (index < score_from_) return;
+    result_.ours.add(r.detected ? &r.T_cam_marker : nullptr, truth);
+    const baseline::BlobPose b = blobs_.estimate(view_of(images.left), view_of(images.right));
+    result_.theirs.add(b.T_cam_marker ? &*b.T_cam_marker : nullptr, truth);
+  }
+  const Comparison& result() const { return result_; }
+
+ private:
+  Tracker tracker_;
+  baseline::BlobTriangulation blobs_;
+  int score_from_;
+  Comparison result_;
+};
+
+void expect_done(const Comparison& c, const std::string& name) {
+  ASSERT_FALSE(c.ours.error_mm.empty()) << name;
+  ASSERT_FALSE(c.theirs.error_mm.empty()) << name;
+  const double bias = stats::median(c.ours.bias_mm), error = stats::median(c.ours.error_mm);
+  const double baseline = stats::median(c.theirs.error_mm);
+  std::printf("%-28s detected %5.1f %%  depth bias %+.2f mm  median %.2f mm  (baseline %+.2f / %.2f mm)\n",
+              name.c_str(), 100 * c.ours.detected(), bias, error, stats::median(c.theirs.bias_mm), baseline);
+  EXPECT_GE(c.ours.detected(), 0.9) << name;
+  EXPECT_LE(std::abs(bias), 0.5) << name;
+  EXPECT_LE(error, baseline) << name;
+}
+
+// host/sim's pool sway with every knob, resting at depth_mm; 60 frames at 30 fps, scored from 1 s.
+Comparison harsh_pool(double depth_mm) {
+  sim::RenderScenario s = sim::find_render_scenario("pool");
+  sim::apply_realism(s.scene, "all");
+  const sim::StereoRenderer renderer(s.scene);
+  Scorer scorer(s.scene.rig, s.scene.marker, 30);
+  for (int i = 0; i < 60; ++i) {
+    Transform truth = s.T_cam_marker(i / s.fps);
+    truth.translation_mm.z() += depth_mm - s.T_cam_marker(0).translation_mm.z();
+    scorer.frame(i, truth, renderer.render(truth, 500 + i));
+  }
+  return scorer.result();
+}
+
+TEST(RealismAccuracy, EveryKnobAtOnceNearAndFar) {
+  for (double depth : {550.0, 850.0}) expect_done(harsh_pool(depth), "host/sim all knobs " + std::to_string(depth));
+}
+
+TEST(RealismAccuracy, EveryPovrayCondition) {
+  const sim::PovSetup setup = sim::povray_setup();
+  for (const sim::PovCondition& c : sim::povray_conditions()) {
+    Scorer scorer(setup.rig, setup.marker, static_cast<int>(c.fps));  // from 1 s on
+    sim::render_povray_sequence(c, setup, c.frames, 1, DUALEYE_POVRAY_CACHE,
+                                [&](const sim::SequenceFrame& f) { scorer.frame(f.index, f.T_cam_marker, f.images); });
+    expect_done(scorer.result(), c.name);
+  }
+}
+
+}  // namespace
+}  // namespace dualeye
