@@ -2,7 +2,7 @@
 # Regenerates the measured tables of docs/results/, one file per table, each stamped with the command that made
 # it, the commit it ran on and the machine, so that design docs quote no number that a command cannot remake.
 # Usage: scripts/results.sh NAME...   (after scripts/build.sh)
-#   NAME: robustness accuracy polish acquisition docking loop_cost
+#   NAME: robustness realism accuracy polish acquisition docking loop_cost
 #   DOCK_RUNS=N sets the docking sweep's seeds per scenario (default 4; the papers' laws get as many).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -27,6 +27,13 @@ stamp() {
 robustness() {
   stamp robustness "Robustness: dualeye against the blob-triangulation baseline"
   build/bench/bench_robustness
+}
+
+# bench_robustness's realism matrix: host/sim's realism knobs and the POV-Ray corpus (rendered into the build
+# tree's cache, so a rerun renders nothing), with the baseline beside.
+realism() {
+  stamp realism "Realism matrix: dualeye against the blob-triangulation baseline on both renderers"
+  build/bench/bench_robustness realism 90 build/povray-cache
 }
 
 # One scene tracked with GA seeds 1 and 2, GA_KEYS added to the ga section and OTHER_KEYS to the file (YAML flow
@@ -163,10 +170,10 @@ print(f"{len(rows)} frames of 33.3 ms: {summary['sim_time_s']:.1f} s simulated i
 EOF
 }
 
-[ $# -gt 0 ] || { echo "usage: scripts/results.sh robustness|accuracy|polish|acquisition|docking|loop_cost ..." >&2; exit 2; }
+[ $# -gt 0 ] || { echo "usage: scripts/results.sh robustness|realism|accuracy|polish|acquisition|docking|loop_cost ..." >&2; exit 2; }
 for name in "$@"; do
   case $name in
-    robustness | accuracy | polish | acquisition | docking | loop_cost) "$name" >"$work/$name.md" ;;
+    robustness | realism | accuracy | polish | acquisition | docking | loop_cost) "$name" >"$work/$name.md" ;;
     *) echo "scripts/results.sh: unknown table '$name'" >&2; exit 2 ;;
   esac
   mv "$work/$name.md" "docs/results/$name.md"

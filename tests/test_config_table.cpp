@@ -74,6 +74,8 @@ const std::vector<std::pair<std::string, std::string>> kEveryKey = {
     {"refine.step_deg", "0.25"},
     {"refine.hold_hidden_rotation", "false"},
     {"refine.hidden_score", "0.2"},
+    {"refine.max_scale_change", "0.1"},
+    {"refine.unmix_edges", "false"},
     {"filter.enabled", "true"},
     {"filter.alpha", "0.4"},
     {"filter.beta", "0.05"},
@@ -241,6 +243,8 @@ TEST_F(ConfigTable, EveryKeyReadsIntoItsField) {
   EXPECT_EQ(t.refine.step_deg, 0.25);
   EXPECT_FALSE(t.refine.hold_hidden_rotation);
   EXPECT_EQ(t.refine.hidden_score, 0.2);
+  EXPECT_EQ(t.refine.max_scale_change, 0.1);
+  EXPECT_FALSE(t.refine.unmix_edges);
   EXPECT_TRUE(t.filter.enabled);
   EXPECT_EQ(t.filter.alpha, 0.4);
   EXPECT_EQ(t.filter.beta, 0.05);

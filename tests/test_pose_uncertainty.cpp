@@ -77,8 +77,10 @@ TEST(TrackerUncertainty, IsLargerWhileAcquiringThanLockedAndBoundsTheLockedError
 }
 
 // A static marker: the GA holds (nearly) one gene from frame to frame, so the pose barely jitters and the elites
-// have collapsed onto it; what error remains is a bias of the fitness's peak, which no spread can show.
-TEST(TrackerUncertainty, OnAStillMarkerTheJitterAndTheSpreadAreBothUnderATenthOfAMillimetre) {
+// have collapsed onto it; what error remains is a bias of the fitness's peak, which no spread can show. The
+// depth comes from disparity with each camera's silhouette scale free (docs/tracking.md), which follows each
+// frame's noise a little more than the radius did: 0.10 mm where it was 0.08, for a bias of 0.09 where it was 0.6.
+TEST(TrackerUncertainty, OnAStillMarkerTheJitterIsUnderAnEighthAndTheSpreadUnderATenthOfAMillimetre) {
   const sim::RenderScenario& scenario = sim::find_render_scenario("pool");
   const sim::StereoRenderer renderer(scenario.scene);
   Tracker tracker(scenario.scene.rig, scenario.scene.marker, TrackerConfig{});
@@ -101,7 +103,7 @@ TEST(TrackerUncertainty, OnAStillMarkerTheJitterAndTheSpreadAreBothUnderATenthOf
   std::printf("[ still ] jitter (std about the mean) x %.4f y %.4f z %.4f mm, bias %.2f %.2f %.2f mm; "
               "mean sigma x %.4f y %.4f z %.4f mm\n",
               jitter.x(), jitter.y(), jitter.z(), mean.x(), mean.y(), mean.z(), sigma.x(), sigma.y(), sigma.z());
-  EXPECT_LT(jitter.maxCoeff(), 0.1);
+  EXPECT_LT(jitter.maxCoeff(), 0.125);
   EXPECT_LT(sigma.maxCoeff(), 0.1);
 }
 

@@ -227,7 +227,8 @@ TEST_F(Refine, NeverLowersTheSmoothFitness) {
   const sim::Scene& scene = pool_->scenario->scene;
   const Transform start = pool_->frames[kAcquireFrames].ga;
   const RefineResult r = refine_pose(*pool_->stereo, scene.marker, k.left, k.right, 1.5, start, RefineParams{}, nullptr);
-  EXPECT_EQ(r.smooth_fitness, SmoothFitness(*pool_->stereo, scene.marker, k.left, k.right, 1.5)(r.T_cam_marker));
+  EXPECT_EQ(r.smooth_fitness,
+            SmoothFitness(*pool_->stereo, scene.marker, k.left, k.right, 1.5)(r.T_cam_marker, r.silhouette_scale));
 }
 
 TEST_F(Refine, DisabledReturnsTheStartPose) {

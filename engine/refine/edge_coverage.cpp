@@ -47,8 +47,9 @@ struct Median {
 
 // Whether a pixel's difference from the water points the sphere's way in colour, brightness aside: the
 // chromatic parts (grey removed) of the two differences within 60 degrees. A blend of sphere and water, and the
-// sphere's limb darkened towards black, do; a grey support rod or mount in front of the water, or a white
-// highlight, differ from it mostly in brightness and do not, so they count as background.
+// sphere's limb darkened towards black, do. A grey support rod, the mount or a white highlight differ from
+// blue-green water towards less blue-green: a green or blue sphere's test refuses them, a red sphere's cannot
+// tell them from red by chroma alone.
 bool sphere_like(const Eigen::Vector3d& from_water, const Eigen::Vector3d& sphere_way) {
   const Eigen::Vector3d grey = Eigen::Vector3d::Ones().normalized();
   const Eigen::Vector3d a = from_water - from_water.dot(grey) * grey, b = sphere_way - sphere_way.dot(grey) * grey;
@@ -85,13 +86,14 @@ EdgeCoverage::EdgeCoverage(const ImageViewBGR& image, const SegmentedImage& segm
   for (int y = y0_; y <= y1; ++y)
     for (int x = x0_; x <= x1; ++x) {
       const double dx = x - circle.cx_px, dy = y - circle.cy_px, d = std::hypot(dx, dy) / r;
+      const bool sphere_band = d >= kSphereInner && d <= kSphereOuter, water_band = d >= kWaterInner && d <= reach;
+      if (!sphere_band && !water_band) continue;  // the angle (atan2) is most of the cost: only where it is used
       const bool in_class = segmented.row_count(class_index, y, x, x) > 0;
       int s;
       double unused;
       sector_of(dx, dy, 0, s, unused);
-      if (in_class && d >= kSphereInner && d <= kSphereOuter) sphere[s].add(image.pixel(x, y)), sphere_all.add(image.pixel(x, y));
-      else if (!in_class && labels[static_cast<std::size_t>(y) * segmented.width() + x] == 0 && d >= kWaterInner &&
-               d <= reach)
+      if (in_class && sphere_band) sphere[s].add(image.pixel(x, y)), sphere_all.add(image.pixel(x, y));
+      else if (!in_class && water_band && labels[static_cast<std::size_t>(y) * segmented.width() + x] == 0)
         water[s].add(image.pixel(x, y));
     }
   Median water_all;
@@ -108,9 +110,14 @@ EdgeCoverage::EdgeCoverage(const ImageViewBGR& image, const SegmentedImage& segm
   for (int y = y0_; y <= y1; ++y) {
     double* prefix = &prefix_[static_cast<std::size_t>(y - y0_) * (width_ + 1)];
     for (int x = x0_; x <= x1; ++x) {
+      const double dx = x - circle.cx_px, dy = y - circle.cy_px;
+      if (dx * dx + dy * dy > extent * extent) {  // the patch's corners: no disk or ring the search tries reaches
+        prefix[x - x0_ + 1] = prefix[x - x0_];
+        continue;
+      }
       int s;
       double t;
-      sector_of(x - circle.cx_px, y - circle.cy_px, 0.5, s, t);
+      sector_of(dx, dy, 0.5, s, t);
       const int n = (s + 1) % kSectors;
       const Eigen::Vector3d cs = (1 - t) * c[s] + t * c[n], ws = (1 - t) * w[s] + t * w[n];
       const std::uint8_t* p = image.pixel(x, y);

@@ -138,7 +138,7 @@ RefineResult refine_pose(const StereoModel& stereo, const Marker& marker, const 
                          const RefineParams& params, const Transform* previous_T_cam_marker,
                          const std::array<ImageViewBGR, 2>* images) {
   EdgeCoverages edges;
-  if (params.unmix_edges && images) {
+  if (params.unmix_edges && images) {  // else every sphere is scored by its class
     const MarkerSilhouettes silhouettes = project_marker(stereo, marker, start_T_cam_marker);
     const SegmentedImage* segmented[2] = {&left, &right};
     for (int cam = 0; cam < 2; ++cam)
@@ -149,7 +149,8 @@ RefineResult refine_pose(const StereoModel& stereo, const Marker& marker, const 
                                        : EdgeCoverage());
       }
   }
-  const SmoothFitness fitness(stereo, marker, left, right, ring_scale, params.unmix_edges ? &edges : nullptr);
+  const bool unmixed = params.unmix_edges && images;
+  const SmoothFitness fitness(stereo, marker, left, right, ring_scale, unmixed ? &edges : nullptr);
   RefineResult result;
   result.T_cam_marker = start_T_cam_marker;
   SphereScores scores;

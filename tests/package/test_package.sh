@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The install as a user gets it: `cmake --install` into a fresh prefix, then the examples/ projects configure
-# against that prefix alone (find_package(dualeye 0.2), pkg-config dualeye), build, and run:
+# against that prefix alone (find_package(dualeye 0.3), pkg-config dualeye), build, and run:
 #   - examples/track_sequence tracks a rendered sequence; every frame after the first 5 within 3 mm of the truth;
 #   - examples/controller_plugin, loaded by the installed `dualeye dock`, docks the vehicle in pool-docking;
 #   - the installed Python package (when the build has one) imports from the prefix and reports the version;

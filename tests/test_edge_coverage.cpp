@@ -1,0 +1,116 @@
+// The refinement's edge unmixing (engine/refine/edge_coverage.hpp) on constructed images whose coverage is known
+// exactly: a disk drawn with its analytic per-pixel coverage (16 x 16 samples) over grey water. The unmixed
+// coverage must match it, a limb darkened on one side must not move the best disk centre the way it moves the
+// hue class's, and a grey rod touching the sphere must count as background.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+
+#include <opencv2/core.hpp>
+
+#include "dualeye/marker.hpp"
+#include "engine/refine/edge_coverage.hpp"
+#include "engine/refine/smooth_fitness.hpp"
+#include "engine/segmentation/segmented_image.hpp"
+#include "host/io/image_view.hpp"
+
+namespace dualeye {
+namespace {
+
+constexpr double kCx = 60.4, kCy = 57.7, kR = 20.3;
+const cv::Vec3d kWater{92, 94, 82};  // BGR, the simulator's pool veil
+
+// Share of pixel (col, row) inside the circle, from 16 x 16 samples.
+double coverage(int col, int row) {
+  int in = 0;
+  for (int j = 0; j < 16; ++j)
+    for (int i = 0; i < 16; ++i) {
+      const double x = col - 0.5 + (i + 0.5) / 16, y = row - 0.5 + (j + 0.5) / 16;
+      in += (x - kCx) * (x - kCx) + (y - kCy) * (y - kCy) < kR * kR;
+    }
+  return in / 256.0;
+}
+
+const cv::Vec3d kRed{25, 20, 215}, kGreen{20, 180, 30};
+
+// A sphere of colour `paint` whose brightness at column x is shade(x), over the water; `rod`: a grey bar from the
+// sphere's right edge outwards, drawn over the water only.
+cv::Mat sphere_image(const std::function<double(double)>& shade, const cv::Vec3d& paint = kRed, bool rod = false) {
+  cv::Mat image(120, 130, CV_8UC3);
+  for (int row = 0; row < image.rows; ++row)
+    for (int col = 0; col < image.cols; ++col) {
+      const double a = coverage(col, row);
+      const cv::Vec3d sphere = paint * shade(col);
+      cv::Vec3d background = kWater;
+      if (rod && col > kCx && std::abs(row - kCy) < 2.5) background = {150, 150, 150};
+      const cv::Vec3d c = a * sphere + (1 - a) * background;
+      image.at<cv::Vec3b>(row, col) = cv::Vec3b(cv::saturate_cast<uchar>(c[0]), cv::saturate_cast<uchar>(c[1]),
+                                                cv::saturate_cast<uchar>(c[2]));
+    }
+  return image;
+}
+
+HueClass red() { return builtin_hue_classes()[0]; }
+HueClass green() { return builtin_hue_classes()[1]; }
+
+TEST(EdgeCoverage, MatchesTheAnalyticCoverageOfAUniformDisk) {
+  const cv::Mat image = sphere_image([](double) { return 1.0; });
+  const SegmentedImage segmented = segment(view_of(image), {red()});
+  const EdgeCoverage unmixed(view_of(image), segmented, 0, {kCx, kCy, kR}, 1.95);
+  ASSERT_FALSE(unmixed.empty());
+  double worst = 0, total = 0;
+  for (int row = 20; row < 100; ++row)
+    for (int col = 20; col < 110; ++col) {
+      const double alpha = unmixed.left_of(row, col + 0.5) - unmixed.left_of(row, col - 0.5);
+      worst = std::max(worst, std::abs(alpha - coverage(col, row)));
+      total += alpha;
+    }
+  std::printf("[ uniform ] worst pixel coverage error %.3f, area %.1f of %.1f px\n", worst, total, M_PI * kR * kR);
+  EXPECT_LT(worst, 0.05);  // 8-bit quantisation of a 150-level contrast, and the ring's few grey levels
+  EXPECT_NEAR(total, M_PI * kR * kR, 0.01 * M_PI * kR * kR);
+}
+
+// The best centre along x of the smooth score, scanned in 0.02 px steps about the truth.
+template <class Score>
+double best_cx(const Score& score) {
+  double best = -1e9, at = 0;
+  for (double dx = -1.5; dx <= 1.5; dx += 0.02) {
+    const double s = score(Circle{kCx + dx, kCy, kR});
+    if (s > best) best = s, at = kCx + dx;
+  }
+  return at;
+}
+
+TEST(EdgeCoverage, ALimbDarkenedOnOneSideDoesNotMoveTheCentre) {
+  // Lit from the left: full brightness at the left edge, a fifth of it at the right (the class's val_min, 0.15,
+  // cuts there).
+  const cv::Mat image = sphere_image([](double x) { return 1.0 - 0.8 * std::clamp((x - (kCx - kR)) / (2 * kR), 0.0, 1.0); });
+  const SegmentedImage segmented = segment(view_of(image), {red()});
+  const EdgeCoverage unmixed(view_of(image), segmented, 0, {kCx, kCy, kR}, 1.95);
+  ASSERT_FALSE(unmixed.empty());
+  const double by_class = best_cx([&](const Circle& c) { return smooth_sphere_score(segmented, 0, c, 1.5); });
+  const double by_unmixing = best_cx([&](const Circle& c) { return smooth_sphere_score(unmixed, segmented, c, 1.5); });
+  std::printf("[ dark limb ] best centre x: class %+.2f px, unmixed %+.2f px from the truth\n", by_class - kCx,
+              by_unmixing - kCx);
+  EXPECT_LT(std::abs(by_unmixing - kCx), 0.1);
+  EXPECT_GT(std::abs(by_class - kCx), 2 * std::abs(by_unmixing - kCx));  // what the unmixing is for
+}
+
+// A grey rod differs from the water towards less blue-green, which is the red sphere's way too: the chroma test
+// tells it from a green (or blue) sphere, not from a red one (docs/tracking.md says so).
+TEST(EdgeCoverage, AGreyRodTouchingAGreenSphereIsBackground) {
+  const cv::Mat image = sphere_image([](double) { return 1.0; }, kGreen, true);
+  const SegmentedImage segmented = segment(view_of(image), {green()});
+  const EdgeCoverage unmixed(view_of(image), segmented, 0, {kCx, kCy, kR}, 1.95);
+  ASSERT_FALSE(unmixed.empty());
+  const int row = static_cast<int>(std::round(kCy));
+  for (int col = static_cast<int>(kCx + kR) + 2; col < 100; ++col)
+    EXPECT_LT(unmixed.left_of(row, col + 0.5) - unmixed.left_of(row, col - 0.5), 0.05) << col;
+  const double by_unmixing = best_cx([&](const Circle& c) { return smooth_sphere_score(unmixed, segmented, c, 1.5); });
+  EXPECT_LT(std::abs(by_unmixing - kCx), 0.1);
+}
+
+}  // namespace
+}  // namespace dualeye
