@@ -21,9 +21,9 @@ class EdgeCoverage {
  public:
   EdgeCoverage() = default;
   // The patch of pixels within reach * r of `circle` (the sphere as the start pose places it). The sphere's
-  // colour is taken per direction round the centre from the class pixels of `class_index` between 0.55 r and
-  // 0.85 r (inside the limb's darkening, clear of a pose error of a pixel or two), the water's from the pixels
-  // beyond 1.6 r that are not of the class. empty() when either is missing or they are too alike to unmix.
+  // colour at its rim is extrapolated per direction round the centre from the class pixels of `class_index` in
+  // two bands between 0.55 r and 0.85 r (clear of a pose error of a pixel or two), the water's is the median of
+  // the pixels beyond 1.6 r that are of no class. empty() when either is missing or they are too alike to unmix.
   EdgeCoverage(const ImageViewBGR& image, const SegmentedImage& segmented, int class_index, const Circle& circle,
                double reach);
   bool empty() const { return prefix_.empty(); }
