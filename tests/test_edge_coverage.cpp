@@ -86,7 +86,8 @@ double best_cx(const Score& score) {
 TEST(EdgeCoverage, ALimbDarkenedOnOneSideDoesNotMoveTheCentre) {
   // Lit from the left: full brightness at the left edge, a fifth of it at the right (the class's val_min, 0.15,
   // cuts there).
-  const cv::Mat image = sphere_image([](double x) { return 1.0 - 0.8 * std::clamp((x - (kCx - kR)) / (2 * kR), 0.0, 1.0); });
+  const cv::Mat image =
+      sphere_image([](double x) { return 1.0 - 0.8 * std::clamp((x - (kCx - kR)) / (2 * kR), 0.0, 1.0); });
   const SegmentedImage segmented = segment(view_of(image), {red()});
   const EdgeCoverage unmixed(view_of(image), segmented, 0, {kCx, kCy, kR}, 1.95);
   ASSERT_FALSE(unmixed.empty());

@@ -58,9 +58,12 @@ bool target_class(const HueClass& base, const AdaptationParams& p, const std::ve
   }
   if (hue_off.size() < kMinSamples) return false;
 
+  // Widened or moved out, never narrowed inside the marker's own range: a narrower range cuts the spheres' edge
+  // pixels, whose hue leans to the water's, and a correct pose can then score under a wrong one
+  // (docs/tracking.md, "Lighting adaptation").
   const double lo = std::clamp(stats::quantile(hue_off, 0.05) - p.hue_margin_deg, f.lo_off - p.max_hue_shift_deg,
-                               f.lo_off + p.max_hue_shift_deg);
-  const double hi = std::clamp(stats::quantile(hue_off, 0.95) + p.hue_margin_deg, f.hi_off - p.max_hue_shift_deg,
+                               f.lo_off);
+  const double hi = std::clamp(stats::quantile(hue_off, 0.95) + p.hue_margin_deg, f.hi_off,
                                f.hi_off + p.max_hue_shift_deg);
   if (!(lo < hi)) return false;
   auto in_range = [&](const Hsv& h) {

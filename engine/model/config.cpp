@@ -95,7 +95,7 @@ Keys image_keys() {
       key<adaptation, &A::hue_margin_deg>("adaptation.hue_margin_deg", {.bounds = closed(0, 90)},
                                           "the sampled 5th..95th percentile hue widened by this each side, degrees"),
       key<adaptation, &A::max_hue_shift_deg>("adaptation.max_hue_shift_deg", {.bounds = closed(0, 90)},
-                                             "an adapted hue bound stays within this of the marker's, degrees"),
+                                             "an adapted hue bound stays within this outside the marker's, degrees"),
       key<adaptation, &A::sat_floor>("adaptation.sat_floor", fraction,
                                      "adapted sat_min never goes below this (nor above the marker's)"),
       key<adaptation, &A::val_floor>("adaptation.val_floor", fraction,

@@ -11,7 +11,7 @@ namespace dualeye {
 namespace {
 
 constexpr int kSectors = 24;
-constexpr double kSphereInner = 0.55, kSphereMiddle = 0.7, kSphereOuter = 0.85, kWaterInner = 1.6;
+constexpr double kSphereInner = 0.55, kSphereOuter = 0.85, kWaterInner = 1.6;
 // Colours closer than this (squared, 0..255 per channel) are not two things to unmix: noise would decide.
 constexpr double kMinContrast2 = 30.0 * 30.0;
 constexpr double kMinChromaCosine = 0.5;
@@ -41,7 +41,8 @@ struct Median {
     return v;
   }
   void merge(const Median& other) {
-    for (int k = 0; k < 3; ++k) channels[k].insert(channels[k].end(), other.channels[k].begin(), other.channels[k].end());
+    for (int k = 0; k < 3; ++k)
+      channels[k].insert(channels[k].end(), other.channels[k].begin(), other.channels[k].end());
   }
 };
 
@@ -54,16 +55,6 @@ bool sphere_like(const Eigen::Vector3d& from_water, const Eigen::Vector3d& spher
   const Eigen::Vector3d grey = Eigen::Vector3d::Ones().normalized();
   const Eigen::Vector3d a = from_water - from_water.dot(grey) * grey, b = sphere_way - sphere_way.dot(grey) * grey;
   return a.dot(b) >= kMinChromaCosine * a.norm() * b.norm();
-}
-
-// The sphere's colour at its edge in one direction: the two halves of the sampled band extrapolated to the rim
-// (the limb darkens, or brightens towards a lamp behind, on from where it is sampled; the edge's blend is with
-// the limb's colour, not the band's); the band's mean where one half has no pixels.
-Eigen::Vector3d limb_colour(const Mean& inner, const Mean& outer, const Mean& all) {
-  if (inner.n == 0 || outer.n == 0) return inner.n + outer.n > 0 ? (inner.n > 0 ? inner : outer).value() : all.value();
-  constexpr double kInnerMid = 0.5 * (kSphereInner + kSphereMiddle), kOuterMid = 0.5 * (kSphereMiddle + kSphereOuter);
-  const Eigen::Vector3d rim = outer.value() + (outer.value() - inner.value()) * (1 - kOuterMid) / (kOuterMid - kInnerMid);
-  return rim.cwiseMax(0.0).cwiseMin(255.0);
 }
 
 // The sector of direction (dx, dy) and the weight of the next one. Binned with shift 0; blended with shift 0.5,
@@ -89,7 +80,7 @@ EdgeCoverage::EdgeCoverage(const ImageViewBGR& image, const SegmentedImage& segm
   if (x1 < x0_ || y1 < y0_) return;
   width_ = x1 - x0_ + 1, height_ = y1 - y0_ + 1;
 
-  std::array<Mean, kSectors> sphere, sphere_outer;
+  std::array<Mean, kSectors> sphere;
   std::array<Median, kSectors> water;
   Mean sphere_all;
   const std::uint8_t* labels = segmented.labels().data();
@@ -102,10 +93,7 @@ EdgeCoverage::EdgeCoverage(const ImageViewBGR& image, const SegmentedImage& segm
       int s;
       double unused;
       sector_of(dx, dy, 0, s, unused);
-      if (in_class && sphere_band) {
-        (d < kSphereMiddle ? sphere[s] : sphere_outer[s]).add(image.pixel(x, y));
-        sphere_all.add(image.pixel(x, y));
-      }
+      if (in_class && sphere_band) sphere[s].add(image.pixel(x, y)), sphere_all.add(image.pixel(x, y));
       else if (!in_class && water_band && labels[static_cast<std::size_t>(y) * segmented.width() + x] == 0)
         water[s].add(image.pixel(x, y));
     }
@@ -114,7 +102,7 @@ EdgeCoverage::EdgeCoverage(const ImageViewBGR& image, const SegmentedImage& segm
   if (sphere_all.n == 0 || water_all.n() == 0) return;
   std::array<Eigen::Vector3d, kSectors> c, w;
   for (int s = 0; s < kSectors; ++s) {
-    c[s] = limb_colour(sphere[s], sphere_outer[s], sphere_all);
+    c[s] = sphere[s].n > 0 ? sphere[s].value() : sphere_all.value();
     w[s] = water[s].n() > 0 ? water[s].value() : water_all.value();
     if ((c[s] - w[s]).squaredNorm() < kMinContrast2) return;
   }

@@ -1,11 +1,11 @@
 // A sphere's silhouette as the fraction of each pixel it covers, unmixed from the pixel's colour: near the
 // silhouette a pixel is a blend of the sphere's colour there and the water's, and its distance from the water's
-// colour, as a share of the sphere's, is the share of it the sphere covers (a highlight or a limb darker than
-// the water is far from the water too, and counts as covered: it is the sphere). The hue classes cannot say that: whether an edge pixel
-// passes a class's thresholds depends on how bright the sphere is at that edge (a lit edge passes at a quarter
-// covered, a dark one needs more than half) and on blur and compression, which spread the blend over more
-// pixels; the class silhouette then shifts towards the lamp, a different way in each camera, and the disparity
-// with it. Unmixed, the edge sits where the sphere covers about half a pixel whatever the brightness, and a
+// colour, as a share of the sphere's, is the share of it the sphere covers (a limb darker than the water is far
+// from the water too, and counts as covered: it is the sphere). The hue classes cannot say that: whether an edge
+// pixel passes a class's thresholds depends on how bright the sphere is at that edge (a lit edge passes at a
+// quarter covered, a dark one needs more than half) and on blur and compression, which spread the blend over
+// more pixels; the class silhouette then shifts towards the lamp, a different way in each camera, and the
+// disparity with it. Unmixed, the edge sits where the sphere covers about half a pixel whatever the brightness, and a
 // symmetric blur leaves it there.
 #pragma once
 
@@ -21,9 +21,9 @@ class EdgeCoverage {
  public:
   EdgeCoverage() = default;
   // The patch of pixels within reach * r of `circle` (the sphere as the start pose places it). The sphere's
-  // colour at its rim is extrapolated per direction round the centre from the class pixels of `class_index` in
-  // two bands between 0.55 r and 0.85 r (clear of a pose error of a pixel or two), the water's is the median of
-  // the pixels beyond 1.6 r that are of no class. empty() when either is missing or they are too alike to unmix.
+  // colour is taken per direction round the centre from the class pixels of `class_index` between 0.55 r and
+  // 0.85 r (inside the limb's darkening, clear of a pose error of a pixel or two), the water's from the pixels
+  // beyond 1.6 r that are not of the class. empty() when either is missing or they are too alike to unmix.
   EdgeCoverage(const ImageViewBGR& image, const SegmentedImage& segmented, int class_index, const Circle& circle,
                double reach);
   bool empty() const { return prefix_.empty(); }

@@ -28,8 +28,9 @@ struct RefineResult {
 
 // start_T_cam_marker: the GA's best. previous_T_cam_marker: the last frame's refined pose with every sphere seen
 // (hidden_count == 0), or null. With params.enabled false the start pose comes back, scored and classified.
-// images: the frames, for params.unmix_edges (edge_coverage.hpp), which unmixes each sphere's edge around the start pose. When held, the search starts from the held pose, so smooth_fitness may be under the GA pose's: the hidden
-// sphere's score there is noise by definition.
+// images: the frames, for params.unmix_edges (edge_coverage.hpp), which unmixes each sphere's edge around the
+// start pose. When held, the search starts from the held pose, so smooth_fitness may be under the GA pose's: the
+// hidden sphere's score there is noise by definition.
 RefineResult refine_pose(const StereoModel& stereo, const Marker& marker, const SegmentedImage& left,
                          const SegmentedImage& right, double ring_scale, const Transform& start_T_cam_marker,
                          const RefineParams& params, const Transform* previous_T_cam_marker,

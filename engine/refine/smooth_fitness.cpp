@@ -26,7 +26,9 @@ namespace {
 struct ClassCoverage {
   const SegmentedImage& image;
   int class_index;
-  double left_of(int row, double x) const { return covered_left_of(image.prefix_row(class_index, row), image.width(), x); }
+  double left_of(int row, double x) const {
+    return covered_left_of(image.prefix_row(class_index, row), image.width(), x);
+  }
 };
 
 template <class Coverage>

@@ -47,7 +47,7 @@ struct AdaptationParams {
   bool enabled = true;
   double smoothing = 0.5;         // fraction of the way the ranges move towards the measured ones per frame, (0, 1]
   double hue_margin_deg = 10;     // the measured hue spread (5th..95th percentile) is widened by this each side
-  double max_hue_shift_deg = 30;  // an adapted hue bound stays within this of the marker's own, degrees
+  double max_hue_shift_deg = 30;  // an adapted hue bound stays within this outside the marker's own, degrees
   double sat_floor = 0.12;        // an adapted sat_min never goes below this, 0..1
   double val_floor = 0.04;        // an adapted val_min never goes below this, 0..1
   double min_fitness = 0.35;      // adapt only from frames whose best fitness reaches this (the model is on it)
