@@ -5,9 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "dualeye/tracker.hpp"
 #include "engine/stats/quantile.hpp"
-#include "host/baseline/blob_triangulation.hpp"
+#include "host/baseline/versus_baseline.hpp"
 #include "host/io/image_view.hpp"
 #include "host/sim/povray.hpp"
 #include "host/sim/realism.hpp"
@@ -17,50 +16,20 @@
 namespace dualeye::bench {
 namespace {
 
-// One method's frames: how many, how many with a pose, and that pose's depth bias and error.
-struct Tally {
-  int frames = 0;
-  std::vector<double> bias_mm, error_mm;
-  void add(const Transform* estimate, const Transform& truth) {
-    ++frames;
-    if (!estimate) return;
-    bias_mm.push_back(estimate->translation_mm.z() - truth.translation_mm.z());
-    error_mm.push_back((estimate->translation_mm - truth.translation_mm).norm());
-  }
-  std::string cells() const {
-    char text[96];
-    const double detected = frames ? 100.0 * error_mm.size() / frames : 0;
-    if (error_mm.empty()) std::snprintf(text, sizeof text, "%5.1f %% | – | –", detected);
-    else
-      std::snprintf(text, sizeof text, "%5.1f %% | %+.2f | %.2f", detected, stats::median(bias_mm),
-                    stats::median(error_mm));
-    return text;
-  }
-};
+std::string cells(const baseline::MethodErrors& m) {
+  char text[96];
+  if (m.error_mm.empty()) std::snprintf(text, sizeof text, "%5.1f %% | – | –", 100 * m.detected());
+  else
+    std::snprintf(text, sizeof text, "%5.1f %% | %+.2f | %.2f", 100 * m.detected(), stats::median(m.bias_mm),
+                  stats::median(m.error_mm));
+  return text;
+}
 
-// Scores a sequence frame by frame; frames before score_from are the GA's acquisition and not counted.
-class Scorer {
- public:
-  Scorer(const StereoRig& rig, const Marker& marker, int score_from)
-      : tracker_(rig, marker, TrackerConfig{}), blobs_(rig, marker), score_from_(score_from) {}
-  void frame(int index, const Transform& truth, const sim::StereoFrame& images) {
-    const TrackResult r = tracker_.track(view_of(images.left), view_of(images.right));
-    if (index < score_from_) return;
-    ours_.add(r.detected ? &r.T_cam_marker : nullptr, truth);
-    const baseline::BlobPose b = blobs_.estimate(view_of(images.left), view_of(images.right));
-    theirs_.add(b.T_cam_marker ? &*b.T_cam_marker : nullptr, truth);
-  }
-  void print(const std::string& name, double depth_mm) const {
-    std::printf("| %s | %.0f | %s | %s |\n", name.c_str(), depth_mm, ours_.cells().c_str(), theirs_.cells().c_str());
-    std::fflush(stdout);
-  }
-
- private:
-  Tracker tracker_;
-  baseline::BlobTriangulation blobs_;
-  int score_from_;
-  Tally ours_, theirs_;
-};
+void print(const baseline::VersusBaseline& v, const std::string& name, double depth_mm) {
+  std::printf("| %s | %.0f | %s | %s |\n", name.c_str(), depth_mm, cells(v.tracker()).c_str(),
+              cells(v.baseline()).c_str());
+  std::fflush(stdout);
+}
 
 // The pool scenario's sway moved to rest at depth_mm, with `knobs` applied ("" for none) and, when plate_s > 0,
 // the occluding plate over the red sphere for that long from 1.5 s.
@@ -69,28 +38,29 @@ void run_sim(const std::string& name, const std::string& knobs, double depth_mm,
   if (!knobs.empty()) sim::apply_realism(s.scene, knobs);
   const sim::StereoRenderer renderer(s.scene);
   const int score_from = static_cast<int>(s.fps);  // the first second
-  Scorer scorer(s.scene.rig, s.scene.marker, score_from);
+  baseline::VersusBaseline scorer(s.scene.rig, s.scene.marker, score_from);
   for (int i = 0; i < frames; ++i) {
     const double t = i / s.fps;
     Transform truth = s.T_cam_marker(t);
     truth.translation_mm.z() += depth_mm - s.T_cam_marker(0).translation_mm.z();
     const bool plated = plate_s > 0 && t >= 1.5 && t < 1.5 + plate_s;
     const std::vector<sim::Panel> plate = plated ? sim::occluding_plate(s.scene, truth, 0) : std::vector<sim::Panel>{};
-    scorer.frame(i, truth, renderer.render(truth, 1000 + i, {}, plate));
+    const sim::StereoFrame images = renderer.render(truth, 1000 + i, {}, plate);
+    scorer.frame(i, truth, view_of(images.left), view_of(images.right));
   }
-  scorer.print(name, depth_mm);
+  print(scorer, name, depth_mm);
 }
 
 void run_povray(const sim::PovCondition& c, const std::string& cache) {
   const sim::PovSetup setup = sim::povray_setup();
   const int score_from = static_cast<int>(c.fps);  // the first second
-  Scorer scorer(setup.rig, setup.marker, score_from);
+  baseline::VersusBaseline scorer(setup.rig, setup.marker, score_from);
   double depth_sum = 0;
   sim::render_povray_sequence(c, setup, c.frames, 1, cache, [&](const sim::SequenceFrame& f) {
-    scorer.frame(f.index, f.T_cam_marker, f.images);
+    scorer.frame(f.index, f.T_cam_marker, view_of(f.images.left), view_of(f.images.right));
     depth_sum += f.T_cam_marker.translation_mm.z();
   });
-  scorer.print("POV-Ray " + c.name, depth_sum / c.frames);
+  print(scorer, "POV-Ray " + c.name, depth_sum / c.frames);
 }
 
 }  // namespace
