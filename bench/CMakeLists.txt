@@ -9,7 +9,6 @@ endforeach()
 # The tracker against the feature-based baseline (host/baseline/) on rendered sequences: a plain program.
 add_executable(bench_robustness bench_robustness.cpp realism_matrix.cpp)
 target_link_libraries(bench_robustness PRIVATE dualeye_host)
-target_include_directories(bench_robustness PRIVATE ${PROJECT_SOURCE_DIR})
 # The figure of docs/tracking.md's lighting adaptation section (a plain program, like bench_robustness).
 add_executable(adaptation_figure adaptation_figure.cpp)
 target_link_libraries(adaptation_figure PRIVATE dualeye_host)

@@ -14,9 +14,8 @@
 #include <vector>
 
 #include "bench/realism_matrix.hpp"
-#include "dualeye/tracker.hpp"
 #include "engine/stats/quantile.hpp"
-#include "host/baseline/blob_triangulation.hpp"
+#include "host/baseline/versus_baseline.hpp"
 #include "host/io/image_view.hpp"
 #include "host/sim/bubbles.hpp"
 #include "host/sim/condition_sweeps.hpp"
@@ -37,16 +36,13 @@ struct Condition {
   std::function<sim::Water(double t, const sim::Water& base)> water = {};
 };
 
-struct Score {
-  int frames = 0, detected = 0;
-  std::vector<double> errors_mm;
-  std::string row() const {
-    char text[64];
-    if (errors_mm.empty()) std::snprintf(text, sizeof text, "%5.1f %% | – ", 100.0 * detected / frames);
-    else std::snprintf(text, sizeof text, "%5.1f %% | %.2f", 100.0 * detected / frames, stats::median(errors_mm));
-    return text;
-  }
-};
+// "detected | median" for one method, the table's two cells.
+std::string cells(const baseline::MethodErrors& m) {
+  char text[64];
+  if (m.error_mm.empty()) std::snprintf(text, sizeof text, "%5.1f %% | – ", 100 * m.detected());
+  else std::snprintf(text, sizeof text, "%5.1f %% | %.2f", 100 * m.detected(), stats::median(m.error_mm));
+  return text;
+}
 
 void run(const Condition& c, int frames) {
   const sim::RenderScenario& s = *c.scenario;
@@ -54,9 +50,8 @@ void run(const Condition& c, int frames) {
   const sim::BubbleField bubbles(c.bubbles, 7);
   std::optional<sim::GlareField> glare;
   if (c.glare_spots >= 0) glare.emplace(c.glare_spots, 7);
-  Tracker tracker(s.scene.rig, s.scene.marker, TrackerConfig{});
-  const baseline::BlobTriangulation blobs(s.scene.rig, s.scene.marker);
-  Score ours, theirs;
+  // The first second is acquisition for the GA (the baseline needs none); both are scored after it.
+  baseline::VersusBaseline scores(s.scene.rig, s.scene.marker, static_cast<int>(std::ceil(s.fps)));
   for (int i = 0; i < frames; ++i) {
     const double t = i / s.fps;
     const Transform truth = s.T_cam_marker(t);
@@ -65,16 +60,10 @@ void run(const Condition& c, int frames) {
     sim::StereoFrame frame = renderer.render(truth, 1000 + i, c.hidden(i));
     if (c.bubbles > 0) bubbles.draw(s.scene.rig, truth, t, frame);
     if (glare) glare->draw(renderer.scene(), truth, t, frame, c.hidden(i));
-    const TrackResult r = tracker.track(view_of(frame.left), view_of(frame.right));
-    // The first second is acquisition for the GA (the baseline needs none); both are scored after it.
-    if (t < 1.0) continue;
-    ++ours.frames, ++theirs.frames;
-    if (r.detected) ++ours.detected, ours.errors_mm.push_back((r.T_cam_marker.translation_mm - truth.translation_mm).norm());
-    const baseline::BlobPose b = blobs.estimate(view_of(frame.left), view_of(frame.right));
-    if (b.T_cam_marker)
-      ++theirs.detected, theirs.errors_mm.push_back((b.T_cam_marker->translation_mm - truth.translation_mm).norm());
+    scores.frame(i, truth, view_of(frame.left), view_of(frame.right));
   }
-  std::printf("| %s | %s | %s |\n", c.name.c_str(), ours.row().c_str(), theirs.row().c_str());
+  std::printf("| %s | %s | %s |\n", c.name.c_str(), cells(scores.tracker()).c_str(),
+              cells(scores.baseline()).c_str());
   std::fflush(stdout);
 }
 

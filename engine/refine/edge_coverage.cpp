@@ -97,13 +97,17 @@ EdgeCoverage::EdgeCoverage(const ImageViewBGR& image, const SegmentedImage& segm
       else if (!in_class && water_band && labels[static_cast<std::size_t>(y) * segmented.width() + x] == 0)
         water[s].add(image.pixel(x, y));
     }
+  // A direction without samples takes the whole band's colour, pooled only when one needs it.
+  const bool water_gap = std::any_of(water.begin(), water.end(), [](const Median& m) { return m.n() == 0; });
   Median water_all;
-  for (const Median& m : water) water_all.merge(m);
-  if (sphere_all.n == 0 || water_all.n() == 0) return;
+  if (water_gap)
+    for (const Median& m : water) water_all.merge(m);
+  if (sphere_all.n == 0 || (water_gap && water_all.n() == 0)) return;
+  const Eigen::Vector3d water_pooled = water_gap ? water_all.value() : Eigen::Vector3d::Zero();
   std::array<Eigen::Vector3d, kSectors> c, w;
   for (int s = 0; s < kSectors; ++s) {
     c[s] = sphere[s].n > 0 ? sphere[s].value() : sphere_all.value();
-    w[s] = water[s].n() > 0 ? water[s].value() : water_all.value();
+    w[s] = water[s].n() > 0 ? water[s].value() : water_pooled;
     if ((c[s] - w[s]).squaredNorm() < kMinContrast2) return;
   }
 

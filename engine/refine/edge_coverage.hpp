@@ -5,8 +5,8 @@
 // pixel passes a class's thresholds depends on how bright the sphere is at that edge (a lit edge passes at a
 // quarter covered, a dark one needs more than half) and on blur and compression, which spread the blend over
 // more pixels; the class silhouette then shifts towards the lamp, a different way in each camera, and the
-// disparity with it. Unmixed, the edge sits where the sphere covers about half a pixel whatever the brightness, and a
-// symmetric blur leaves it there.
+// disparity with it. Unmixed, the edge sits where the sphere covers about half a pixel whatever the brightness,
+// and a symmetric blur leaves it there.
 #pragma once
 
 #include <vector>
@@ -22,8 +22,8 @@ class EdgeCoverage {
   EdgeCoverage() = default;
   // The patch of pixels within reach * r of `circle` (the sphere as the start pose places it). The sphere's
   // colour is taken per direction round the centre from the class pixels of `class_index` between 0.55 r and
-  // 0.85 r (inside the limb's darkening, clear of a pose error of a pixel or two), the water's from the pixels
-  // beyond 1.6 r that are not of the class. empty() when either is missing or they are too alike to unmix.
+  // 0.85 r (inside the limb's darkening, clear of a pose error of a pixel or two), the water's (a median) from the
+  // pixels beyond 1.6 r that are of no class. empty() when either is missing or they are too alike to unmix.
   EdgeCoverage(const ImageViewBGR& image, const SegmentedImage& segmented, int class_index, const Circle& circle,
                double reach);
   bool empty() const { return prefix_.empty(); }

@@ -137,8 +137,9 @@ RefineResult refine_pose(const StereoModel& stereo, const Marker& marker, const 
                          const SegmentedImage& right, double ring_scale, const Transform& start_T_cam_marker,
                          const RefineParams& params, const Transform* previous_T_cam_marker,
                          const std::array<ImageViewBGR, 2>* images) {
+  const bool unmixed = params.unmix_edges && images;  // else every sphere is scored by its class
   EdgeCoverages edges;
-  if (params.unmix_edges && images) {  // else every sphere is scored by its class
+  if (unmixed) {
     const MarkerSilhouettes silhouettes = project_marker(stereo, marker, start_T_cam_marker);
     const SegmentedImage* segmented[2] = {&left, &right};
     for (int cam = 0; cam < 2; ++cam)
@@ -149,7 +150,6 @@ RefineResult refine_pose(const StereoModel& stereo, const Marker& marker, const 
                                        : EdgeCoverage());
       }
   }
-  const bool unmixed = params.unmix_edges && images;
   const SmoothFitness fitness(stereo, marker, left, right, ring_scale, unmixed ? &edges : nullptr);
   RefineResult result;
   result.T_cam_marker = start_T_cam_marker;

@@ -29,7 +29,6 @@ double smooth_sphere_score(const EdgeCoverage& coverage, const SegmentedImage& i
 // Per camera, per sphere: the unmixed coverage, or an empty one to score that sphere by its class.
 using EdgeCoverages = std::array<std::vector<EdgeCoverage>, 2>;
 
-
 // scores[camera][sphere], camera 0 left, 1 right; an invisible silhouette scores 0.
 using SphereScores = std::array<std::vector<double>, 2>;
 

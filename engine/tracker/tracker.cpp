@@ -76,7 +76,6 @@ struct Tracker::Impl {
   std::unique_ptr<FitnessBackend> backend;
   std::unique_ptr<PoseSearch> ga;  // after the backend: a device search must go before the device it runs on
   SegmentedImage segmented[2];
-  std::array<ImageViewBGR, 2> frames;  // this frame's images, for the refinement's edge unmixing
   HueAdaptation adaptation;
   PoseFilter filter;
   std::optional<double> last_time_s;
@@ -96,7 +95,7 @@ struct Tracker::Impl {
 
   // Step 3 of track(): the GA's best gene, its refinement (the reported pose), both poses' fitness, the hold's
   // memory of the last fully seen pose, and the elites' spread around the reported pose.
-  void refine_best_gene(TrackResult& result) {
+  void refine_best_gene(TrackResult& result, const std::array<ImageViewBGR, 2>& frames) {
     Transform gene = codec.decode(ga->best());
     gene.rotation = canonical(gene.rotation);
     const RefineResult refined = refine_pose(stereo, marker, segmented[0], segmented[1], config.fitness.ring_scale,
@@ -147,7 +146,6 @@ TrackResult Tracker::track(const ImageViewBGR& left, const ImageViewBGR& right, 
   result.hue_classes = {s.adaptation.classes(0), s.adaptation.classes(1)};
   segment_into(left, result.hue_classes[0], s.segmented[0]);
   segment_into(right, result.hue_classes[1], s.segmented[1]);
-  s.frames = {left, right};
   const auto t1 = Clock::now();
 
   // Step 2: evolve the surviving population on this frame (ga.search picks the GA).
@@ -158,7 +156,7 @@ TrackResult Tracker::track(const ImageViewBGR& left, const ImageViewBGR& right, 
   const auto t2 = Clock::now();
 
   // Step 3: the best gene, refined on the smooth fitness (and held about a hidden sphere's axis), is the pose.
-  s.refine_best_gene(result);
+  s.refine_best_gene(result, {left, right});
   const auto t3 = Clock::now();
 
   // Step 4: the pose teaches the next frame's classes, and is filtered.
