@@ -1,7 +1,7 @@
 // The refinement's edge unmixing (engine/refine/edge_coverage.hpp) on constructed images whose coverage is known
 // exactly: a disk drawn with its analytic per-pixel coverage (16 x 16 samples) over grey water. The unmixed
-// coverage must match it, a limb darkened on one side must not move the best disk centre the way it moves the
-// hue class's, and a grey rod touching the sphere must count as background.
+// coverage must match it, a limb darkened on one side (even below the water's brightness) must not move the best
+// disk centre the way it moves the hue class's, and a grey rod touching the sphere must count as background.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -97,6 +97,23 @@ TEST(EdgeCoverage, ALimbDarkenedOnOneSideDoesNotMoveTheCentre) {
               by_unmixing - kCx);
   EXPECT_LT(std::abs(by_unmixing - kCx), 0.1);
   EXPECT_GT(std::abs(by_class - kCx), 2 * std::abs(by_unmixing - kCx));  // what the unmixing is for
+}
+
+// A green limb that goes nearly black, darker than the water: its difference from the water no longer points
+// green in chroma (towards red, the water's complement), so the chroma test alone would call it water and the
+// edge on that side would move in. Darker than the water, it counts, with its coverage.
+TEST(EdgeCoverage, AGreenLimbDarkerThanTheWaterStillCounts) {
+  const auto shade = [](double x) { return 1.0 - 0.95 * std::clamp((x - (kCx - kR)) / (2 * kR), 0.0, 1.0); };
+  const cv::Mat image = sphere_image(shade, kGreen);
+  const SegmentedImage segmented = segment(view_of(image), {green()});
+  const EdgeCoverage unmixed(view_of(image), segmented, 0, {kCx, kCy, kR}, 1.95);
+  ASSERT_FALSE(unmixed.empty());
+  const int row = static_cast<int>(std::round(kCy));
+  for (int col = static_cast<int>(kCx + kR) - 3; col <= static_cast<int>(kCx + kR) + 1; ++col)
+    EXPECT_NEAR(unmixed.left_of(row, col + 0.5) - unmixed.left_of(row, col - 0.5), coverage(col, row), 0.1) << col;
+  const double by_unmixing = best_cx([&](const Circle& c) { return smooth_sphere_score(unmixed, segmented, c, 1.5); });
+  std::printf("[ black limb ] best centre x: unmixed %+.2f px from the truth\n", by_unmixing - kCx);
+  EXPECT_LT(std::abs(by_unmixing - kCx), 0.1);
 }
 
 // A grey rod differs from the water towards less blue-green, which is the red sphere's way too: the chroma test

@@ -47,10 +47,11 @@ struct Median {
 };
 
 // Whether a pixel's difference from the water points the sphere's way in colour, brightness aside: the
-// chromatic parts (grey removed) of the two differences within 60 degrees. A blend of sphere and water, and the
-// sphere's limb darkened towards black, do. A grey support rod, the mount or a white highlight differ from
-// blue-green water towards less blue-green: a green or blue sphere's test refuses them, a red sphere's cannot
-// tell them from red by chroma alone.
+// chromatic parts (grey removed) of the two differences within 60 degrees. A blend of sphere and water does. A
+// grey support rod, the mount or a white highlight differ from blue-green water towards less blue-green: a green
+// or blue sphere's test refuses them, a red sphere's cannot tell them from red by chroma alone. A limb darkened
+// nearly to black fails it too (its difference from the water is the water's complement): pixels darker than
+// the water are not asked (below).
 bool sphere_like(const Eigen::Vector3d& from_water, const Eigen::Vector3d& sphere_way) {
   const Eigen::Vector3d grey = Eigen::Vector3d::Ones().normalized();
   const Eigen::Vector3d a = from_water - from_water.dot(grey) * grey, b = sphere_way - sphere_way.dot(grey) * grey;
@@ -126,12 +127,20 @@ EdgeCoverage::EdgeCoverage(const ImageViewBGR& image, const SegmentedImage& segm
       const int n = (s + 1) % kSectors;
       const Eigen::Vector3d cs = (1 - t) * c[s] + t * c[n], ws = (1 - t) * w[s] + t * w[n];
       const std::uint8_t* p = image.pixel(x, y);
-      // The distance from the water, not the position along the line to the sphere's colour: the limb darkens
-      // towards the edge, past the colour sampled inside it, and along the line a darker sphere pixel reads as
-      // less sphere (the edge moves towards the lamp); its distance from the water stays large.
-      const Eigen::Vector3d from_water = Eigen::Vector3d(p[0], p[1], p[2]) - ws, sphere_way = cs - ws;
-      const double distance = from_water.norm(), contrast = sphere_way.norm();
-      const double alpha = sphere_like(from_water, sphere_way) ? distance / contrast : 0.0;
+      // A blend of the water and the sphere at any shading t: pixel = a t cs + (1 - a) ws. Its water share,
+      // pixel = x cs + y ws solved in the plane of the two colours, is 1 - a whatever t, so a limb that darkens
+      // past the colour sampled inside it still counts as covered (along the line from ws to cs, or by the
+      // distance from ws, a darker sphere pixel reads as less sphere, and the edge moves towards the lamp).
+      // A pixel darker than the water is the sphere's unlit limb or something dark beside it, never the water
+      // or a highlight: the chroma test, which would refuse a green limb gone nearly black, is not asked.
+      const Eigen::Vector3d pixel(p[0], p[1], p[2]);
+      double alpha = 0;
+      if (pixel.sum() < ws.sum() || sphere_like(pixel - ws, cs - ws)) {
+        Eigen::Matrix<double, 3, 2> colours;
+        colours << cs, ws;
+        const Eigen::Vector2d xy = (colours.transpose() * colours).ldlt().solve(colours.transpose() * pixel);
+        alpha = xy[0] > 0 ? 1.0 - xy[1] : 0.0;
+      }
       prefix[x - x0_ + 1] = prefix[x - x0_] + std::clamp(alpha, 0.0, 1.0);
     }
   }

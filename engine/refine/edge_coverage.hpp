@@ -1,7 +1,7 @@
 // A sphere's silhouette as the fraction of each pixel it covers, unmixed from the pixel's colour: near the
-// silhouette a pixel is a blend of the sphere's colour there and the water's, and its distance from the water's
-// colour, as a share of the sphere's, is the share of it the sphere covers (a limb darker than the water is far
-// from the water too, and counts as covered: it is the sphere). The hue classes cannot say that: whether an edge
+// silhouette a pixel is a blend of the sphere's colour there, at whatever shading, and the water's; written as
+// x sphere + y water, the water's share y is what the sphere leaves uncovered, so a limb darkened towards black
+// counts as covered: it is the sphere. The hue classes cannot say that: whether an edge
 // pixel passes a class's thresholds depends on how bright the sphere is at that edge (a lit edge passes at a
 // quarter covered, a dark one needs more than half) and on blur and compression, which spread the blend over
 // more pixels; the class silhouette then shifts towards the lamp, a different way in each camera, and the
