@@ -138,6 +138,9 @@ class CalibrationFiles {
     std::stringstream list(paths);
     for (std::string file; std::getline(list, file, ',');) files_.emplace_back(file, read_storage(file));
   }
+  // Files read already, named by their paths.
+  explicit CalibrationFiles(std::vector<std::pair<std::string, YAML::Node>> files)
+      : paths_(files.empty() ? "" : files.front().first), files_(std::move(files)) {}
 
   // The first of `names` any file holds (M1, else K1); nullopt when none.
   std::optional<Entry> find(std::initializer_list<const char*> names) const {
@@ -173,9 +176,9 @@ class CalibrationFiles {
   std::vector<std::pair<std::string, YAML::Node>> files_;
 };
 
-CameraIntrinsics read_camera(const CalibrationFiles& files, const char* matrix_key, const char* alias_key,
+CameraIntrinsics read_camera(const CalibrationFiles& files, std::initializer_list<const char*> matrix_keys,
                              const char* distortion_key) {
-  const Entry matrix_entry = files.require({matrix_key, alias_key});
+  const Entry matrix_entry = files.require(matrix_keys);
   const Matrix M = matrix_entry.matrix_of_shape(3, 3);
   CameraIntrinsics camera;
   if (const auto defect = set_pinhole(M.values, camera)) matrix_entry.fail(*defect);
@@ -216,21 +219,21 @@ int read_size(const Entry& entry) {
   return size;
 }
 
-void set_image_size(StereoRig& rig, int width_px, int height_px) {
-  for (CameraIntrinsics* camera : {&rig.left, &rig.right}) {
+void set_image_size(std::initializer_list<CameraIntrinsics*> cameras, int width_px, int height_px) {
+  for (CameraIntrinsics* camera : cameras) {
     camera->width_px = width_px;
     camera->height_px = height_px;
   }
 }
 
-void read_image_size(const CalibrationFiles& files, StereoRig& rig) {
+void read_image_size(const CalibrationFiles& files, std::initializer_list<CameraIntrinsics*> cameras) {
   const auto width = files.find({"image_width"});
   const auto height = files.find({"image_height"});
   if (!width && !height) return;
   // Both or neither: a lone one is a typo, and half a size cannot be checked against the frames.
   const int width_px = read_size(width ? *width : files.require({"image_width"}));
   const int height_px = read_size(height ? *height : files.require({"image_height"}));
-  set_image_size(rig, width_px, height_px);
+  set_image_size(cameras, width_px, height_px);
 }
 
 cv::Mat camera_matrix(const CameraIntrinsics& camera) {
@@ -249,11 +252,11 @@ StereoRig load_calibration(const std::string& paths) {
   const CalibrationFiles files(paths);
   if (const auto ros = files.ros_pair()) return read_ros_stereo_pair(ros->first, ros->second);
   StereoRig rig;
-  rig.left = read_camera(files, "M1", "K1", "D1");
-  rig.right = read_camera(files, "M2", "K2", "D2");
+  rig.left = read_camera(files, {"M1", "K1"}, "D1");
+  rig.right = read_camera(files, {"M2", "K2"}, "D2");
   rig.T_right_left.rotation = read_rotation(files.require({"R"}));
   rig.T_right_left.translation_mm = read_translation(files.require({"T"}));
-  read_image_size(files, rig);
+  read_image_size(files, {&rig.left, &rig.right});
   rig.T_H_cam = default_T_H_cam();
   return rig;
 }
@@ -279,11 +282,38 @@ void save_calibration(const StereoRig& rig, const std::string& path) {
 }
 
 void check_image_size(StereoRig& rig, const std::string& calib_paths, int width_px, int height_px) {
-  if (rig.left.width_px == 0 && rig.left.height_px == 0) return set_image_size(rig, width_px, height_px);
-  if (rig.left.width_px != width_px || rig.left.height_px != height_px)
-    throw UsageError(calib_paths + ": image_width/image_height " + std::to_string(rig.left.width_px) + "x" +
-                     std::to_string(rig.left.height_px) + " do not match the frames " + std::to_string(width_px) + "x" +
-                     std::to_string(height_px));
+  check_image_size(rig.left, calib_paths, width_px, height_px);
+  set_image_size({&rig.right}, width_px, height_px);
+}
+
+void check_image_size(CameraIntrinsics& camera, const std::string& calib_paths, int width_px, int height_px) {
+  if (camera.width_px == 0 && camera.height_px == 0) return set_image_size({&camera}, width_px, height_px);
+  if (camera.width_px != width_px || camera.height_px != height_px)
+    throw UsageError(calib_paths + ": image_width/image_height " + std::to_string(camera.width_px) + "x" +
+                     std::to_string(camera.height_px) + " do not match the frames " + std::to_string(width_px) +
+                     "x" + std::to_string(height_px));
+}
+
+CameraIntrinsics load_mono_calibration(const std::string& path) {
+  // One file, never a comma-joined list: a path may hold a comma, and one camera needs one file.
+  const YAML::Node document = read_storage(path);
+  // camera_info names its model; OpenCV's calibration sample does not (its matrices carry a dt instead).
+  if (document.IsMap() && document["distortion_model"]) return read_ros_camera(YamlField::root(document, path));
+  const CalibrationFiles files(std::vector<std::pair<std::string, YAML::Node>>{{path, document}});
+  CameraIntrinsics camera = read_camera(files, {"camera_matrix"}, "distortion_coefficients");
+  read_image_size(files, {&camera});
+  return camera;
+}
+
+void save_mono_calibration(const CameraIntrinsics& camera, const std::string& path) {
+  try {
+    cv::FileStorage out(path, cv::FileStorage::WRITE);
+    if (!out.isOpened()) throw InputError(path + ": cannot write");
+    out << "camera_matrix" << camera_matrix(camera) << "distortion_coefficients" << distortion_row(camera);
+    if (camera.width_px > 0) out << "image_width" << camera.width_px << "image_height" << camera.height_px;
+  } catch (const cv::Exception& e) {
+    throw InputError(path + ": cannot write: " + e.err);
+  }
 }
 
 }  // namespace dualeye

@@ -13,4 +13,16 @@ namespace dualeye {
 // Writes all keys into one file (the layout `render` produces and `track --calib` reads).
 void save_calibration(const StereoRig& rig, const std::string& path);
 
+// One camera (`ledtrack --calib`): an OpenCV FileStorage file (YAML, XML or JSON) with the names OpenCV's
+// calibration sample writes, camera_matrix (3x3), distortion_coefficients (4, 5, 8, 12 or 14) and the optional
+// image_width/image_height (both or neither), or a ROS camera_info YAML (told apart by its distortion_model),
+// read by the same readers as the stereo files with the same checks. UsageError naming the file and key. Image
+// sizes are 0 when the file has none: check_image_size fills them.
+CameraIntrinsics load_mono_calibration(const std::string& path);
+void save_mono_calibration(const CameraIntrinsics& camera, const std::string& path);
+
+// check_image_size for one camera: fills an absent size from the frames; UsageError naming `calib_path` and both
+// sizes when they differ.
+void check_image_size(CameraIntrinsics& camera, const std::string& calib_path, int width_px, int height_px);
+
 }  // namespace dualeye

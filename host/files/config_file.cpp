@@ -36,6 +36,7 @@ void validate_all(const ConfigFile& config, const FileKeys& keys) {
   validate(config.dock.docking);
   config::check_all(dock_keys(), config.dock);
   config::check_all(servo_keys(), config.servo);
+  led::validate(config.led);
   config::check_all(file_keys(), keys);
 }
 
@@ -65,6 +66,7 @@ ConfigFile load_config(const std::string& path, const TrackerConfig& start) {
     bind(bindings, config::control_keys(), config.dock.control);
     bind(bindings, config::docking_keys(), config.dock.docking);
     bind(bindings, servo_keys(), config.servo);
+    bind(bindings, led::led_keys(), config.led);
     read_keys(root, bindings);
     validate_all(config, keys);
   } catch (const std::invalid_argument& e) {

@@ -1,5 +1,6 @@
-// The tracker config YAML of the contract (search, ga, fitness, backend, rig) and dualeye's extensions; every
-// key optional, unknown keys an error so a typo is never silently ignored. docs/config.md lists every key.
+// The tracker config YAML of the contract (search, ga, fitness, backend, rig) and dualeye's extensions (dock,
+// servo, led); every key optional, unknown keys an error so a typo is never silently ignored. docs/config.md
+// lists every key.
 #pragma once
 
 #include <optional>
@@ -9,6 +10,7 @@
 #include "dualeye/control.hpp"
 #include "dualeye/docking.hpp"
 #include "dualeye/pose.hpp"
+#include "host/files/led_params.hpp"
 
 namespace dualeye {
 
@@ -42,6 +44,7 @@ struct ConfigFile {
   std::optional<Transform> T_H_cam;  // rig.T_H_cam when the file has it
   DockConfig dock;                   // `track` ignores these sections
   ServoConfig servo;                 // only `servo` reads these
+  led::LedParams led;                // only `ledtrack` reads these
 };
 
 // The file's keys over `start` (the defaults, or the papers' preset for gasweep); a `preset` key in the file

@@ -92,6 +92,7 @@ std::vector<config::KeyRow> all_key_rows() {
   append(rows, dock_keys());
   append(rows, config::docking_keys());
   append(rows, servo_keys());
+  append(rows, led::led_keys());
   return rows;
 }
 

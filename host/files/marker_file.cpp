@@ -1,7 +1,6 @@
 #include "host/files/marker_file.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -10,6 +9,7 @@
 
 #include "dualeye/errors.hpp"
 #include "host/files/yaml_field.hpp"
+#include "host/files/yaml_number.hpp"
 
 #include "engine/model/shown.hpp"
 
@@ -74,13 +74,6 @@ Sphere read_sphere(const YamlField& field, const std::vector<HueClass>& classes)
   return sphere;
 }
 
-// Shortest text that reads back to the same double, so a saved marker loads bit-identical and stays legible.
-std::string exact(double value) {
-  char text[32];
-  const auto end = std::to_chars(text, text + sizeof text, value).ptr;
-  return std::string(text, end);
-}
-
 }  // namespace
 
 Marker load_marker(const std::string& path) {
@@ -109,18 +102,18 @@ void save_marker(const Marker& marker, const std::string& path) {
   out << YAML::Key << "spheres" << YAML::Value << YAML::BeginSeq;
   for (const Sphere& s : marker.spheres) {
     out << YAML::BeginMap << YAML::Key << "color" << YAML::Value << s.color;
-    out << YAML::Key << "diameter_mm" << YAML::Value << exact(s.diameter_mm);
+    out << YAML::Key << "diameter_mm" << YAML::Value << exact_number(s.diameter_mm);
     out << YAML::Key << "center_mm" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-    for (int k = 0; k < 3; ++k) out << exact(s.center_marker_mm[k]);
+    for (int k = 0; k < 3; ++k) out << exact_number(s.center_marker_mm[k]);
     out << YAML::EndSeq << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::Key << "colors" << YAML::Value << YAML::BeginMap;
   for (const HueClass& c : marker.classes) {
     out << YAML::Key << c.name << YAML::Value << YAML::Flow << YAML::BeginMap;
-    out << YAML::Key << "hue_deg" << YAML::Value << YAML::BeginSeq << exact(c.hue_lo_deg) << exact(c.hue_hi_deg)
-        << YAML::EndSeq;
-    out << YAML::Key << "sat_min" << YAML::Value << exact(c.sat_min);
-    out << YAML::Key << "val_min" << YAML::Value << exact(c.val_min) << YAML::EndMap;
+    out << YAML::Key << "hue_deg" << YAML::Value << YAML::BeginSeq << exact_number(c.hue_lo_deg)
+        << exact_number(c.hue_hi_deg) << YAML::EndSeq;
+    out << YAML::Key << "sat_min" << YAML::Value << exact_number(c.sat_min);
+    out << YAML::Key << "val_min" << YAML::Value << exact_number(c.val_min) << YAML::EndMap;
   }
   out << YAML::EndMap << YAML::EndMap;
   std::ofstream file(path);

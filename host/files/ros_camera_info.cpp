@@ -61,8 +61,10 @@ std::size_t coefficients_of(const YamlField& model) {
   model.fail("unsupported distortion model '" + model.text() + "' (plumb_bob or rational_polynomial)");
 }
 
+}  // namespace
+
 // The raw camera: what the tracker projects into. P describes the rectified camera, which the tracker never sees.
-CameraIntrinsics read_intrinsics(const YamlField& file) {
+CameraIntrinsics read_ros_camera(const YamlField& file) {
   const YamlField K_field = file["camera_matrix"];
   const RosMatrix K = read_matrix_of_shape(K_field, 3, 3);
   CameraIntrinsics camera;
@@ -78,6 +80,8 @@ CameraIntrinsics read_intrinsics(const YamlField& file) {
   camera.height_px = read_size(file["image_height"]);
   return camera;
 }
+
+namespace {
 
 // rectification_matrix: the rotation from the raw camera frame into the rectified frame (X_rect = R X_cam).
 Eigen::Matrix3d read_rectification(const YamlField& file) {
@@ -127,8 +131,8 @@ bool is_ros_camera_info(const YAML::Node& document) {
 // axis (x_right = 0.12 - 0.12 = 0), as it must be; T_right_left = (-120, 0, 0) mm, OpenCV's T for that rig.
 StereoRig read_ros_stereo_pair(const YamlField& left, const YamlField& right) {
   StereoRig rig;
-  rig.left = read_intrinsics(left);
-  rig.right = read_intrinsics(right);
+  rig.left = read_ros_camera(left);
+  rig.right = read_ros_camera(right);
   const Eigen::Matrix3d R_l = read_rectification(left), R_r = read_rectification(right);
 
   // The first camera's P has no offset (ROS: Tx = Ty = 0 for the left camera); one with an offset is the right

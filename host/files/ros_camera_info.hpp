@@ -14,6 +14,10 @@ namespace dualeye {
 // A file is a camera_info when it has the keys only that format has; the name says nothing.
 bool is_ros_camera_info(const YAML::Node& document);
 
+// One camera's intrinsics and image size from its camera_matrix, distortion_model, distortion_coefficients and
+// image_width/height; UsageError naming the file and key. The pair reader below reads each camera with it.
+CameraIntrinsics read_ros_camera(const YamlField& file);
+
 // The rig the pair describes: each camera's intrinsics and image size from its own camera_matrix,
 // distortion_coefficients and image_width/height (the raw camera, which the tracker projects into), the
 // extrinsics from the rectification matrices and the right camera's projection matrix. UsageError naming the file
