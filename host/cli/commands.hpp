@@ -11,6 +11,7 @@ namespace dualeye::cli {
 using Runner = std::function<int()>;
 
 Runner add_track_command(CLI::App& app);
+Runner add_ledtrack_command(CLI::App& app);
 Runner add_render_command(CLI::App& app);
 Runner add_compare_command(CLI::App& app);
 Runner add_dock_command(CLI::App& app);

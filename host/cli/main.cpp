@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
     runners[app.get_subcommands([](CLI::App*) { return true; }).back()] = std::move(run);
   };
   add(dualeye::cli::add_track_command);
+  add(dualeye::cli::add_ledtrack_command);
   add(dualeye::cli::add_render_command);
   add(dualeye::cli::add_compare_command);
   add(dualeye::cli::add_dock_command);

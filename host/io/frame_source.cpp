@@ -1,6 +1,5 @@
 #include "host/io/frame_source.hpp"
 
-#include <chrono>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -11,32 +10,6 @@
 
 namespace dualeye {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-// One source's frame times, by the live capture's rules: a file's own, a camera's or pipeline's clock on
-// the steady clock. grab() is timed here, so the grab's moment is the one SourceClock falls back to.
-class Stamped {
- public:
-  Stamped(std::unique_ptr<MonoSource> source, double fps) : source_(std::move(source)), fps_(fps) {}
-
-  bool grab(long frame) {
-    if (!source_->grab(frame)) return false;
-    const Clock::time_point grabbed = Clock::now();
-    time_s_ = source_->real_time() ? clock_.time_s(source_->time_s(frame), grabbed)
-                                   : file_time_s(*source_, frame, fps_);
-    return true;
-  }
-  MonoSource& operator*() const { return *source_; }
-  MonoSource* operator->() const { return source_.get(); }
-  double time_s() const { return time_s_; }  // of the last frame grabbed
-
- private:
-  std::unique_ptr<MonoSource> source_;
-  double fps_;
-  SourceClock clock_;
-  double time_s_ = 0;
-};
 
 class StereoPair final : public StereoSource {
  public:
@@ -61,7 +34,7 @@ class StereoPair final : public StereoSource {
   double time_s() const override { return (left_.time_s() + right_.time_s()) / 2; }
 
  private:
-  Stamped left_, right_;
+  StampedSource left_, right_;
   long frame_ = 0;
 };
 
@@ -81,7 +54,7 @@ class SideBySide final : public StereoSource {
   double time_s() const override { return source_.time_s(); }
 
  private:
-  Stamped source_;
+  StampedSource source_;
   long frame_ = 0;
 };
 

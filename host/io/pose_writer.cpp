@@ -1,6 +1,5 @@
 #include "host/io/pose_writer.hpp"
 
-#include <iostream>
 #include <utility>
 #include <vector>
 
@@ -11,11 +10,6 @@
 
 namespace dualeye {
 namespace {
-
-struct Field {
-  std::string name;
-  std::string value;
-};
 
 // A T_cam_marker as seven columns: <prefix>x_mm, y_mm, z_mm (mm), <prefix>qw, qx, qy, qz (canonical, w >= 0).
 void add_pose(std::vector<Field>& out, const std::string& prefix, const Transform& T_cam_marker) {
@@ -82,47 +76,16 @@ std::string adaptation_json(const TrackResult& r) {
   return out + '}';
 }
 
-bool ends_with(const std::string& text, const std::string& end) {
-  return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
-}
-
 }  // namespace
 
 std::string pose_json_open(const PoseRow& row) {
-  std::string line = "{";
-  const char* separator = "";
-  for (const Field& field : fields(row))
-    line.append(std::exchange(separator, ",")).append("\"").append(field.name).append("\":").append(field.value);
-  return line.append(",\"adaptation\":").append(adaptation_json(row.result));
+  return json_open(fields(row)).append(",\"adaptation\":").append(adaptation_json(row.result));
 }
 
-PoseWriter::PoseWriter(const std::string& path)
-    : jsonl_(path == "-" || ends_with(path, ".jsonl")), path_(path == "-" ? "stdout" : path) {
-  if (!jsonl_ && !ends_with(path, ".csv"))
-    throw UsageError(path + ": pose output must end in .csv or .jsonl, or be - for stdout");
-  if (path == "-") {
-    out_ = &std::cout;
-  } else {
-    file_.open(path);
-    if (!file_) throw InputError(path + ": cannot create");
-  }
-  if (jsonl_) return;
-  std::string header;
-  const char* separator = "";
-  for (const Field& field : fields(PoseRow{})) header.append(std::exchange(separator, ",")).append(field.name);
-  *out_ << header << std::endl;
-}
+PoseWriter::PoseWriter(const std::string& path) : rows_(path, fields(PoseRow{})) {}
 
 void PoseWriter::write(const PoseRow& row) {
-  std::string line;
-  if (jsonl_) {
-    line = pose_json_open(row) + "}";
-  } else {
-    const char* separator = "";
-    for (const Field& field : fields(row)) line.append(std::exchange(separator, ",")).append(field.value);
-  }
-  *out_ << line << std::endl;  // flushed, so a run cut short leaves whole rows
-  if (!*out_) throw InputError(path_ + ": cannot write");
+  rows_.write_line(rows_.jsonl() ? pose_json_open(row) + "}" : csv_line(fields(row)));
 }
 
 }  // namespace dualeye

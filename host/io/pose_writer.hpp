@@ -3,10 +3,10 @@
 // flushed, so a run cut short leaves a valid file.
 #pragma once
 
-#include <fstream>
 #include <string>
 
 #include "dualeye/tracker.hpp"
+#include "host/io/row_writer.hpp"
 
 namespace dualeye {
 
@@ -27,10 +27,7 @@ class PoseWriter {
   void write(const PoseRow& row);
 
  private:
-  std::ofstream file_;
-  std::ostream* out_ = &file_;
-  bool jsonl_ = false;
-  std::string path_;
+  RowWriter rows_;
 };
 
 }  // namespace dualeye

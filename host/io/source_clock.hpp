@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <memory>
 #include <optional>
+#include <utility>
 
 #include "host/io/mono_source.hpp"
 
@@ -40,6 +42,31 @@ class SourceClock {
  private:
   double offset_s_ = std::numeric_limits<double>::infinity();
   std::optional<double> last_source_s_;
+};
+
+// One source's frame times, by these rules: a file's own, a camera's or pipeline's clock on the steady clock.
+// grab() is timed here, so the grab's moment is the one SourceClock falls back to. `track`'s stereo sources and
+// `ledtrack`'s one camera read through it.
+class StampedSource {
+ public:
+  StampedSource(std::unique_ptr<MonoSource> source, double fps) : source_(std::move(source)), fps_(fps) {}
+
+  bool grab(long frame) {
+    if (!source_->grab(frame)) return false;
+    const auto grabbed = std::chrono::steady_clock::now();
+    time_s_ = source_->real_time() ? clock_.time_s(source_->time_s(frame), grabbed)
+                                   : file_time_s(*source_, frame, fps_);
+    return true;
+  }
+  MonoSource& operator*() const { return *source_; }
+  MonoSource* operator->() const { return source_.get(); }
+  double time_s() const { return time_s_; }  // of the last frame grabbed
+
+ private:
+  std::unique_ptr<MonoSource> source_;
+  double fps_;
+  SourceClock clock_;
+  double time_s_ = 0;
 };
 
 }  // namespace dualeye
