@@ -130,6 +130,23 @@ const std::vector<std::pair<std::string, std::string>> kEveryKey = {
     {"servo.mavlink.system_id", "2"},
     {"servo.mavlink.component_id", "191"},
     {"servo.json.endpoint", "127.0.0.1:9870"},
+    {"led.method", "pnp"},
+    {"led.white_v_min", "200"},
+    {"led.white_s_max", "50"},
+    {"led.min_area_px", "5"},
+    {"led.max_area_px", "900"},
+    {"led.min_circularity", "0.7"},
+    {"led.max_jump_px", "25"},
+    {"led.history_frames", "8"},
+    {"led.hue_half_width_deg", "30"},
+    {"led.colour_s_min", "120"},
+    {"led.colour_v_min", "80"},
+    {"led.colour_radius_factor", "2"},
+    {"led.colour_min_px", "6"},
+    {"led.relation_tolerance_mm", "15"},
+    {"led.velocity_time_constant_s", "0.5"},
+    {"led.pnp_max_reprojection_px", "2.5"},
+    {"led.max_assignments", "500"},
 };
 
 // Every value of a table's struct, by dotted key, as the file writes it.
@@ -151,6 +168,7 @@ std::map<std::string, std::string> values(const ConfigFile& c) {
   add_values(out, config::docking_keys(), c.dock.docking);
   add_values(out, dock_keys(), c.dock);
   add_values(out, servo_keys(), c.servo);
+  add_values(out, led::led_keys(), c.led);
   return out;
 }
 
@@ -305,6 +323,24 @@ TEST_F(ConfigTable, EveryKeyReadsIntoItsField) {
   EXPECT_EQ(s.mavlink_system_id, 2);
   EXPECT_EQ(s.mavlink_component_id, 191);
   EXPECT_EQ(s.json_endpoint, "127.0.0.1:9870");
+  const led::LedParams& l = c.led;
+  EXPECT_EQ(l.method, "pnp");
+  EXPECT_EQ(l.white_v_min, 200);
+  EXPECT_EQ(l.white_s_max, 50);
+  EXPECT_EQ(l.min_area_px, 5);
+  EXPECT_EQ(l.max_area_px, 900);
+  EXPECT_EQ(l.min_circularity, 0.7);
+  EXPECT_EQ(l.max_jump_px, 25);
+  EXPECT_EQ(l.history_frames, 8);
+  EXPECT_EQ(l.hue_half_width_deg, 30);
+  EXPECT_EQ(l.colour_s_min, 120);
+  EXPECT_EQ(l.colour_v_min, 80);
+  EXPECT_EQ(l.colour_radius_factor, 2);
+  EXPECT_EQ(l.colour_min_px, 6);
+  EXPECT_EQ(l.relation_tolerance_mm, 15);
+  EXPECT_EQ(l.velocity_time_constant_s, 0.5);
+  EXPECT_EQ(l.pnp_max_reprojection_px, 2.5);
+  EXPECT_EQ(l.max_assignments, 500);
 }
 
 // Each key alone changes its own value and nothing else (two keys wired to one field would fail here).
@@ -357,6 +393,7 @@ TEST_F(ConfigTable, EveryBoundIsEnforcedWithTheKeyNamed) {
   each(config::control_keys());
   each(config::docking_keys());
   each(servo_keys());
+  each(led::led_keys());
   EXPECT_GE(probes, 40) << "every bounded key probed";
 }
 
@@ -391,6 +428,9 @@ TEST_F(ConfigTable, WrongTypesAndUnknownKeysAreNamed) {
   EXPECT_EQ(error("control: {law: plugin}\n"), "control.plugin.path: required when control.law is 'plugin'");
   EXPECT_EQ(error("preset: paper\n"), "preset: must be defaults or papers, got 'paper'");
   EXPECT_EQ(error("search: {e_max: 0.6}\n"), "search.e_max: must be in (0, 0.57735], got 0.6");
+  EXPECT_EQ(error("led: {method: ransac}\n"), "led.method: must be paper or pnp, got 'ransac'");
+  EXPECT_EQ(error("led: {min_area_px: 50, max_area_px: 40}\n"), "led.min_area_px: must be < led.max_area_px 40, got 50");
+  EXPECT_EQ(error("led: {colour: red}\n"), "led.colour: unknown key");
 }
 
 TEST_F(ConfigTable, ThePapersPresetAndItsOverrides) {

@@ -53,7 +53,13 @@ led::LedMarker load_led_marker(const std::string& path) {
   // Bounded before reading, so a file of a million lights is refused without building them.
   if (count > static_cast<std::size_t>(led::kMaxLeds))
     leds.fail("expected at most " + std::to_string(led::kMaxLeds) + " lights, got " + std::to_string(count));
-  for (std::size_t i = 0; i < count; ++i) marker.leds.push_back(read_led(leds[i]));
+  for (std::size_t i = 0; i < count; ++i) {
+    marker.leds.push_back(read_led(leds[i]));
+    // Here rather than in validate(): the pairs below name lights, and a name used twice would name either.
+    const std::string& name = marker.leds.back().name;
+    if (std::count_if(marker.leds.begin(), marker.leds.end(), [&](const led::Led& l) { return l.name == name; }) > 1)
+      leds[i]["name"].fail("\"" + name + "\" is used twice");
+  }
   const YamlField pairs = root["pairs"];
   const std::size_t pair_count = pairs.sequence_size();
   if (pair_count > static_cast<std::size_t>(led::kMaxLeds * led::kMaxLeds))
