@@ -120,6 +120,23 @@ class BadInputs : public ::testing::Test {
     test::write_text(t / "half.png", png);
     cv::imwrite(t / "small.png", cv::Mat(240, 320, CV_8UC3, cv::Scalar(40, 80, 120)));
     sequence("small", {0, 1, 2}, {0, 1, 2}, bytes_of(t / "small.png"));
+
+    // ledtrack's: one camera of the sequence's size and of another, LED markers and configs spoilt once each,
+    // and a sequence whose second frame has another size.
+    const std::string mono = "camera_matrix: {rows: 3, cols: 3, dt: d, data: [700, 0, 319.5, 0, 700, 239.5, 0, 0, 1]}\n"
+                             "distortion_coefficients: [0, 0, 0, 0, 0]\n";
+    test::write_text(t / "mono.yml", mono + "image_width: 640\nimage_height: 480\n");
+    test::write_text(t / "mono-800.yml", mono + "image_width: 800\nimage_height: 600\n");
+    const std::string leds = "leds:\n  - {name: A, color: green, diameter_mm: 10, position_mm: [-100, -50, 0]}\n"
+                             "  - {name: B, color: blue, diameter_mm: 10, position_mm: [0, 0, 0]}\n"
+                             "  - {name: C, color: red, diameter_mm: 10, position_mm: [100, 0, 0]}\n";
+    test::write_text(t / "leds-amber.yml", replaced(leds, "color: red", "color: amber") + "pairs: [[A, B]]\n");
+    test::write_text(t / "leds-pair.yml", leds + "pairs: [[A, Z]]\n");
+    test::write_text(t / "led-method.yml", "led: {method: ransac}\n");
+    test::write_text(t / "led-area.yml", "led: {min_area_px: 50, max_area_px: 40}\n");
+    std::filesystem::create_directories(t.path() / "resized");
+    test::write_text(t / "resized/0000.png", png);
+    test::write_text(t / "resized/0001.png", bytes_of(t / "small.png"));
   }
   static void sequence(const std::string& name, const std::vector<int>& left, const std::vector<int>& right,
                        const std::string& bytes) {
@@ -160,6 +177,12 @@ std::string with_config(const std::string& config) { return track("--config '" +
 std::string with_sources(const std::string& sources) { return track("", "{seq}/calib.yml", "{seq}/marker.yml", sources); }
 std::string pair_of(const std::string& name) {
   return "--left '{tmp}/" + name + "/left/%04d.png' --right '{tmp}/" + name + "/right/%04d.png'";
+}
+
+// ledtrack on the sequence's left camera, but for what a row changes.
+std::string ledtrack(const std::string& extra, const std::string& calib = "{tmp}/mono.yml",
+                     const std::string& source = "{seq}/left/%04d.png", const std::string& out = "{tmp}/leds.csv") {
+  return "ledtrack --calib '" + calib + "' --source '" + source + "' --out '" + out + "' " + extra;
 }
 
 std::string ros_example(const std::string& file) { return (test::tests_dir() / "data" / "ros" / file).string(); }
@@ -283,6 +306,30 @@ std::vector<Row> rows() {
   r.push_back({"gasweep --seeds 100000", "gasweep --seeds 100000 --out '{tmp}/sweep'", 2, "--seeds 100000"});
   r.push_back({"compare missing truth", "compare --truth '{tmp}/none.csv' --poses '{tmp}/none.csv'", 3, "none.csv"});
   r.push_back({"compare binary truth", "compare --truth '{tmp}/binary.yml' --poses '{tmp}/binary.yml'", 3, "binary.yml"});
+  r.push_back({"ledtrack stereo calibration", ledtrack("", "{seq}/calib.yml"), 2,
+               "calib.yml: key camera_matrix missing"});
+  r.push_back({"ledtrack ROS camera of another size", ledtrack("", ros_example("left.yaml"), "{tmp}/small/left/%04d.png"),
+               2, "left.yaml: image_width/image_height 640x480 do not match the frames 320x240"});
+  r.push_back({"ledtrack calibration of another size", ledtrack("", "{tmp}/mono-800.yml"), 2,
+               "mono-800.yml: image_width/image_height 800x600 do not match the frames 640x480"});
+  r.push_back({"ledtrack marker colour", ledtrack("--marker '{tmp}/leds-amber.yml'"), 2,
+               "leds-amber.yml: leds[2].color: unknown colour 'amber'"});
+  r.push_back({"ledtrack marker pair", ledtrack("--marker '{tmp}/leds-pair.yml'"), 2,
+               "leds-pair.yml: pairs[0][1]: no light named 'Z'"});
+  r.push_back({"ledtrack sphere marker", ledtrack("--marker '{seq}/marker.yml'"), 2, "marker.yml: spheres: unknown key"});
+  r.push_back({"ledtrack config method", ledtrack("--config '{tmp}/led-method.yml'"), 2,
+               "led-method.yml: led.method: must be paper or pnp, got 'ransac'"});
+  r.push_back({"ledtrack config area", ledtrack("--config '{tmp}/led-area.yml'"), 2, "led.min_area_px: must be <"});
+  r.push_back({"ledtrack source missing", ledtrack("", "{tmp}/mono.yml", "{tmp}/none.avi"), 3, "none.avi: cannot open"});
+  r.push_back({"ledtrack frame undecodable", ledtrack("", "{tmp}/mono.yml", "{tmp}/truncated/left/%04d.png"), 3,
+               "frame 0 cannot be decoded"});
+  r.push_back({"ledtrack frame of another size", ledtrack("", "{tmp}/mono.yml", "{tmp}/resized/%04d.png"), 3,
+               "resized/%04d.png: frame 1 is 320x240, the first frame 640x480"});
+  r.push_back({"ledtrack --out txt", ledtrack("", "{tmp}/mono.yml", "{seq}/left/%04d.png", "{tmp}/leds.txt"), 2,
+               "leds.txt"});
+  r.push_back({"ledtrack --fps nan", ledtrack("--fps nan"), 2, "--fps: must be a finite number"});
+  r.push_back({"ledtrack --frames 0", ledtrack("--frames 0"), 2, "--frames"});
+  r.push_back({"ledtrack no source", "ledtrack --calib '{tmp}/mono.yml' --out '{tmp}/leds.csv'", 2, "--source"});
   r.push_back({"unknown subcommand", "teleport --far", 2, "unknown subcommand 'teleport'"});
   r.push_back({"no subcommand", "", 2, "subcommand"});
   return r;
