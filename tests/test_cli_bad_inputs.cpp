@@ -308,19 +308,21 @@ std::vector<Row> rows() {
   r.push_back({"compare binary truth", "compare --truth '{tmp}/binary.yml' --poses '{tmp}/binary.yml'", 3, "binary.yml"});
   r.push_back({"ledtrack stereo calibration", ledtrack("", "{seq}/calib.yml"), 2,
                "calib.yml: key camera_matrix missing"});
-  r.push_back({"ledtrack ROS camera of another size", ledtrack("", ros_example("left.yaml"), "{tmp}/small/left/%04d.png"),
-               2, "left.yaml: image_width/image_height 640x480 do not match the frames 320x240"});
+  r.push_back({"ledtrack ROS camera of another size",
+               ledtrack("", ros_example("left.yaml"), "{tmp}/small/left/%04d.png"), 2, "left.yaml: image_width/image_height 640x480 do not match the frames 320x240"});
   r.push_back({"ledtrack calibration of another size", ledtrack("", "{tmp}/mono-800.yml"), 2,
                "mono-800.yml: image_width/image_height 800x600 do not match the frames 640x480"});
   r.push_back({"ledtrack marker colour", ledtrack("--marker '{tmp}/leds-amber.yml'"), 2,
                "leds-amber.yml: leds[2].color: unknown colour 'amber'"});
   r.push_back({"ledtrack marker pair", ledtrack("--marker '{tmp}/leds-pair.yml'"), 2,
                "leds-pair.yml: pairs[0][1]: no light named 'Z'"});
-  r.push_back({"ledtrack sphere marker", ledtrack("--marker '{seq}/marker.yml'"), 2, "marker.yml: spheres: unknown key"});
+  r.push_back({"ledtrack sphere marker", ledtrack("--marker '{seq}/marker.yml'"), 2,
+               "marker.yml: spheres: unknown key"});
   r.push_back({"ledtrack config method", ledtrack("--config '{tmp}/led-method.yml'"), 2,
                "led-method.yml: led.method: must be paper or pnp, got 'ransac'"});
   r.push_back({"ledtrack config area", ledtrack("--config '{tmp}/led-area.yml'"), 2, "led.min_area_px: must be <"});
-  r.push_back({"ledtrack source missing", ledtrack("", "{tmp}/mono.yml", "{tmp}/none.avi"), 3, "none.avi: cannot open"});
+  r.push_back({"ledtrack source missing", ledtrack("", "{tmp}/mono.yml", "{tmp}/none.avi"), 3,
+               "none.avi: cannot open"});
   r.push_back({"ledtrack frame undecodable", ledtrack("", "{tmp}/mono.yml", "{tmp}/truncated/left/%04d.png"), 3,
                "frame 0 cannot be decoded"});
   r.push_back({"ledtrack frame of another size", ledtrack("", "{tmp}/mono.yml", "{tmp}/resized/%04d.png"), 3,

@@ -429,7 +429,8 @@ TEST_F(ConfigTable, WrongTypesAndUnknownKeysAreNamed) {
   EXPECT_EQ(error("preset: paper\n"), "preset: must be defaults or papers, got 'paper'");
   EXPECT_EQ(error("search: {e_max: 0.6}\n"), "search.e_max: must be in (0, 0.57735], got 0.6");
   EXPECT_EQ(error("led: {method: ransac}\n"), "led.method: must be paper or pnp, got 'ransac'");
-  EXPECT_EQ(error("led: {min_area_px: 50, max_area_px: 40}\n"), "led.min_area_px: must be < led.max_area_px 40, got 50");
+  EXPECT_EQ(error("led: {min_area_px: 50, max_area_px: 40}\n"),
+            "led.min_area_px: must be < led.max_area_px 40, got 50");
   EXPECT_EQ(error("led: {colour: red}\n"), "led.colour: unknown key");
 }
 

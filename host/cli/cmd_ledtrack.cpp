@@ -46,7 +46,9 @@ class LedTrackSummary {
   std::vector<double> frame_ms_, lights_;
 };
 
-led::LedParams led_params(const LedTrackOptions& o) { return o.config.empty() ? led::LedParams{} : load_config(o.config).led; }
+led::LedParams led_params(const LedTrackOptions& o) {
+  return o.config.empty() ? led::LedParams{} : load_config(o.config).led;
+}
 
 int run_ledtrack(const LedTrackOptions& o) {
   CameraIntrinsics camera = load_mono_calibration(o.calib);
