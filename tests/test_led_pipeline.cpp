@@ -103,7 +103,7 @@ TEST(LedFilters, AContourThatFailsOnlyTheAreaLimits) {
   cv::Mat frame = dark();
   draw_light(frame, {200, 200}, 40, LedColour::red, 1.2);  // a disc 80 px across: round, far too big
   cv::Mat tiny = dark();
-  tiny.at<cv::Vec3b>(300, 300) = cv::Vec3b(255, 255, 255);  // one hot pixel: no area
+  tiny.at<cv::Vec3b>(300, 300) = cv::Vec3b(255, 255, 255);  // two hot pixels: no area (nor shape)
   tiny.at<cv::Vec3b>(300, 301) = cv::Vec3b(255, 255, 255);
   for (const cv::Mat& image : {frame, tiny}) {
     const std::vector<Blob> blobs = blobs_of(image);
