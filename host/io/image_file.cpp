@@ -8,6 +8,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "dualeye/errors.hpp"
 #include "host/io/captured_stderr.hpp"
 
 namespace dualeye {
@@ -44,6 +45,15 @@ ImageFile read_image_file(const std::string& path) {
   if (!image.empty()) return {image, ""};
   const std::string line = library_lines.first_line();
   return {{}, "cannot be decoded" + (line.empty() ? "" : ": " + line)};
+}
+
+void write_image_file(const std::string& path, const cv::Mat& image) {
+  bool written = false;
+  try {
+    written = cv::imwrite(path, image);
+  } catch (const cv::Exception&) {
+  }
+  if (!written) throw InputError(path + ": cannot write");
 }
 
 }  // namespace dualeye

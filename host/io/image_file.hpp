@@ -1,4 +1,5 @@
-// One image file read as 8-bit BGR: an image sequence's frame (mono_source) and the Python module's read_image.
+// One image file read as 8-bit BGR (an image sequence's frame, mono_source, and the Python module's read_image), or
+// a rendered frame written.
 #pragma once
 
 #include <string>
@@ -15,5 +16,8 @@ struct ImageFile {
 // Only the formats a camera or a renderer writes (PNG, JPEG, BMP, TIFF, PNM), recognised by their first bytes,
 // and at most 8192 x 8192 pixels.
 ImageFile read_image_file(const std::string& path);
+
+// Writes `image` in the format its extension names; InputError "<path>: cannot write" when it cannot.
+void write_image_file(const std::string& path, const cv::Mat& image);
 
 }  // namespace dualeye

@@ -3,11 +3,11 @@
 #include <system_error>
 
 #include <Eigen/Geometry>
-#include <opencv2/imgcodecs.hpp>
 
 #include "host/files/calibration_file.hpp"
 #include "dualeye/errors.hpp"
 #include "host/files/marker_file.hpp"
+#include "host/io/image_file.hpp"
 
 namespace dualeye {
 namespace {
@@ -16,15 +16,6 @@ void make_dir(const std::filesystem::path& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(dir.string() + ": cannot create: " + ec.message());
-}
-
-void write_png(const std::string& path, const cv::Mat& image) {
-  bool written = false;
-  try {
-    written = cv::imwrite(path, image);
-  } catch (const cv::Exception&) {
-  }
-  if (!written) throw InputError(path + ": cannot write");
 }
 
 }  // namespace
@@ -44,8 +35,8 @@ void SequenceWriter::write(int frame, double time_s, const Transform& T_cam_mark
                            const cv::Mat& right) {
   char name[16];
   std::snprintf(name, sizeof name, "%04d.png", frame);
-  write_png((out_ / "left" / name).string(), left);
-  write_png((out_ / "right" / name).string(), right);
+  write_image_file((out_ / "left" / name).string(), left);
+  write_image_file((out_ / "right" / name).string(), right);
   const Eigen::Quaterniond q = canonical(T_cam_marker.rotation);
   const Eigen::Vector3d& t = T_cam_marker.translation_mm;
   std::fprintf(truth_.get(), "%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", frame, time_s, t.x(), t.y(), t.z(),
