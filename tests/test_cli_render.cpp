@@ -106,10 +106,11 @@ TEST(RenderCli, AnUnknownRealismKnobIsAUsageErrorListingTheKnownOnes) {
   EXPECT_FALSE(std::filesystem::exists(dir / "seq"));
 }
 
-TEST(RenderCli, ListNamesTheScenariosAndTheRealismKnobs) {
+TEST(RenderCli, ListNamesTheScenariosTheRealismKnobsAndTheLedConditions) {
   const auto r = run_dualeye("render --list");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* name : {"pool", "harsh-occluded", "dark-limbs", "highlights", "one-sample", "rods"})
+  for (const char* name : {"pool", "harsh-occluded", "dark-limbs", "highlights", "one-sample", "rods", "led-pool",
+                           "led-high-exposure"})
     EXPECT_NE(r.out.find(name), std::string::npos) << name;
 }
 
@@ -118,6 +119,61 @@ TEST(RenderCli, AnUnwritablePlaceIsAnInputErrorNamingIt) {
   test::write_text(dir / "file", "not a folder");
   const std::string out = dir / "file/seq";
   expect_failure(run_dualeye("render --scenario pool --frames 1 --out '" + out + "'"), 3, out);
+}
+
+// One folder per LED condition with its 800x600 frames and a truth row per frame: frame 0 has the marker at 2.5 m
+// straight ahead with every light seen.
+TEST(RenderCli, LedWritesEachConditionsFramesAndTruth) {
+  const ScratchDir dir("render-cli-led");
+  const auto r = run_dualeye("render --led led-pool,led-surface --frames 2 --out '" + (dir / "seq") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* condition : {"led-pool", "led-surface"}) {
+    const std::string folder = dir / "seq/" + condition;
+    for (const char* name : {"/frame_0000.png", "/frame_0001.png"}) {
+      const cv::Mat image = cv::imread(folder + name);
+      ASSERT_FALSE(image.empty()) << condition << name;
+      EXPECT_EQ(image.size(), cv::Size(800, 600)) << condition << name;
+    }
+    EXPECT_FALSE(std::filesystem::exists(folder + "/frame_0002.png"));
+    const std::string truth = test::read_text(folder + "/truth.csv");
+    std::string header = "frame,time_s,marker_in_view,marker_complete,lights_in_view,lights_on,x_mm,y_mm,z_mm,qw,qx,qy,"
+                         "qz,camera_pan_deg";
+    for (const char* led : {"A", "B", "C", "D", "E"})
+      header += std::string(",") + led + "_u_px," + led + "_v_px," + led + "_seen";
+    ASSERT_EQ(truth.substr(0, header.size() + 1), header + "\n") << condition;
+    int frame = -1, in_view, complete, lights, on;
+    double time_s, x, y, z;
+    const char* row = truth.c_str() + header.size() + 1;
+    for (int f = 0; f < 2; ++f) {
+      ASSERT_EQ(std::sscanf(row, "%d,%lf,%d,%d,%d,%d,%lf,%lf,%lf", &frame, &time_s, &in_view, &complete, &lights, &on,
+                            &x, &y, &z),
+                9);
+      EXPECT_EQ(frame, f);
+      EXPECT_NEAR(time_s, f / 25.0, 1e-6);
+      EXPECT_EQ(lights, 5);
+      EXPECT_EQ(in_view + complete + on, 3);
+      EXPECT_NEAR(z, 2500, 20);
+      row = std::strchr(row, '\n') + 1;
+    }
+    EXPECT_EQ(*row, '\0');
+  }
+}
+
+TEST(RenderCli, AnUnknownLedConditionIsAUsageErrorListingTheKnownOnes) {
+  const ScratchDir dir("render-cli-led-bad");
+  const auto r = run_dualeye("render --led led-pool,led-lake --frames 1 --out '" + (dir / "seq") + "'");
+  expect_failure(r, 2, "'led-lake'");
+  EXPECT_NE(r.err.find("led-low-exposure"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "seq"));
+}
+
+TEST(RenderCli, LedTakesNoStereoOption) {
+  const ScratchDir dir("render-cli-led-stereo");
+  for (const char* option : {"--scenario pool", "--renderer sim", "--realism blur"})
+    expect_failure(run_dualeye(std::string("render --led led-pool ") + option + " --out '" + (dir / "seq") + "'"), 2,
+                   "--led");
+  expect_failure(run_dualeye("render --led led-pool"), 2, "--out");
+  EXPECT_FALSE(std::filesystem::exists(dir / "seq"));
 }
 
 }  // namespace

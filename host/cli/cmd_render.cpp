@@ -1,5 +1,6 @@
 // `dualeye render`: a synthetic stereo sequence with its truth, in the layout `track` reads. The simulator or
-// POV-Ray (--renderer povray) renders the frames; saving them and reporting progress are the CLI's.
+// POV-Ray (--renderer povray) renders the frames; saving them and reporting progress are the CLI's. With --led, the
+// LED marker's one-camera sequences instead (host/cli/render_led.hpp).
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -9,9 +10,11 @@
 #include <string>
 
 #include "host/cli/commands.hpp"
+#include "host/cli/render_led.hpp"
 #include "dualeye/errors.hpp"
 #include "host/io/progress.hpp"
 #include "host/io/sequence_writer.hpp"
+#include "host/sim/led_sequences.hpp"
 #include "host/sim/povray.hpp"
 #include "host/sim/realism.hpp"
 #include "host/sim/scenarios.hpp"
@@ -20,10 +23,10 @@ namespace dualeye::cli {
 namespace {
 
 struct RenderOptions {
-  std::string renderer = "sim", scenario, out, realism;
+  std::string renderer = "sim", scenario, out, realism, led;
   int frames = -1;
   std::uint64_t seed = 1;
-  bool list = false;
+  bool list = false, renderer_given = false;
 };
 
 template <class Scenarios>
@@ -64,7 +67,17 @@ int run_render(const RenderOptions& o) {
     std::printf("realism knobs (--realism NAME[,NAME...] or all; sim scenarios only):\n");
     for (const sim::RealismKnob& k : sim::realism_knobs())
       std::printf("  %-12s %s\n", k.name.c_str(), k.description.c_str());
+    std::printf("LED conditions (--led NAME[,NAME...] or all; one camera, frame_%%04d.png):\n");
+    for (const sim::LedCondition& c : sim::led_conditions())
+      std::printf("  %-17s %s\n", c.name.c_str(), c.description.c_str());
     return 0;
+  }
+  if (!o.led.empty()) {
+    // The LED sequences have their own camera, marker and look: the stereo options do not apply to them.
+    if (!o.scenario.empty() || o.renderer_given || !o.realism.empty())
+      throw UsageError("render: --led takes none of --scenario, --renderer and --realism");
+    if (o.out.empty()) throw UsageError("render: --out DIR is required");
+    return run_render_led(o.led, o.out, o.frames, o.seed);
   }
   RenderOptions opt = o;
   if (opt.scenario.empty()) opt.scenario = o.renderer == "povray" ? "pov-pool" : "pool";
@@ -101,9 +114,10 @@ Runner add_render_command(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand(
       "render", "render a synthetic stereo sequence (left/%04d.png, right/%04d.png, calib.yml, marker.yml, truth.csv)");
-  cmd->add_option("--renderer", o->renderer, "sim (the simulator) or povray (the POV-Ray corpus, pov-* scenarios)")
-      ->check(CLI::IsMember({"sim", "povray"}))
-      ->capture_default_str();
+  CLI::Option* renderer =
+      cmd->add_option("--renderer", o->renderer, "sim (the simulator) or povray (the POV-Ray corpus, pov-* scenarios)")
+          ->check(CLI::IsMember({"sim", "povray"}))
+          ->capture_default_str();
   cmd->add_option("--scenario", o->scenario, "scenario name (see --list; default pool, or pov-pool with povray)");
   cmd->add_option("--out", o->out, "output folder, created if missing");
   cmd->add_option("--frames", o->frames, "number of frames (default: the scenario's)")
@@ -111,8 +125,13 @@ Runner add_render_command(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "sensor noise seed")->capture_default_str();
   cmd->add_option("--realism", o->realism,
                   "realism knobs applied to a sim scenario's scene, comma-separated, or all");
-  cmd->add_flag("--list", o->list, "list the scenarios and the realism knobs with one line each");
-  return [o] { return run_render(*o); };
+  cmd->add_option("--led", o->led,
+                  "LED marker conditions, comma-separated, or all: OUT/<condition>/frame_%04d.png and truth.csv");
+  cmd->add_flag("--list", o->list, "list the scenarios, the realism knobs and the LED conditions with one line each");
+  return [o, renderer] {
+    o->renderer_given = renderer->count() > 0;
+    return run_render(*o);
+  };
 }
 
 }  // namespace dualeye::cli
