@@ -4,8 +4,9 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <opencv2/core.hpp>
 #include <string>
+
+#include <opencv2/core.hpp>
 
 #include "host/sim/led_sequences.hpp"
 

@@ -5,14 +5,15 @@
 // hold none of its light, and that a seed gives the same frames.
 #include <gtest/gtest.h>
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <vector>
+
+#include <Eigen/Geometry>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
-#include <vector>
 
 #include "host/sim/led_renderer.hpp"
 #include "host/sim/led_sequences.hpp"
@@ -238,7 +239,7 @@ TEST(LedRender, LowExposureShrinksTheHalosAndKeepsTheCoresWhiteHighExposureBloom
   for (double z : {1000.0, 4000.0}) {
     const LedView view = facing_at(0, 40, z);
     std::vector<std::vector<int>> cores, halos;  // per gain, per light
-    for (double gain : {0.4, 1.0, 2.0}) {
+    for (double gain : {0.5, 1.0, 2.0}) {
       scene.sensor.gain = gain;
       const cv::Mat image = LedRenderer(scene).render(view, 9);
       cores.emplace_back();

@@ -1,10 +1,11 @@
 #include "host/sim/camera_rays.hpp"
 
-#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
-#include <opencv2/calib3d.hpp>
 #include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/calib3d.hpp>
 
 namespace dualeye::sim {
 namespace {

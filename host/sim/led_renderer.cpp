@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <opencv2/calib3d.hpp>
 #include <random>
 #include <stdexcept>
+
+#include <opencv2/calib3d.hpp>
 
 #include "host/sim/camera_rays.hpp"
 
@@ -55,7 +56,7 @@ struct LightMetric {
 
 LightMetric light_metric(const SeenLight& light, double focal_px) {
   const Eigen::Vector3d& d = light.direction_cam;
-  const Eigen::Vector3d up = (Eigen::Vector3d(0, -1, 0) - (-d.y()) * d).normalized();
+  const Eigen::Vector3d up = image_up(d);
   return {to_vec3f(d), to_vec3f(up.cross(d)), to_vec3f(up), static_cast<float>(focal_px),
           static_cast<float>(1 / light.stretch)};
 }

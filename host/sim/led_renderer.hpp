@@ -6,9 +6,10 @@
 #pragma once
 
 #include <cstdint>
-#include <opencv2/core.hpp>
 #include <utility>
 #include <vector>
+
+#include <opencv2/core.hpp>
 
 #include "host/sim/led_scene.hpp"
 #include "host/sim/led_sources.hpp"

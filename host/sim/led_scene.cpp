@@ -1,8 +1,9 @@
 #include "host/sim/led_scene.hpp"
 
-#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
+
+#include <Eigen/Geometry>
 
 namespace dualeye::sim {
 

@@ -8,11 +8,12 @@
 // world frame is the camera frame at zero pan: the water surface and the distractor lights are fixed in it.
 #pragma once
 
-#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "dualeye/camera.hpp"
 #include "dualeye/pose.hpp"

@@ -104,9 +104,11 @@ LedView led_path_view(double time_s, double depth_offset_mm) {
 const std::vector<LedCondition>& led_conditions() {
   static const std::vector<LedCondition> conditions = {
       pool(), surface(), distractors(),
-      exposure("led-low-exposure", "surface reflections, sun rays and other lights, exposure 0.4: faint halos", 0.4),
+      exposure("led-low-exposure",
+               "surface reflections, sun rays and other lights, exposure 0.5 (a stop down): faint halos", 0.5),
       exposure("led-high-exposure",
-               "surface reflections, sun rays and other lights, exposure 2: blooming cores, bright water", 2.0)};
+               "surface reflections, sun rays and other lights, exposure 2 (a stop up): blooming cores, bright water",
+               2.0)};
   return conditions;
 }
 

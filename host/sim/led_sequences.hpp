@@ -5,9 +5,10 @@
 
 #include <cstdint>
 #include <functional>
-#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
+
+#include <opencv2/core.hpp>
 
 #include "host/sim/led_renderer.hpp"
 #include "host/sim/led_scene.hpp"

@@ -11,11 +11,6 @@ constexpr double kTwoPi = 2 * std::numbers::pi;
 // Water's refractive index against air: total reflection beyond asin(1 / 1.333) = 48.6 deg from the vertical.
 constexpr double kWaterIndex = 1.333;
 
-Eigen::Vector3d unit_vertical_tangent(const Eigen::Vector3d& direction) {
-  const Eigen::Vector3d up(0, -1, 0);
-  return (up - up.dot(direction) * direction).normalized();
-}
-
 // A disc of diameter_mm whose centre is at p_mm (its image, for a reflection) along a water path of path_mm, of
 // radiance `radiance_bgr` before the water: its radiance at the sensor and the glow the lens and the water
 // spread round it, that glow's flux the disc's flux times their shares, falling off exponentially past the edge.
@@ -51,7 +46,7 @@ void add_ripple(const WaterSurface& surface, double time_s, int index, double be
   const double phase = kTwoPi * time_s / surface.ripple_period_s + 1.7 * index;
   const double tilt_v = 2 * surface.ripple_slope_rad * std::sin(phase) * behind_share;
   const double tilt_h = surface.ripple_slope_rad * std::sin(1.37 * phase + 2.9) * behind_share;
-  const Eigen::Vector3d v = unit_vertical_tangent(light.direction_cam);
+  const Eigen::Vector3d v = image_up(light.direction_cam);
   const Eigen::Vector3d h = light.direction_cam.cross(v);
   light.direction_cam = (light.direction_cam + tilt_v * v + tilt_h * h).normalized();
   light.stretch = 1 + surface.ripple_stretch * (0.5 + 0.5 * std::sin(0.77 * phase + 1.1));
@@ -75,6 +70,11 @@ void add_reflection(const LedScene& scene, const LedView& view, int index, const
 }
 
 }  // namespace
+
+Eigen::Vector3d image_up(const Eigen::Vector3d& direction) {
+  const Eigen::Vector3d up(0, -1, 0);
+  return (up - up.dot(direction) * direction).normalized();
+}
 
 Eigen::Vector3d mirrored_across_surface(const Eigen::Vector3d& p_cam_mm, double height_mm) {
   return {p_cam_mm.x(), -2 * height_mm - p_cam_mm.y(), p_cam_mm.z()};

@@ -3,8 +3,9 @@
 // known radiance with a glow round it, after the water. The LED renderer draws these; tests read them.
 #pragma once
 
-#include <Eigen/Core>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "host/sim/led_scene.hpp"
 
@@ -20,11 +21,15 @@ struct SeenLight {
   Eigen::Vector3d disc_bgr;       // the disc's radiance at the sensor, before the exposure gain
   Eigen::Vector3d glow_bgr;       // the glow's radiance at the disc's edge; it falls by e every glow_width_px
   double glow_width_px = 1;
-  double stretch = 1;  // disc and glow drawn this much longer along the image's vertical (ripples)
+  double stretch = 1;  // disc and glow drawn this much longer along image_up (ripples)
 };
 
 // Lights behind the camera are left out; the renderer clips the rest to the image.
 std::vector<SeenLight> seen_lights(const LedScene& scene, const LedView& view);
+
+// The image's upward direction at a unit ray `direction` (camera frame, level camera): the vertical made
+// perpendicular to the ray. Reflections wobble and stretch along it.
+Eigen::Vector3d image_up(const Eigen::Vector3d& direction);
 
 // Where the water surface mirrors a point below it: across the plane y = -height_mm (camera frame, which is level).
 Eigen::Vector3d mirrored_across_surface(const Eigen::Vector3d& p_cam_mm, double height_mm);

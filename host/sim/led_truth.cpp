@@ -1,6 +1,7 @@
 #include "host/sim/led_truth.hpp"
 
 #include <cmath>
+
 #include <opencv2/calib3d.hpp>
 
 #include "host/sim/camera_rays.hpp"

@@ -2,9 +2,10 @@
 // image) and whether it can be seen there, which the rendered frame is checked against.
 #pragma once
 
-#include <Eigen/Core>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "host/sim/led_scene.hpp"
 
