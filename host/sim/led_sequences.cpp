@@ -34,7 +34,7 @@ LedCondition condition(std::string name, std::string description, double depth_o
 }
 
 // The surface 800 mm above the camera, the marker 300 mm above the camera's axis on average: its top lights come
-// within 360 mm of the surface, and from about 1.8 m on their mirror images are in the view.
+// within 260 mm of the surface, and from about 1.9 m on their mirror images are in the view.
 void add_surface(LedScene& scene) {
   scene.surface.present = true;
   scene.surface.height_mm = 800;
