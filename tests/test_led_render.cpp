@@ -5,15 +5,16 @@
 // hold none of its light, and that a seed gives the same frames.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-#include <vector>
-
-#include <Eigen/Geometry>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include "host/sim/led_renderer.hpp"
 #include "host/sim/led_sequences.hpp"
@@ -82,6 +83,24 @@ led::LedMarker wide_marker() {
 
 // OpenCV's HSV (hue 0-180): the pixels within `reach` of `near` that are not white, saturated and bright, in the
 // hue band of `colour`.
+bool in_hue_band(int hue, led::LedColour colour) {
+  switch (colour) {
+    case led::LedColour::red:
+      return hue <= 10 || hue >= 170;
+    case led::LedColour::green:
+      return hue >= 45 && hue <= 85;
+    case led::LedColour::blue:
+      return hue >= 100 && hue <= 130;
+  }
+  return false;
+}
+
+cv::Vec3b hsv_of(const cv::Vec3b& bgr) {
+  cv::Mat px(1, 1, CV_8UC3, bgr), hsv;
+  cv::cvtColor(px, hsv, cv::COLOR_BGR2HSV);
+  return hsv.at<cv::Vec3b>(0, 0);
+}
+
 int halo_pixels(const cv::Mat& image, cv::Point2d near, double reach, led::LedColour colour) {
   int count = 0;
   for (int y = std::max(0, static_cast<int>(near.y - reach));
@@ -89,16 +108,26 @@ int halo_pixels(const cv::Mat& image, cv::Point2d near, double reach, led::LedCo
     for (int x = std::max(0, static_cast<int>(near.x - reach));
          x <= std::min(image.cols - 1, static_cast<int>(near.x + reach)); ++x) {
       if (std::hypot(x - near.x, y - near.y) > reach) continue;
-      cv::Mat px(1, 1, CV_8UC3, image.at<cv::Vec3b>(y, x)), hsv;
-      cv::cvtColor(px, hsv, cv::COLOR_BGR2HSV);
-      const cv::Vec3b h = hsv.at<cv::Vec3b>(0, 0);
-      if (h[1] < 100 || h[2] < 100) continue;
-      const bool in_band = colour == led::LedColour::red     ? (h[0] <= 10 || h[0] >= 170)
-                           : colour == led::LedColour::green ? (h[0] >= 45 && h[0] <= 85)
-                                                             : (h[0] >= 100 && h[0] <= 130);
-      count += in_band;
+      const cv::Vec3b h = hsv_of(image.at<cv::Vec3b>(y, x));
+      count += h[1] >= 100 && h[2] >= 100 && in_hue_band(h[0], colour);
     }
   return count;
+}
+
+// The median hue and saturation (OpenCV's 0-180, 0-255) of the pixels [inner, inner + 2) px from `centre`.
+std::pair<int, int> ring_hue_saturation(const cv::Mat& image, cv::Point2d centre, int inner) {
+  std::vector<int> hues, saturations;
+  for (int y = static_cast<int>(centre.y) - inner - 3; y <= static_cast<int>(centre.y) + inner + 3; ++y)
+    for (int x = static_cast<int>(centre.x) - inner - 3; x <= static_cast<int>(centre.x) + inner + 3; ++x) {
+      const double d = std::hypot(x - centre.x, y - centre.y);
+      if (d < inner || d >= inner + 2) continue;
+      const cv::Vec3b h = hsv_of(image.at<cv::Vec3b>(y, x));
+      hues.push_back(h[0]);
+      saturations.push_back(h[1]);
+    }
+  std::nth_element(hues.begin(), hues.begin() + hues.size() / 2, hues.end());
+  std::nth_element(saturations.begin(), saturations.begin() + saturations.size() / 2, saturations.end());
+  return {hues[hues.size() / 2], saturations[saturations.size() / 2]};
 }
 
 LedView facing_at(double x_mm, double y_mm, double z_mm, double yaw_deg = 0) {
@@ -162,6 +191,15 @@ TEST(LedRender, TheHaloHasTheLedsHueAndIsSaturated) {
       const cv::Point2d centre = project(scene.camera, view.T_cam_marker.apply(led.position_mm));
       const int own = halo_pixels(image, centre, 25, led.colour);
       EXPECT_GT(own, 100) << led.name << " at " << z << " mm";
+      // The most saturated 2 px ring out to 13 px: near, the glow's second channel clips too round the core (red
+      // turns orange there, green and blue cyan), so the LED's own hue is strongest a few glow widths out.
+      int best_saturation = 0, its_hue = -1;
+      for (int inner = 1; inner <= 11; inner += 2) {
+        const auto [hue, saturation] = ring_hue_saturation(image, centre, inner);
+        if (saturation > best_saturation) std::tie(its_hue, best_saturation) = std::pair(hue, saturation);
+      }
+      EXPECT_GE(best_saturation, 170) << led.name << " at " << z << " mm";
+      EXPECT_TRUE(in_hue_band(its_hue, led.colour)) << led.name << " at " << z << " mm: hue " << its_hue;
       for (led::LedColour other : {led::LedColour::red, led::LedColour::green, led::LedColour::blue})
         if (other != led.colour) {
           EXPECT_LT(halo_pixels(image, centre, 25, other), own / 20)
