@@ -32,9 +32,9 @@ const LedCondition& find_led_condition(const std::string& name);
 
 // The path every condition's marker follows, in the world frame (the camera frame at zero pan), with the marker's
 // centre `depth_offset_mm` below the camera's axis on average (negative: above, toward the surface):
-// range 1 m -> 4 m -> 1 m over 24 s, lateral +-350 mm, vertical +-150 mm, yaw +-30 deg, pitch +-4, roll +-3;
-// its lights off from 6 s to 8 s; the camera panned 75 deg away (the marker out of view) from 15 s to 18.6 s,
-// turning for 1 s each way.
+// range 2.5 m -> 4 -> 2.5 -> 1 -> 2.5 m over 24 s, lateral +-350 mm, vertical +-150 mm, yaw +-30 deg, pitch +-4,
+// roll +-3 (slow sinusoids, host/sim/sway.hpp); its lights off from 6 s to 8 s; the camera panned 75 deg away (the
+// marker out of view) from 15 s to 18.6 s, turning for 1 s each way.
 LedView led_path_view(double time_s, double depth_offset_mm);
 
 struct LedFrame {
