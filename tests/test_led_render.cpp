@@ -377,23 +377,41 @@ TEST(LedRender, TheDistractorLightsNeverComeNearTheMarkersLights) {
   }
 }
 
-// A frame without the marker is the frame its scene gives with the marker's lights switched off, bit for bit:
-// neither its lights nor their glow nor their mirror images reach the image.
+// A frame without the marker is the frame its scene gives with the marker's lights switched off: bit for bit while
+// they are off (no mirror image of them remains), and while they are out of view but for the glow of a light just
+// outside the image, which reaches in at its edge (within 40 px: a glow's reach at 1 m a stop up) and makes no white
+// pixel there.
 TEST(LedRender, FramesWithoutTheMarkerHoldNoneOfItsLight) {
+  constexpr int kEdgeBandPx = 40;
   for (const char* name : {"led-surface", "led-high-exposure"}) {
     const LedCondition& c = find_led_condition(name);
     const LedSequence sequence(c);
     const LedRenderer renderer(c.scene);
-    int checked = 0;
+    int checked = 0, touched = 0;
     for (const LedFrame& f : sequence.truth()) {
-      if (f.truth.marker_in_view || f.index % 4 != 0) continue;
+      if (f.truth.marker_in_view) continue;
       LedView dark = f.view;
       dark.lights_on = false;
-      const cv::Mat expected = renderer.render(dark, frame_seed(1, f.index));
-      EXPECT_EQ(cv::norm(sequence.render(f.index, 1), expected, cv::NORM_INF), 0) << name << " frame " << f.index;
+      const cv::Mat expected = renderer.render(dark, frame_seed(1, f.index)), image = sequence.render(f.index, 1);
       ++checked;
+      if (!f.view.lights_on) {
+        EXPECT_EQ(cv::norm(image, expected, cv::NORM_INF), 0) << name << " frame " << f.index;
+        continue;
+      }
+      bool differs = false;
+      for (int y = 0; y < image.rows; ++y)
+        for (int x = 0; x < image.cols; ++x) {
+          const cv::Vec3b &a = image.at<cv::Vec3b>(y, x), &b = expected.at<cv::Vec3b>(y, x);
+          if (a == b) continue;
+          differs = true;
+          const int from_edge = std::min({x, y, image.cols - 1 - x, image.rows - 1 - y});
+          EXPECT_LT(from_edge, kEdgeBandPx) << name << " frame " << f.index << " at " << x << ", " << y;
+          EXPECT_FALSE(white(a) && !white(b)) << name << " frame " << f.index << " at " << x << ", " << y;
+        }
+      touched += differs;
     }
-    EXPECT_GT(checked, 20) << name;
+    EXPECT_GT(checked, 100) << name;
+    EXPECT_LE(touched, 4) << name;  // the frames at the ends of the pan, a light just past the image's side
   }
 }
 
