@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "host/sim/scenarios.hpp"
 #include "host/sim/sway.hpp"
@@ -11,8 +13,9 @@ namespace {
 
 constexpr double kLightsOffFromS = 6, kLightsOffToS = 8;
 constexpr double kPanFromS = 15, kPanTurnS = 1, kPanHoldS = 1.6, kPanDeg = 75;
-// Above the camera's axis, toward the surface: the marker's mirror images come into view at longer ranges.
-constexpr double kNearSurfaceMm = -300;
+// The marker's centre this far above the camera's axis on average: toward the surface (its mirror images come into
+// view at longer ranges) and clear of the distractors in the lower half of the view.
+constexpr double kAboveAxisMm = -300;
 
 double smoothstep(double x) {
   x = std::clamp(x, 0.0, 1.0);
@@ -63,20 +66,20 @@ LedCondition surface() {
   LedCondition c = condition("led-surface",
                              "marker near the water surface: its lights' mirror images above it (total reflection, "
                              "rippled)",
-                             kNearSurfaceMm);
+                             kAboveAxisMm);
   add_surface(c.scene);
   return c;
 }
 
 LedCondition distractors() {
   LedCondition c =
-      condition("led-distractors", "sun rays, a white lamp and a red light besides the marker", kNearSurfaceMm);
+      condition("led-distractors", "sun rays, a white lamp and a red light besides the marker", kAboveAxisMm);
   add_distractors(c.scene);
   return c;
 }
 
 LedCondition exposure(std::string name, std::string description, double gain) {
-  LedCondition c = condition(std::move(name), std::move(description), kNearSurfaceMm);
+  LedCondition c = condition(std::move(name), std::move(description), kAboveAxisMm);
   add_surface(c.scene);
   add_distractors(c.scene);
   c.scene.sensor.gain = gain;
