@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "dualeye/errors.hpp"
+#include "host/files/calibration_file.hpp"
+#include "host/files/led_marker_file.hpp"
 #include "host/io/image_file.hpp"
 #include "host/io/output_dir.hpp"
 #include "host/io/progress.hpp"
@@ -74,8 +76,10 @@ class TruthCsv {
 void render_condition(const sim::LedCondition& condition, const std::filesystem::path& dir, int frames,
                       std::uint64_t seed) {
   make_output_dir(dir);
-  // The camera's calibration and the marker file beside the frames, for `ledtrack --calib --marker`, belong here:
-  // host/files' save_mono_calibration(condition.scene.camera) and save_led_marker(condition.scene.marker).
+  // The camera's calibration and the marker beside the frames, so that `ledtrack --calib calib.yml --marker
+  // leds.yml` reads exactly what the frames were rendered with.
+  save_mono_calibration(condition.scene.camera, (dir / "calib.yml").string());
+  save_led_marker(condition.scene.marker, (dir / "leds.yml").string());
   const sim::LedSequence sequence(condition, frames);
   TruthCsv truth(dir / "truth.csv", condition.scene.marker);
   Progress progress("render " + condition.name, sequence.frames());
