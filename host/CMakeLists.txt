@@ -6,7 +6,7 @@
 #   dualeye_io        video, image sequences, writers, plots, the CLI's progress            -> files
 #   dualeye_led       paper 004's monocular LED-marker pipeline and its two estimators      -> files, io
 #   dualeye_sim       the simulator (scenes, renderer, vehicle): produces data, saves none     -> engine internals
-#   dualeye_dock      the closed docking loop and its outputs                                  -> sim, io
+#   dualeye_dock      the closed docking loop and its outputs                                  -> sim, io, led
 #   dualeye_perf      the bench frame and `dualeye bench`'s headline set                       -> sim, io
 #   dualeye_hil       the simulator as a live vehicle: UDP commands in, RTP camera streams out -> dock, io, net
 #   dualeye_analysis  fullsearch and gasweep                                                   -> sim, io
@@ -30,7 +30,7 @@ dualeye_host_library(dualeye_files files dualeye_internal dualeye_opencv_core ya
 dualeye_host_library(dualeye_io io dualeye_files dualeye_opencv PkgConfig::GSTREAMER)
 dualeye_host_library(dualeye_led led dualeye_files dualeye_io dualeye_opencv)
 dualeye_host_library(dualeye_sim sim dualeye_internal dualeye_opencv)
-dualeye_host_library(dualeye_dock dock dualeye_sim dualeye_io Threads::Threads)
+dualeye_host_library(dualeye_dock dock dualeye_sim dualeye_io dualeye_led Threads::Threads)
 dualeye_host_library(dualeye_hil hil dualeye_dock dualeye_io dualeye_net)
 dualeye_host_library(dualeye_perf perf dualeye_sim dualeye_io Threads::Threads)
 dualeye_host_library(dualeye_analysis analysis dualeye_sim dualeye_io)

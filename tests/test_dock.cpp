@@ -22,7 +22,7 @@ namespace {
 std::vector<DockFrame> run(const DockScenario& scenario, const DockSettings& settings, DockOutcome* outcome) {
   std::vector<DockFrame> rows;
   DockRun dock(scenario, settings);
-  const DockOutcome result = dock.run([&](const DockFrame& row, const sim::StereoFrame&, const Tracker&) {
+  const DockOutcome result = dock.run([&](const DockFrame& row, const WorldFrame&, const PoseSource&) {
     rows.push_back(row);
   });
   if (outcome) *outcome = result;
@@ -159,7 +159,7 @@ TEST(DockLoop, AControllerThatFailsMidRunSendsNeutralToTheDriverInThatFrame) {
   std::vector<Sent> sent;  // what the driver held when each frame's sink ran (after that frame's send)
   std::vector<DockFrame> rows;
   DockRun dock(find_dock_scenario("pool-docking"), settings);
-  dock.run([&](const DockFrame& row, const sim::StereoFrame&, const Tracker&) {
+  dock.run([&](const DockFrame& row, const WorldFrame&, const PoseSource&) {
     rows.push_back(row);
     Sent s{sends(), last_time(), {}};
     for (std::uint32_t i = 0; i < last_count(); ++i) s.volts.push_back(last_volt(i));

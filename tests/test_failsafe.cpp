@@ -208,7 +208,7 @@ LoopRun run_loop(const dock::DockScenario& scenario, const dock::DockSettings& s
   LoopRun r;
   dock::DockRun loop(scenario, settings, std::move(parts));
   r.outcome =
-      loop.run([&](const dock::DockFrame& row, const sim::StereoFrame&, const Tracker&) { r.rows.push_back(row); });
+      loop.run([&](const dock::DockFrame& row, const dock::WorldFrame&, const dock::PoseSource&) { r.rows.push_back(row); });
   return r;
 }
 

@@ -16,13 +16,13 @@
 #include "host/cli/commands.hpp"
 #include "host/cli/option_checks.hpp"
 #include "host/dock/dock_run.hpp"
+#include "host/dock/pose_source.hpp"
 #include "host/dock/report.hpp"
 #include "host/dock/run_csv.hpp"
 #include "host/dock/summary_json.hpp"
 #include "host/dock/dock_setup.hpp"
 #include "dualeye/errors.hpp"
 #include "host/io/output_dir.hpp"
-#include "host/io/overlay_drawing.hpp"
 #include "host/io/overlay_writer.hpp"
 #include "host/io/progress.hpp"
 
@@ -37,26 +37,25 @@ struct DockOptions {
   bool video = false;
 };
 
-// One run into `dir`. progress_line: a per-frame progress line (single runs only).
+// One run into `dir`. progress_line: a per-frame progress line (single runs only). names: the run's controller
+// and estimator are written into it.
 dock::DockOutcome run_one(const dock::DockScenario& scenario, const dock::DockSettings& settings,
-                          const std::filesystem::path& dir, bool video, bool progress_line,
-                          std::string* vehicle_controller) {
+                          const std::filesystem::path& dir, bool video, bool progress_line, dock::DockSummary& names) {
   dock::DockRun run(scenario, settings);
-  if (vehicle_controller) *vehicle_controller = run.controller_name();
+  names.controller = run.controller_name();
+  names.estimator = run.estimator().name();
   dock::RunCsv csv((dir / "run.csv").string(), run.thrusters());
-  dock::Report report(&scenario, run.thrusters(), settings.tracker.fitness.detect_threshold);
+  dock::Report report(&scenario, run.thrusters(), run.estimator().detect_threshold());
   std::optional<OverlayWriter> overlay;
   if (video) overlay.emplace((dir / "video.avi").string(), scenario.fps);
   std::optional<Progress> progress;
-  const double duration_s = settings.duration_s > 0 ? settings.duration_s : scenario.duration_s;
+  const double duration_s = dock::dock_duration_s(scenario, settings);
   if (progress_line) progress.emplace("dock " + scenario.name, static_cast<long>(std::ceil(duration_s * scenario.fps)));
-  const dock::DockOutcome outcome = run.run([&](const dock::DockFrame& row, const sim::StereoFrame& images,
-                                                const Tracker& tracker) {
+  const dock::DockOutcome outcome = run.run([&](const dock::DockFrame& row, const dock::WorldFrame& world,
+                                                const dock::PoseSource& estimator) {
     csv.write(row);
     report.add(row);
-    if (overlay)
-      overlay->write(draw_overlay(images.left, images.right, tracker,
-                                  {row.frame, row.time_s, row.T_cam_marker_estimate, row.fitness, row.detected}));
+    if (overlay) overlay->write(estimator.overlay(world, row));
     if (progress) progress->update(row.frame + 1);
   });
   if (progress) progress->finish(outcome.frames);
@@ -83,11 +82,12 @@ void run_many(const DockOptions& o, const dock::DockScenario& scenario, const do
         dock::DockSettings settings = base;
         settings.seed = o.choices.seed + i;
         const auto dir = make_output_dir(out / ("run-" + std::to_string(settings.seed)));
-        std::string controller;
-        const dock::DockOutcome outcome = run_one(scenario, settings, dir, o.video, false, &controller);
+        dock::DockSummary names;
+        const dock::DockOutcome outcome = run_one(scenario, settings, dir, o.video, false, names);
         const std::lock_guard<std::mutex> guard(lock);
         summary.runs[i] = outcome;
-        summary.controller = controller;
+        summary.controller = names.controller;
+        summary.estimator = names.estimator;
         std::fprintf(stderr, "\nseed %llu: %s\n", static_cast<unsigned long long>(settings.seed),
                      dock::describe(outcome).c_str());
         progress.update(++finished);
@@ -123,7 +123,7 @@ int run_dock(const DockOptions& o) {
   summary.vehicle = base.vehicle.empty() ? scenario.vehicle : base.vehicle;
   summary.seed = o.choices.seed;
   if (o.runs == 1) {
-    summary.runs.push_back(run_one(scenario, base, out, o.video, true, &summary.controller));
+    summary.runs.push_back(run_one(scenario, base, out, o.video, true, summary));
     std::printf("%s: %s\n", scenario.name.c_str(), dock::describe(summary.runs.back()).c_str());
   } else {
     run_many(o, scenario, base, out, summary);
@@ -150,10 +150,12 @@ Runner add_dock_command(CLI::App& app) {
   cmd->add_option("--config", o->choices.config, "config YAML: tracker keys plus control, docking, vehicle");
   cmd->add_option("--vehicle", o->choices.vehicle, "vehicle profile (papers-rov | bluerov2); default: the scenario's");
   cmd->add_option("--law", o->choices.law, "control law (p | p-onoff | pid | sta | plugin); default: the scenario's");
+  cmd->add_option("--estimator", o->choices.estimator,
+                  "pose estimator (stereo | led-paper | led-pnp); default: the scenario's");
   cmd->add_option("--threads", o->threads, "parallel runs for --runs (default: all cores)")->check(CLI::Range(1, 256));
   cmd->add_option("--duration", o->choices.duration_s, "longest run in seconds (default: the scenario's)")
       ->check(positive_up_to(kMaxDockDurationS));
-  cmd->add_flag("--video", o->video, "also write video.avi: the stereo view with the estimated model drawn");
+  cmd->add_flag("--video", o->video, "also write video.avi: the estimator's view with what it found drawn");
   return [o] { return run_dock(*o); };
 }
 

@@ -8,12 +8,10 @@
 #include <optional>
 #include <string>
 
-#include <Eigen/Geometry>
-
 #include "host/dock/control_step.hpp"
 #include "host/dock/dock_setup.hpp"
 #include "host/dock/dock_world.hpp"
-#include "host/io/image_view.hpp"
+#include "host/dock/pose_source.hpp"
 #include "host/sim/vehicle.hpp"
 
 namespace dualeye::dock {
@@ -56,30 +54,27 @@ DockParts vehicle_parts(const DockScenario& scenario, const DockSettings& settin
 struct DockRun::Impl {
   DockScenario scenario;
   DockSettings settings;
-  Eigen::Quaterniond R_facing;
   sim::VehicleProfile profile;
   // The plug-ins load before the tracker starts its fitness backend: a config error stops the run before any
   // device is touched, and its line is the only one on stderr.
   ControlStep control;
-  Tracker tracker;
+  std::unique_ptr<PoseSource> source;
   std::optional<DockWorld> world;
 
   Impl(const DockScenario& sc, const DockSettings& se, DockParts parts)
       : scenario(sc),
         settings(se),
-        R_facing(default_T_H_cam().rotation),
         profile(dock_vehicle(sc, se)),
         control(dock_docking_params(sc, se), vehicle_parts(sc, se, profile.thrusters, std::move(parts)),
                 profile.thrusters, false),
-        tracker(dock_tracker(sc, se)) {
+        source(make_pose_source(sc, se)) {
+    // The rod is the vehicle's hardware, placed for the config's docking pose whatever the scenario regulates to.
     const StationGeometry station;
-    world.emplace(scenario, profile, station, dock_rod_tip_H_mm(station, control.docking()), settings.seed);
+    world.emplace(scenario, profile, station, dock_rod_tip_H_mm(station, settings.docking), settings.seed,
+                  source->sensor());
   }
 
-  int max_frames() const {
-    const double duration_s = settings.duration_s > 0 ? settings.duration_s : scenario.duration_s;
-    return static_cast<int>(std::ceil(duration_s * scenario.fps));
-  }
+  int max_frames() const { return static_cast<int>(std::ceil(dock_duration_s(scenario, settings) * scenario.fps)); }
 
   void track(const WorldFrame& world, DockFrame& row);
   void conclude(DockOutcome& outcome, int frames, double dt, const AxisPose& truth) const;
@@ -87,9 +82,8 @@ struct DockRun::Impl {
 
 void DockRun::Impl::track(const WorldFrame& world, DockFrame& row) {
   const auto start = std::chrono::steady_clock::now();
-  const TrackResult result = tracker.track(view_of(world.images.left), view_of(world.images.right));
+  source->estimate(world, row);
   row.track_ms = ms_since(start);
-  fill_tracking(row, result, R_facing);
 }
 
 // The ground truth's verdict, after `frames` frames; truth is the marker at the end.
@@ -108,6 +102,7 @@ DockRun::~DockRun() = default;
 
 const std::vector<ThrusterSpec>& DockRun::thrusters() const { return impl_->profile.thrusters; }
 const std::string& DockRun::controller_name() const { return impl_->control.controller_name(); }
+const PoseSource& DockRun::estimator() const { return *impl_->source; }
 
 // A two-stage pipeline, one core each: while frame k is tracked and its command computed, the world moves the
 // vehicle through [t_k, t_k+1] and renders frame k+1. So a command acts from the next frame on, one frame of
@@ -144,7 +139,7 @@ DockOutcome DockRun::run(const FrameSink& sink) {
     row.thrust_n = sim.vehicle().state().thrust_n;
     row.rod = sim.rod(t + dt);
     row.frame_ms = ms_since(frame_start);
-    sink(row, world.images, m.tracker);
+    sink(row, world, *m.source);
     loop.acting = m.control.volts();
     world = std::move(upcoming);
     ++frame;

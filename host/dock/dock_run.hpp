@@ -14,12 +14,17 @@
 #include "dualeye/tracker.hpp"
 #include "host/dock/dock_scenario.hpp"
 #include "host/dock/station.hpp"
-#include "host/sim/renderer.hpp"
+#include "host/files/led_params.hpp"
 
 namespace dualeye::dock {
 
+class PoseSource;
+struct WorldFrame;
+
 struct DockSettings {
+  std::string estimator;   // stereo | led-paper | led-pnp (host/dock/pose_source.hpp); "" keeps the scenario's
   TrackerConfig tracker;
+  led::LedParams led;      // the LED estimators' thresholds; their method is the estimator's, not led.method
   ControlParams control;   // the scenario's law replaces control.law unless law_from_user
   bool law_from_user = false;
   DockingParams docking;   // the scenario's not_before_s is added on top
@@ -42,8 +47,8 @@ struct DockFrame {
   std::string fault;
   double fitness = 0;
   bool detected = false;
-  AxisPose estimate;  // marker in H, from the tracker (mm, deg)
-  Transform T_cam_marker_estimate;  // the tracker's best gene, left camera frame (mm)
+  AxisPose estimate;  // marker in H, from the estimator (mm, deg); the LED ones repeat the last while undetected
+  Transform T_cam_marker_estimate;  // the estimator's pose, left camera frame (mm)
   AxisPose truth;     // marker in H, ground truth
   Setpoint setpoint;  // what the controller regulated to (the last one while searching)
   std::vector<double> volts, thrust_n;  // per thruster: the command, and the thrust at the frame's end
@@ -86,7 +91,8 @@ struct DockParts {
   std::unique_ptr<ThrusterDriver> driver;
 };
 
-using FrameSink = std::function<void(const DockFrame& row, const sim::StereoFrame& images, const Tracker& tracker)>;
+// Per frame: its row, what the world rendered (host/dock/dock_world.hpp) and the estimator that saw it.
+using FrameSink = std::function<void(const DockFrame& row, const WorldFrame& world, const PoseSource& estimator)>;
 
 class DockRun {
  public:
@@ -96,6 +102,7 @@ class DockRun {
   ~DockRun();
   const std::vector<ThrusterSpec>& thrusters() const;
   const std::string& controller_name() const;
+  const PoseSource& estimator() const;
   // Runs to the scenario's end (or 1 s after the launch step is done); calls sink once per frame.
   DockOutcome run(const FrameSink& sink);
 

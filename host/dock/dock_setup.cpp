@@ -23,6 +23,7 @@ namespace {
 ConfigFile apply_config_file(DockSettings& settings, const std::string& path) {
   ConfigFile file = load_config(path);
   settings.tracker = file.tracker;
+  settings.led = file.led;
   settings.control = file.dock.control;
   settings.law_from_user = file.dock.law_given;
   settings.docking = file.dock.docking;
@@ -37,6 +38,7 @@ DockSettings dock_settings(const DockChoices& choices) {
   DockSettings settings;
   if (!choices.config.empty()) apply_config_file(settings, choices.config);
   if (!choices.backend.empty()) settings.tracker.backend = choices.backend;
+  settings.estimator = choices.estimator;
   if (!choices.vehicle.empty()) settings.vehicle = choices.vehicle;
   if (!choices.law.empty()) {
     settings.control.law = choices.law;
@@ -77,8 +79,15 @@ Tracker dock_tracker(const DockScenario& scenario, const DockSettings& settings)
 
 DockingParams dock_docking_params(const DockScenario& scenario, const DockSettings& settings) {
   DockingParams params = settings.docking;
+  if (scenario.servo) params.servo = *scenario.servo;
   params.not_before_s = std::max(params.not_before_s, scenario.not_before_s);
+  // The run ends before the docking step may start: the strategy holds the servo pose throughout.
+  if (!scenario.docks) params.not_before_s = std::max(params.not_before_s, dock_duration_s(scenario, settings));
   return params;
+}
+
+double dock_duration_s(const DockScenario& scenario, const DockSettings& settings) {
+  return settings.duration_s > 0 ? settings.duration_s : scenario.duration_s;
 }
 
 std::unique_ptr<ThrusterController> dock_controller(const DockScenario& scenario, const DockSettings& settings,

@@ -27,6 +27,7 @@ struct DockChoices {
   std::string law;      // control law
   std::uint64_t seed = 1;
   double duration_s = 0;  // > 0: the longest run, s
+  std::string estimator;  // pose estimator: stereo | led-paper | led-pnp
 };
 // The settings the choices make (apply_config_file's UsageError for an unusable config).
 DockSettings dock_settings(const DockChoices& choices);
@@ -42,7 +43,11 @@ Eigen::Vector3d dock_rod_tip_H_mm(const StationGeometry& station, const DockingP
 sim::VehicleProfile dock_vehicle(const DockScenario& scenario, const DockSettings& settings);
 sim::VehicleProfile vehicle_profile(const std::string& name);  // UsageError listing the profiles
 Tracker dock_tracker(const DockScenario& scenario, const DockSettings& settings);
+// The settings' docking params with the scenario's: its servo pose, not_before_s, and for a scenario that never
+// docks not_before_s at the run's end.
 DockingParams dock_docking_params(const DockScenario& scenario, const DockSettings& settings);
+// The longest run: settings.duration_s when > 0, else the scenario's.
+double dock_duration_s(const DockScenario& scenario, const DockSettings& settings);
 // The law the settings or else the scenario name; a plug-in that will not load or start names
 // control.plugin.path.
 std::unique_ptr<ThrusterController> dock_controller(const DockScenario& scenario, const DockSettings& settings,

@@ -19,8 +19,18 @@ Eigen::Quaterniond yaw_rotation(double yaw_rad) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()));
 }
 
+bool blacked_out(const DockScenario& scenario, double time_s) {
+  for (const Blackout& b : scenario.blackouts)
+    if (time_s >= b.from_s && time_s < b.to_s) return true;
+  return false;
+}
+
 std::vector<int> hidden_spheres(const DockScenario& scenario, double time_s) {
   std::vector<int> hidden;
+  if (blacked_out(scenario, time_s)) {
+    for (int i = 0; i < static_cast<int>(scenario.scene.marker.spheres.size()); ++i) hidden.push_back(i);
+    return hidden;
+  }
   for (const Occlusion& o : scenario.occlusions)
     if (time_s >= o.from_s && time_s < o.to_s) hidden.push_back(o.sphere);
   return hidden;
@@ -54,11 +64,11 @@ DockWorld::Start DockWorld::draw_start(const DockScenario& scenario, std::uint64
 }
 
 DockWorld::DockWorld(const DockScenario& scenario, const sim::VehicleProfile& profile, const StationGeometry& station,
-                     const Eigen::Vector3d& rod_tip_H_mm, std::uint64_t seed)
-    : DockWorld(scenario, profile, station, rod_tip_H_mm, seed, draw_start(scenario, seed)) {}
+                     const Eigen::Vector3d& rod_tip_H_mm, std::uint64_t seed, Sensor sensor)
+    : DockWorld(scenario, profile, station, rod_tip_H_mm, seed, sensor, draw_start(scenario, seed)) {}
 
 DockWorld::DockWorld(const DockScenario& scenario, const sim::VehicleProfile& profile, const StationGeometry& station,
-                     const Eigen::Vector3d& rod_tip_H_mm, std::uint64_t seed, const Start& start)
+                     const Eigen::Vector3d& rod_tip_H_mm, std::uint64_t seed, Sensor sensor, const Start& start)
     : scenario_(scenario),
       seed_(seed),
       station_(station),
@@ -66,9 +76,13 @@ DockWorld::DockWorld(const DockScenario& scenario, const sim::VehicleProfile& pr
       R_facing_(default_T_H_cam().rotation),
       station_yaw_rad_(start.station_yaw_rad),
       vehicle_(profile, initial_vehicle(start, profile.thrusters.size())),
-      renderer_(scenario.scene),
       bubbles_(scenario.bubbles, seed),
-      contact_(station, rod_tip_H_mm) {}
+      contact_(station, rod_tip_H_mm) {
+  if (sensor == Sensor::led_camera)
+    led_renderer_.emplace(scenario.led_scene);
+  else
+    renderer_.emplace(scenario.scene);
+}
 
 // The station 1 m deep at the pool's origin, its marker facing a vehicle that heads station_yaw.
 Transform DockWorld::T_W_marker(double time_s) const {
@@ -98,8 +112,17 @@ WorldFrame DockWorld::render(int frame, double time_s) {
   const Transform T_W_m = T_W_marker(time_s);
   const Transform T_cam_marker = (world.T_W_H * scenario_.scene.rig.T_H_cam).inverse() * T_W_m;
   world.truth = axis_pose(world.T_W_H.inverse() * T_W_m, R_facing_);
-  if (scenario_.lighting) renderer_.set_lighting(scenario_.lighting(time_s));
-  world.images = renderer_.render(T_cam_marker, seed_ * 1000003ULL + frame, hidden_spheres(scenario_, time_s));
+  const std::uint64_t noise_seed = seed_ * 1000003ULL + frame;
+  if (led_renderer_) {
+    // The scene's world frame is the camera's with the vehicle facing the station: the pan is the vehicle's
+    // heading off the station's (positive toward starboard, as the LED scene's pan toward +x).
+    const double pan_deg = (vehicle_.state().yaw_rad - station_yaw_rad_) / kDegToRad;
+    world.led_image = led_renderer_->render({time_s, T_cam_marker, pan_deg, !blacked_out(scenario_, time_s)},
+                                            noise_seed);
+    return world;
+  }
+  if (scenario_.lighting) renderer_->set_lighting(scenario_.lighting(time_s));
+  world.images = renderer_->render(T_cam_marker, noise_seed, hidden_spheres(scenario_, time_s));
   if (bubbles_.count() > 0) bubbles_.draw(scenario_.scene.rig, T_cam_marker, time_s, world.images);
   return world;
 }

@@ -3,13 +3,17 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
+
+#include <opencv2/core.hpp>
 
 #include "dualeye/control.hpp"
 #include "dualeye/pose.hpp"
 #include "host/dock/dock_scenario.hpp"
 #include "host/dock/station.hpp"
 #include "host/sim/bubbles.hpp"
+#include "host/sim/led_renderer.hpp"
 #include "host/sim/renderer.hpp"
 #include "host/sim/vehicle.hpp"
 
@@ -25,9 +29,14 @@ struct DockedAt {
 // distance of the true marker position (`truth`, at the end) from `setpoint`.
 double final_error_mm(const DockedAt& docked, const AxisPose& truth, const Setpoint& setpoint);
 
+// What the world renders for the pose estimator: the rig's stereo pair of the sphere marker, or the one LED
+// camera's frame of the LED marker (DockScenario::led_scene); never both, as the other would go unused.
+enum class Sensor { stereo_pair, led_camera };
+
 // What the cameras see at one frame time, with the truth behind it.
 struct WorldFrame {
-  sim::StereoFrame images;
+  sim::StereoFrame images;  // Sensor::stereo_pair; else empty
+  cv::Mat led_image;        // Sensor::led_camera: 8-bit BGR of led_scene.camera's size; else empty
   Transform T_W_H;  // the vehicle in the pool frame W (mm)
   AxisPose truth;   // the marker in H (mm, deg)
 };
@@ -36,9 +45,9 @@ class DockWorld {
  public:
   // The start is drawn from `seed` within the scenario's ranges: the marker's pose in H, the station's heading.
   DockWorld(const DockScenario& scenario, const sim::VehicleProfile& profile, const StationGeometry& station,
-            const Eigen::Vector3d& rod_tip_H_mm, std::uint64_t seed);
+            const Eigen::Vector3d& rod_tip_H_mm, std::uint64_t seed, Sensor sensor = Sensor::stereo_pair);
 
-  // Both cameras' images at time_s from the vehicle's present pose (noise seeded by seed and frame).
+  // The sensor's images at time_s from the vehicle's present pose (noise seeded by seed and frame).
   WorldFrame render(int frame, double time_s);
   // Moves the vehicle through [t0, t0 + dt] under `volts`, sub-stepping so the rod's contact with the station,
   // the pushes and the current are felt every millisecond; notes when the rod goes in.
@@ -55,7 +64,7 @@ class DockWorld {
     double station_yaw_rad = 0;
   };
   DockWorld(const DockScenario& scenario, const sim::VehicleProfile& profile, const StationGeometry& station,
-            const Eigen::Vector3d& rod_tip_H_mm, std::uint64_t seed, const Start& start);
+            const Eigen::Vector3d& rod_tip_H_mm, std::uint64_t seed, Sensor sensor, const Start& start);
   static Start draw_start(const DockScenario& scenario, std::uint64_t seed);
   sim::VehicleState initial_vehicle(const Start& start, std::size_t thrusters) const;
 
@@ -66,7 +75,9 @@ class DockWorld {
   Eigen::Quaterniond R_facing_;
   double station_yaw_rad_ = 0;
   sim::Vehicle vehicle_;
-  sim::StereoRenderer renderer_;
+  // One of the two, as `sensor` says: each precomputes its cameras' rays.
+  std::optional<sim::StereoRenderer> renderer_;
+  std::optional<sim::LedRenderer> led_renderer_;
   sim::BubbleField bubbles_;
   StationContact contact_;
   DockedAt docked_;

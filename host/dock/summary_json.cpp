@@ -47,7 +47,8 @@ void write_summary_json(const std::string& path, const DockSummary& summary) {
   std::ofstream out(path);
   if (!out) throw InputError(path + ": cannot create");
   out << "{\n  \"scenario\": " << json_string(summary.scenario) << ",\n  \"vehicle\": " << json_string(summary.vehicle)
-      << ",\n  \"controller\": " << json_string(summary.controller) << ",\n";
+      << ",\n  \"controller\": " << json_string(summary.controller)
+      << ",\n  \"estimator\": " << json_string(summary.estimator) << ",\n";
   if (summary.runs.size() == 1) {
     out << outcome_fields(summary.runs.front(), "  ") << "\n}\n";
   } else {

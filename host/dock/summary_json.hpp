@@ -10,6 +10,7 @@ namespace dualeye::dock {
 
 struct DockSummary {
   std::string scenario, vehicle, controller;
+  std::string estimator;             // the pose estimator: stereo, led-paper or led-pnp
   std::uint64_t seed = 1;            // the first run's seed; run i uses seed + i
   std::vector<DockOutcome> runs;     // one or more
 };
@@ -22,7 +23,7 @@ struct SummaryStats {
 };
 SummaryStats summary_stats(const std::vector<DockOutcome>& runs);
 
-// One run: {"scenario", "seed", "docked", "time_to_dock_s" (null when not docked), "final_error_mm", ...}.
+// Both: "scenario", "vehicle", "controller", "estimator". One run: {..., "seed", "docked", "time_to_dock_s" (null when not docked), "final_error_mm", ...}.
 // Several: the same keys for the set (docked: every run docked; time_to_dock_s and final_error_mm: medians),
 // plus "runs", "success_rate", "median_time_to_dock_s" and "results" (one object per run).
 // Throws InputError naming the path when it cannot be written.

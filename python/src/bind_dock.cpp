@@ -37,7 +37,7 @@ DockResult run_dock(const std::string& scenario_name, const dock::DockChoices& c
   const dock::DockScenario& scenario = dock::find_dock_scenario(scenario_name);
   dock::DockRun run(scenario, dock::dock_settings(choices));
   DockResult result;
-  result.outcome = run.run([&](const dock::DockFrame& row, const sim::StereoFrame&, const Tracker&) {
+  result.outcome = run.run([&](const dock::DockFrame& row, const dock::WorldFrame&, const dock::PoseSource&) {
     result.time_s.push_back(row.time_s);
     result.fitness.push_back(row.fitness);
     result.rod_depth_mm.push_back(row.rod.depth_mm);
@@ -90,17 +90,19 @@ void bind_dock(py::module_& m) {
   m.def(
       "run_dock",
       [](const std::string& scenario, std::uint64_t seed, std::optional<double> duration_s, const std::string& config,
-         const std::string& backend, const std::string& vehicle, const std::string& law) {
-        const dock::DockChoices choices{config, backend, vehicle, law, seed, duration_s.value_or(0)};
+         const std::string& backend, const std::string& vehicle, const std::string& law,
+         const std::string& estimator) {
+        const dock::DockChoices choices{config, backend, vehicle, law, seed, duration_s.value_or(0), estimator};
         const py::gil_scoped_release unlocked;
         return run_dock(scenario, choices);
       },
       py::arg("scenario") = "pool-docking", py::arg("seed") = 1, py::arg("duration_s") = py::none(),
-      py::arg("config") = "", py::arg("backend") = "", py::arg("vehicle") = "", py::arg("law") = "", R"doc(
+      py::arg("config") = "", py::arg("backend") = "", py::arg("vehicle") = "", py::arg("law") = "",
+      py::arg("estimator") = "", R"doc(
 One closed-loop docking run, as `dualeye dock --scenario S --seed N` makes it -> DockResult. seed: start pose,
 station, noise and the GA; duration_s: the longest run in simulated seconds (None: the scenario's); config: a
-config YAML (tracker keys plus control, docking, vehicle); backend, vehicle, law: "" keeps the config's or
-the scenario's. UsageError (the CLI's message) for an unknown scenario or an unusable setting.)doc");
+config YAML (tracker keys plus control, docking, vehicle, led); backend, vehicle, law, estimator (stereo,
+led-paper, led-pnp): "" keeps the config's or the scenario's. UsageError (the CLI's message) for an unknown scenario or an unusable setting.)doc");
 }
 
 }  // namespace dualeye::python
