@@ -12,10 +12,10 @@ Runner add_scenarios_command(CLI::App& app) {
   return [] {
     std::printf("dock scenarios (dualeye dock --scenario NAME):\n");
     for (const dock::DockScenario& s : dock::dock_scenarios())
-      std::printf("  %-16s %s\n", s.name.c_str(), s.description.c_str());
+      std::printf("  %-20s %s\n", s.name.c_str(), s.description.c_str());
     std::printf("render scenarios (dualeye render --scenario NAME):\n");
     for (const sim::RenderScenario& s : sim::render_scenarios())
-      std::printf("  %-16s %s\n", s.name.c_str(), s.description.c_str());
+      std::printf("  %-20s %s\n", s.name.c_str(), s.description.c_str());
     return 0;
   };
 }

@@ -1,6 +1,7 @@
 #include "host/dock/dock_scenario.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "dualeye/errors.hpp"
@@ -131,6 +132,51 @@ DockScenario bluerov2() {
   return s;
 }
 
+// Paper 004's experiments (IV.B-C): the BlueROV2 under super-twisting control, positioned by the LED marker on
+// one camera (led-paper; `--estimator` runs the same with the others), never docking. The paper's reference
+// (x_ref, y_ref) is the vehicle's position from the marker (x toward the vehicle's back, y starboard, the frames
+// parallel), so the servo pose, the marker in H, is (-x_ref, -y_ref): the marker 2.5 m ahead on the camera's
+// axis (z_d = -67 mm, as the docking rig's). The paper's stream is 25 fps.
+DockScenario paper_004(std::string name, std::string description, double y_ref_m) {
+  DockScenario s = base(std::move(name), std::move(description));
+  s.vehicle = "bluerov2";
+  s.law = "sta";
+  s.estimator = "led-paper";
+  s.docks = false;
+  s.servo = Setpoint{2500, -1000 * y_ref_m, -67, 0};
+  s.fps = 25;
+  // From 0.3-0.9 m further out than the reference and up to 0.3 m off it sideways, turned up to 8 deg: the
+  // marker stays well inside the 80 deg field from the start.
+  s.start_nominal = {3100, -1000 * y_ref_m, -67, 0};
+  s.start_spread = {300, 300, 80, 8};
+  return s;
+}
+
+// Figs 10-12: fixed-point regulation.
+DockScenario led_regulate(const std::string& suffix, double y_ref_m, const std::string& figure) {
+  char description[120];
+  std::snprintf(description, sizeof description, "BlueROV2, sta, LED marker: holds (-2.5, %.1f) m (paper 004 %s)",
+                y_ref_m, figure.c_str());
+  DockScenario s = paper_004("led-regulate-" + suffix, description, y_ref_m);
+  s.duration_s = 30;
+  return s;
+}
+
+// Fig 13: trajectory tracking. The marker (on the target vehicle) first holds still for the approach, then
+// moves 600 mm to either side (period 40 s) and 300 mm to and fro (period 20 s): a figure of eight at up to
+// 0.1 m/s, which the vehicle follows at the reference 2.5 m behind it.
+DockScenario led_track() {
+  DockScenario s = paper_004("led-track", "BlueROV2, sta, LED marker: follows it 2.5 m behind on a figure of eight "
+                             "(fig 13)", 0);
+  constexpr double kStillS = 10;
+  s.station_motion_mm = [](double t) {
+    if (t < kStillS) return Eigen::Vector3d::Zero().eval();
+    return Eigen::Vector3d(300 * wave(t - kStillS, 20), 600 * wave(t - kStillS, 40), 0);
+  };
+  s.duration_s = kStillS + 40;
+  return s;
+}
+
 }  // namespace
 
 const std::vector<DockScenario>& dock_scenarios() {
@@ -147,6 +193,10 @@ const std::vector<DockScenario>& dock_scenarios() {
       moving_marker(),
       current(),
       bluerov2(),
+      led_regulate("0", 0, "fig 10"),
+      led_regulate("0.5", 0.5, "fig 12"),
+      led_regulate("neg0.5", -0.5, "fig 11"),
+      led_track(),
   };
   return scenarios;
 }
