@@ -10,6 +10,9 @@ endforeach()
 # The tracker against the feature-based baseline (host/baseline/) on rendered sequences: a plain program.
 add_executable(bench_robustness bench_robustness.cpp realism_matrix.cpp)
 target_link_libraries(bench_robustness PRIVATE dualeye_host)
+# Paper 004's closed-loop experiments per estimator, docs/led-monocular.md's "In the loop" (a plain program).
+add_executable(bench_led_dock bench_led_dock.cpp)
+target_link_libraries(bench_led_dock PRIVATE dualeye_host)
 # The figure of docs/tracking.md's lighting adaptation section (a plain program, like bench_robustness).
 add_executable(adaptation_figure adaptation_figure.cpp)
 target_link_libraries(adaptation_figure PRIVATE dualeye_host)
