@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -113,6 +114,35 @@ TEST(DockCli, UnknownBackendIsAUsageError) {
   ScratchDir dir("dock-cli-backend");
   test::expect_failure(run_dualeye("dock --backend gpu --out '" + (dir / "out") + "'"), 2,
                        "backend: must be auto, cpu, reference, simd or vulkan, got 'gpu'");
+}
+
+TEST(DockCli, UnknownEstimatorIsAUsageError) {
+  ScratchDir dir("dock-cli-estimator");
+  test::expect_failure(run_dualeye("dock --estimator sonar --out '" + (dir / "out") + "'"), 2,
+                       "unknown estimator 'sonar' (known: stereo, led-paper, led-pnp)");
+}
+
+// The same scenario and seed with the LED pipeline: summary.json names it, run.csv has its estimate and the truth.
+TEST(DockCli, LedEstimatorRunNamesItselfAndFillsTheEstimate) {
+  ScratchDir dir("dock-cli-led");
+  write_text(dir / "led.yml", "led: {min_area_px: 1}\n");  // bench/led-dock.yml's: the cores at 2.5-3.5 m
+  const auto r = run_dualeye("dock --scenario led-regulate-0 --estimator led-pnp --duration 1 --config '" +
+                             (dir / "led.yml") + "' --out '" + dir.path().string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string summary = read_text(dir / "summary.json");
+  EXPECT_NE(summary.find("\"estimator\": \"led-pnp\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"controller\": \"sta\""), std::string::npos) << summary;
+  const RunCsv csv(read_text(dir / "run.csv"));
+  ASSERT_EQ(csv.rows.size(), 25u);
+  int detected = 0;
+  for (const auto& row : csv.rows) {
+    if (row[csv.column("detected")] != "1") continue;
+    ++detected;
+    // The marker is 2.5-3.5 m ahead: the estimate there, within 100 mm of the truth in x.
+    EXPECT_GT(std::stod(row[csv.column("est_x_mm")]), 2400);
+    EXPECT_LT(std::abs(std::stod(row[csv.column("est_err_x_mm")])), 100);
+  }
+  EXPECT_GT(detected, 15);
 }
 
 TEST(DockCli, UnknownVehicleIsAUsageError) {
