@@ -20,7 +20,6 @@
 #include <vector>
 
 #include "dualeye/errors.hpp"
-#include "engine/control/laws.hpp"
 #include "engine/stats/quantile.hpp"
 #include "host/dock/dock_run.hpp"
 #include "host/dock/dock_setup.hpp"
@@ -160,34 +159,27 @@ void print_runs(const std::vector<Run>& runs) {
   }
 }
 
-// The frames of every seed together, per scenario and estimator.
+// The frames of every seed together, per scenario and estimator (run_stats over them all; its reach_s would be
+// the first run's, so the runs' own are counted instead).
 void print_pooled(const Options& o, const std::vector<Run>& runs) {
   print_header(false);
   for (const std::string& scenario : o.scenarios)
     for (const std::string& estimator : o.estimators) {
-      std::vector<double> estimate, yaw, regulation;
-      int frames = 0, detected = 0, reached = 0, count = 0;
+      std::vector<dock::DockFrame> rows;
       std::vector<double> reach;
+      int reached = 0, count = 0;
       for (const Run& r : runs) {
         if (r.scenario != scenario || r.estimator != estimator) continue;
         ++count;
-        if (r.stats.reach_s >= 0 && r.stats.reach_s <= o.settle_s) ++reached;
         if (r.stats.reach_s >= 0) reach.push_back(r.stats.reach_s);
-        for (const dock::DockFrame& row : r.rows) {
-          ++frames;
-          detected += row.detected ? 1 : 0;
-          if (row.time_s < o.settle_s) continue;
-          regulation.push_back(dock::regulation_error_mm(row));
-          if (!row.detected) continue;
-          estimate.push_back(dock::estimate_error_mm(row));
-          yaw.push_back(std::abs(wrap_deg(row.estimate.yaw_deg - row.truth.yaw_deg)));
-        }
+        if (r.stats.reach_s >= 0 && r.stats.reach_s <= o.settle_s) ++reached;
+        rows.insert(rows.end(), r.rows.begin(), r.rows.end());
       }
+      const dock::RunStats s = dock::run_stats(rows, o.settle_s, o.reach_mm);
       std::printf("| %s | %s | %d of %d | %s %% | %s | %s | %s | %s |\n", scenario.c_str(), estimator.c_str(), reached,
-                  count, number(frames ? 100.0 * detected / frames : 0).c_str(),
-                  reach.empty() ? "never" : number(stats::median(reach), 1).c_str(),
-                  four(dock::error_stats(estimate)).c_str(), number(dock::error_stats(yaw).median_mm, 1).c_str(),
-                  four(dock::error_stats(regulation)).c_str());
+                  count, number(100 * s.detected_share).c_str(),
+                  reach.empty() ? "never" : number(stats::median(reach), 1).c_str(), four(s.estimate).c_str(),
+                  number(s.estimate_yaw_deg.median_mm, 1).c_str(), four(s.regulation).c_str());
     }
 }
 
