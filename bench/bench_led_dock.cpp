@@ -154,7 +154,7 @@ void print_runs(const std::vector<Run>& runs) {
     const dock::RunStats& s = r.stats;
     std::printf("| %s | %s | %llu | %s %% | %s | %s | %s | %s |\n", r.scenario.c_str(), r.estimator.c_str(),
                 static_cast<unsigned long long>(r.seed), number(100 * s.detected_share).c_str(),
-                s.reach_s < 0 ? "never" : number(s.reach_s, 1).c_str(), four(s.estimate).c_str(),
+                s.reach_s < 0 ? "never" : number(s.reach_s, 1).c_str(), four(s.estimate, 1).c_str(),
                 number(s.estimate_yaw_deg.median_mm, 1).c_str(), four(s.regulation).c_str());
   }
 }
@@ -178,7 +178,7 @@ void print_pooled(const Options& o, const std::vector<Run>& runs) {
       const dock::RunStats s = dock::run_stats(rows, o.settle_s, o.reach_mm);
       std::printf("| %s | %s | %d of %d | %s %% | %s | %s | %s | %s |\n", scenario.c_str(), estimator.c_str(), reached,
                   count, number(100 * s.detected_share).c_str(),
-                  reach.empty() ? "never" : number(stats::median(reach), 1).c_str(), four(s.estimate).c_str(),
+                  reach.empty() ? "never" : number(stats::median(reach), 1).c_str(), four(s.estimate, 1).c_str(),
                   number(s.estimate_yaw_deg.median_mm, 1).c_str(), four(s.regulation).c_str());
     }
 }

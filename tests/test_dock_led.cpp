@@ -102,8 +102,7 @@ TEST(DockLed, MarkerGoneForGoodEndsWithTheThrustersAtNeutral) {
   ASSERT_FALSE(rows.empty());
   bool searched = false;
   for (const DockFrame& row : rows) {
-    if (row.time_s < 1.0) EXPECT_TRUE(row.detected) << row.time_s;
-    if (row.time_s >= 1.0) EXPECT_FALSE(row.detected) << row.time_s;
+    EXPECT_EQ(row.detected, row.time_s < 1.0) << row.time_s;
     searched = searched || row.state == DockState::search;
     // 1 s + lost_s 0.5 s + search_timeout_s 1.5 s, and a frame to spare.
     if (row.time_s < 3.05) continue;

@@ -42,7 +42,8 @@ struct DockScenario {
   sim::Scene scene;             // rig, marker, water and the lamp's rest state
   // What the LED estimators see (paper 004): this camera mounted where the rig's left one is (scene.rig.T_H_cam),
   // the LED marker in place of the station's sphere marker, same origin and attitude. The scene's world frame
-  // (its surface, sun and distractor lights) is the camera's when the vehicle faces the station squarely.
+  // (its surface, sun and distractor lights) is the camera's when the vehicle faces the station squarely. The
+  // sphere scene's lighting, bubbles and occlusions do not reach this frame; blackouts do.
   sim::LedScene led_scene = sim::default_led_scene();
   double fps = 30;
   double duration_s = 60;       // the run ends then, or 1 s after the launch step is done
