@@ -2,10 +2,10 @@
 // against the rendered truth, beside the blob-triangulation baseline's on the same frames, on host/sim with every
 // realism knob at once (host/sim/realism) at both ends of the working range, and on the POV-Ray corpus
 // (host/sim/povray), whose renderer, camera and marker the refinement's constants were not chosen on.
-// bench_robustness's realism matrix has every knob alone as well (docs/robustness.md). What is asserted is what
-// the estimator reaches today; the cells where it does not yet meet the depth bias of 0.5 mm (every
-// knob at once) and pov-turbid, where the search can lock on a wrong pose, are named in docs/robustness.md, and
-// their numbers are printed here.
+// bench_robustness's realism matrix has every knob alone (docs/robustness.md); here the two that moved depth
+// most are asserted alone. What is asserted is what the estimator reaches today; the cells where it does not yet
+// meet the depth bias of 0.5 mm (every knob at once, pov-turbid, where the search also locks on a wrong
+// pose for a while) are named in docs/robustness.md, and their numbers are printed here.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -44,10 +44,10 @@ void expect_done(const baseline::VersusBaseline& c, const std::string& name, Exp
   if (expect.bias) EXPECT_LE(std::abs(bias), 0.5) << name;
 }
 
-// host/sim's pool sway with every knob, resting at depth_mm; 60 frames at 30 fps, scored from 1 s.
-void expect_harsh_pool(double depth_mm) {
+// host/sim's pool sway with `knobs`, resting at depth_mm; 60 frames at 30 fps, scored from 1 s.
+void expect_pool(const std::string& knobs, double depth_mm, Expect expect = {}) {
   sim::RenderScenario s = sim::find_render_scenario("pool");
-  sim::apply_realism(s.scene, "all");
+  sim::apply_realism(s.scene, knobs);
   const sim::StereoRenderer renderer(s.scene);
   baseline::VersusBaseline scorer(s.scene.rig, s.scene.marker, 30);
   for (int i = 0; i < 60; ++i) {
@@ -56,11 +56,18 @@ void expect_harsh_pool(double depth_mm) {
     const sim::StereoFrame images = renderer.render(truth, 500 + i);
     scorer.frame(i, truth, view_of(images.left), view_of(images.right));
   }
-  expect_done(scorer, "host/sim all knobs at " + std::to_string(static_cast<int>(depth_mm)) + " mm", {.bias = false});
+  expect_done(scorer, "host/sim " + knobs + " at " + std::to_string(static_cast<int>(depth_mm)) + " mm", expect);
 }
 
 TEST(RealismAccuracy, EveryKnobAtOnceNearAndFar) {
-  for (double depth : {550.0, 850.0}) expect_harsh_pool(depth);
+  for (double depth : {550.0, 850.0}) expect_pool("all", depth, {.bias = false});
+}
+
+// The knobs that moved the 0.3.0 unmixing's depth most (a limb darkened past the sampled colour read as less
+// sphere, and blur spread it): alone, each within the 0.5 mm.
+TEST(RealismAccuracy, DarkLimbsAndBlurAloneNearAndFar) {
+  for (const char* knob : {"dark-limbs", "blur"})
+    for (double depth : {550.0, 850.0}) expect_pool(knob, depth);
 }
 
 TEST(RealismAccuracy, EveryPovrayCondition) {
