@@ -143,7 +143,9 @@ const std::vector<std::pair<std::string, std::string>> kEveryKey = {
     {"led.colour_v_min", "80"},
     {"led.colour_radius_factor", "2"},
     {"led.colour_min_px", "6"},
+    {"led.colour_reach_px", "5"},
     {"led.relation_tolerance_mm", "15"},
+    {"led.relation_min_angle_deg", "10"},
     {"led.velocity_time_constant_s", "0.5"},
     {"led.pnp_max_reprojection_px", "2.5"},
     {"led.max_assignments", "500"},
@@ -337,7 +339,9 @@ TEST_F(ConfigTable, EveryKeyReadsIntoItsField) {
   EXPECT_EQ(l.colour_v_min, 80);
   EXPECT_EQ(l.colour_radius_factor, 2);
   EXPECT_EQ(l.colour_min_px, 6);
+  EXPECT_EQ(l.colour_reach_px, 5);
   EXPECT_EQ(l.relation_tolerance_mm, 15);
+  EXPECT_EQ(l.relation_min_angle_deg, 10);
   EXPECT_EQ(l.velocity_time_constant_s, 0.5);
   EXPECT_EQ(l.pnp_max_reprojection_px, 2.5);
   EXPECT_EQ(l.max_assignments, 500);

@@ -130,7 +130,7 @@ TEST(LedPnp, NoiseFreeProjectionsGiveThePose) {
   const Transform truth = oblique_pose();
   const LedParams params;
   const PnpEstimate e =
-      estimate_pnp(marker, disposition_relations(marker, params.relation_tolerance_mm), camera,
+      estimate_pnp(marker, disposition_relations(marker, params.relation_tolerance_mm, params.relation_min_angle_deg), camera,
                    projected(marker, camera, truth), params);
   ASSERT_TRUE(e.found);
   EXPECT_EQ(e.assignment, (Assignment{0, 1, 2, 3, 4}));
@@ -171,7 +171,7 @@ TEST(LedPnp, HalfAPixelOfNoiseGivesTheErrorsTheGeometryPredicts) {
   const Transform truth = oblique_pose();
   const LedParams params;
   const auto [sigma_rad, sigma_mm] = predicted_sigmas(marker, camera, truth, 0.5);
-  const Relations relations = disposition_relations(marker, params.relation_tolerance_mm);
+  const Relations relations = disposition_relations(marker, params.relation_tolerance_mm, params.relation_min_angle_deg);
   std::mt19937 random(16);
   std::normal_distribution<double> noise(0, 0.5);
   std::vector<double> position_mm, rotation_rad;
@@ -211,7 +211,7 @@ TEST(LedPnp, TheAssignmentIsFoundAmongShuffledCandidatesAndADistractor) {
   std::vector<LedCandidate> shuffled;
   for (const int k : order) shuffled.push_back(c[k]);
   const PnpEstimate e =
-      estimate_pnp(marker, disposition_relations(marker, params.relation_tolerance_mm), camera, shuffled, params);
+      estimate_pnp(marker, disposition_relations(marker, params.relation_tolerance_mm, params.relation_min_angle_deg), camera, shuffled, params);
   ASSERT_TRUE(e.found);
   for (int led = 0; led < 5; ++led)
     EXPECT_EQ(order[e.assignment[led]], led) << marker.leds[led].name << " assigned to the distractor or another";
@@ -227,7 +227,7 @@ TEST(LedPnp, NoPoseFromAWrongMarker) {
   c[2].blob.centre_px.y -= 40;  // C 125 mm higher than it is
   c[4].blob.centre_px.x += 60;  // E far to the right
   const PnpEstimate e =
-      estimate_pnp(marker, disposition_relations(marker, params.relation_tolerance_mm), led_camera(), c, params);
+      estimate_pnp(marker, disposition_relations(marker, params.relation_tolerance_mm, params.relation_min_angle_deg), led_camera(), c, params);
   if (e.found) {
     EXPECT_LT(assigned_lights(e.assignment), 5) << "not all five";
     EXPECT_LE(e.solution.rms_px, params.pnp_max_reprojection_px);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <numbers>
 
 #include <opencv2/imgproc.hpp>
 
@@ -102,15 +103,87 @@ TEST(LedSegmentation, MeasuresADiscWhereItWasDrawn) {
 TEST(LedFilters, AContourThatFailsOnlyTheAreaLimits) {
   cv::Mat frame = dark();
   draw_light(frame, {200, 200}, 40, LedColour::red, 1.2);  // a disc 80 px across: round, far too big
+  const std::vector<Blob> big = blobs_of(frame);
+  ASSERT_EQ(big.size(), 1u);
+  EXPECT_FALSE(passes_area(big[0], kParams)) << "area " << big[0].area_px;
+  EXPECT_TRUE(passes_shape(big[0], kParams)) << "the big disc fails on its area alone";
+  // The lower limit counts pixels: with 3, two hot pixels fail and an L of three passes.
+  LedParams three = kParams;
+  three.min_area_px = 3;
   cv::Mat tiny = dark();
-  tiny.at<cv::Vec3b>(300, 300) = cv::Vec3b(255, 255, 255);  // two hot pixels: no area (nor shape)
+  tiny.at<cv::Vec3b>(300, 300) = cv::Vec3b(255, 255, 255);
   tiny.at<cv::Vec3b>(300, 301) = cv::Vec3b(255, 255, 255);
-  for (const cv::Mat& image : {frame, tiny}) {
-    const std::vector<Blob> blobs = blobs_of(image);
+  ASSERT_EQ(blobs_of(tiny).size(), 1u);
+  EXPECT_FALSE(passes_area(blobs_of(tiny)[0], three));
+  EXPECT_TRUE(passes_shape(blobs_of(tiny)[0], three)) << "two pixels side by side are round enough";
+  tiny.at<cv::Vec3b>(301, 300) = cv::Vec3b(255, 255, 255);
+  EXPECT_TRUE(passes_area(blobs_of(tiny)[0], three));
+}
+
+TEST(LedSegmentation, AContoursAreaIsItsPixels) {
+  // cv::contourArea, the area inside the path through the pixel centres, is 0 for one pixel or a line, 1 for a
+  // 2x2 square: a far light's core of a few pixels would read as nothing.
+  const auto area_of = [](const cv::Rect& r) {
+    cv::Mat frame = dark();
+    frame(r).setTo(cv::Scalar(255, 255, 255));
+    const std::vector<Blob> blobs = blobs_of(frame);
+    EXPECT_EQ(blobs.size(), 1u);
+    return blobs.empty() ? -1.0 : blobs[0].area_px;
+  };
+  EXPECT_EQ(area_of({100, 100, 1, 1}), 1);
+  EXPECT_EQ(area_of({100, 100, 2, 2}), 4);
+  EXPECT_EQ(area_of({100, 100, 3, 1}), 3);
+  EXPECT_EQ(area_of({100, 100, 7, 5}), 35);
+  cv::Mat disc = dark();
+  cv::circle(disc, {300, 300}, 9, cv::Scalar(255, 255, 255), cv::FILLED);
+  cv::Mat hsv, mask;
+  to_hsv(disc, hsv);
+  white_mask(hsv, kParams, mask);
+  EXPECT_EQ(blobs_of(disc)[0].area_px, cv::countNonZero(mask));
+  // The enclosing radius reaches the pixels' outer edges: half a pixel past their centres.
+  cv::Mat one = dark();
+  one.at<cv::Vec3b>(50, 50) = cv::Vec3b(255, 255, 255);
+  EXPECT_NEAR(blobs_of(one)[0].radius_px, 0.5, 1e-3);
+}
+
+TEST(LedFilters, TheColourIsTheNearestHueBeyondAClippedHalo) {
+  // A far light at high exposure: a core 3 px across, its glow clipped in two channels (cyan, no colour's hue)
+  // out to 5 px, its own green from there to 7 px; past that a neighbour's red, more of it, from 9 to 13 px.
+  cv::Mat frame = dark();
+  const cv::Point c(300, 300);
+  cv::circle(frame, c, 13, cv::Scalar(0, 0, 255), cv::FILLED);
+  cv::circle(frame, c, 8, dark().at<cv::Vec3b>(0, 0), cv::FILLED);
+  cv::circle(frame, c, 7, cv::Scalar(0, 255, 0), cv::FILLED);
+  cv::circle(frame, c, 5, cv::Scalar(255, 255, 0), cv::FILLED);
+  cv::circle(frame, c, 1, cv::Scalar(255, 255, 255), cv::FILLED);
+  cv::Mat hsv;
+  to_hsv(frame, hsv);
+  const std::vector<Blob> blobs = blobs_of(frame);
+  ASSERT_EQ(blobs.size(), 1u);
+  LedParams paper_circle = kParams;
+  paper_circle.colour_reach_px = 0;
+  EXPECT_FALSE(predominant_colour(colour_counts(hsv, blobs[0], paper_circle), paper_circle).has_value())
+      << "3 x the core's radius holds only the clipped cyan";
+  const auto counts = colour_counts(hsv, blobs[0], kParams);
+  EXPECT_EQ(predominant_colour(counts, kParams), LedColour::green);
+  EXPECT_EQ(counts[0], 0) << "the search stops where green first has its pixels, short of the red";
+  LedParams wide = kParams;
+  wide.colour_radius_factor = 10;  // the paper's circle alone, this wide, takes in the red and loses the light
+  wide.colour_reach_px = 0;
+  EXPECT_EQ(predominant_colour(colour_counts(hsv, blobs[0], wide), wide), LedColour::red);
+}
+
+TEST(LedFilters, AThreePixelLineIsALightAndAFourPixelLineAStreak) {
+  // The least a light 1-2 px across clips to is 3 px in a line (0.42 of its enclosing circle); 4 px in a line
+  // (0.32) is the shortest streak. Both pass the area limits.
+  for (const int length : {3, 4}) {
+    cv::Mat frame = dark();
+    frame(cv::Rect(100, 100, length, 1)).setTo(cv::Scalar(255, 255, 255));
+    const std::vector<Blob> blobs = blobs_of(frame);
     ASSERT_EQ(blobs.size(), 1u);
-    EXPECT_FALSE(passes_area(blobs[0], kParams)) << "area " << blobs[0].area_px;
+    EXPECT_TRUE(passes_area(blobs[0], kParams));
+    EXPECT_EQ(passes_shape(blobs[0], kParams), length == 3) << length << " px: " << blobs[0].area_px;
   }
-  EXPECT_TRUE(passes_shape(blobs_of(frame)[0], kParams)) << "the big disc fails on its area alone";
 }
 
 TEST(LedFilters, AContourThatFailsOnlyTheShapeFilter) {
@@ -206,7 +279,7 @@ std::vector<LedCandidate> candidates_of(const LedMarker& marker, const Transform
 const Transform kFacing{Eigen::Quaterniond::Identity(), {0, 150, 1500}};
 
 TEST(LedDisposition, RelationsComeFromTheMarker) {
-  const Relations r = disposition_relations(default_led_marker(), 20);
+  const Relations r = disposition_relations(default_led_marker(), 20, 0);
   // B (blue, -100, 0) and D (red, 100, 0): D right of B, no vertical relation (same y).
   EXPECT_EQ(r[1][3].right, 1);
   EXPECT_EQ(r[1][3].below, 0);
@@ -216,20 +289,50 @@ TEST(LedDisposition, RelationsComeFromTheMarker) {
   // C (0, -90) is above A (-60) by 30 mm, more than the tolerance; E (200, -60) level with A.
   EXPECT_EQ(r[0][2].below, -1);
   EXPECT_EQ(r[0][4].below, 0);
-  EXPECT_EQ(disposition_relations(default_led_marker(), 40)[0][2].below, 0) << "30 mm is within 40";
+  EXPECT_EQ(disposition_relations(default_led_marker(), 40, 0)[0][2].below, 0) << "30 mm is within 40";
+  // A and C lie on a line 8.5 degrees from level (30 mm down over 200 across), A and B 31 degrees (60 over 100):
+  // at a 20 degree minimum A-C keeps only its left/right relation, A-B both.
+  const Relations steep = disposition_relations(default_led_marker(), 20, 20);
+  EXPECT_EQ(steep[0][2].below, 0);
+  EXPECT_EQ(steep[0][2].right, 1);
+  EXPECT_EQ(steep[0][1].below, 1);
+  EXPECT_EQ(steep[0][1].right, 1);
+  EXPECT_EQ(disposition_relations(default_led_marker(), 20, 32)[0][1].below, 0) << "31 degrees is under 32";
+}
+
+TEST(LedDisposition, TheDefaultsKeepTheMarkerRolledTenDegreesAndStillRejectTheReflection) {
+  // Rolled 10 degrees (clockwise in the image) C drops below A's level: A-C's 30 mm step flips, which the
+  // default minimum angle leaves out, while the mirror image still breaks A-B's and D-E's steeper relations.
+  const LedMarker marker = default_led_marker();
+  const LedParams defaults;
+  const Relations relations =
+      disposition_relations(marker, defaults.relation_tolerance_mm, defaults.relation_min_angle_deg);
+  const Transform rolled{Eigen::Quaterniond(Eigen::AngleAxisd(10 * std::numbers::pi / 180, Eigen::Vector3d::UnitZ())),
+                         {0, 150, 1500}};
+  const std::vector<LedCandidate> real = candidates_of(marker, rolled);
+  ASSERT_GT(real[2].blob.centre_px.y, real[0].blob.centre_px.y) << "C is below A in the image";
+  EXPECT_EQ(identify(marker, relations, real, 2000), (Assignment{0, 1, 2, 3, 4}));
+  EXPECT_EQ(assigned_lights(identify(marker, disposition_relations(marker, 20, 0), real, 2000)), 4)
+      << "with every relation kept, one of A, C, E is lost";
+  std::vector<LedCandidate> mirrored;
+  for (LedCandidate c : real) {
+    c.blob.centre_px.y = 2 * (real[2].blob.centre_px.y - 100) - c.blob.centre_px.y;
+    mirrored.push_back(c);
+  }
+  EXPECT_EQ(assigned_lights(identify(marker, relations, mirrored, 2000)), 0);
 }
 
 TEST(LedDisposition, IdentifiesTheMarkerWhateverTheCandidatesOrder) {
   const LedMarker marker = default_led_marker();
   std::vector<LedCandidate> candidates = candidates_of(marker, kFacing);
   std::reverse(candidates.begin(), candidates.end());
-  const Assignment a = identify(marker, disposition_relations(marker, 20), candidates, 2000);
+  const Assignment a = identify(marker, disposition_relations(marker, 20, 0), candidates, 2000);
   EXPECT_EQ(a, (Assignment{4, 3, 2, 1, 0}));
 }
 
 TEST(LedDisposition, ASurfaceReflectionIsRejected) {
   const LedMarker marker = default_led_marker();
-  const Relations relations = disposition_relations(marker, 20);
+  const Relations relations = disposition_relations(marker, 20, 0);
   std::vector<LedCandidate> real = candidates_of(marker, kFacing);
   // The water surface 100 px above the highest light, C: the mirror image lies above it, upside down.
   std::vector<LedCandidate> mirrored;
@@ -253,7 +356,7 @@ TEST(LedDisposition, AFourLightSquareFromItsFile) {
                    "  - {name: BR, color: blue, diameter_mm: 10, position_mm: [100, 100, 0]}\n"
                    "pairs: [[TL, TR], [TL, BL], [TR, BR], [BL, BR]]\n");
   const LedMarker square = load_led_marker(dir / "square.yml");
-  const Relations relations = disposition_relations(square, 20);
+  const Relations relations = disposition_relations(square, 20, 0);
   std::vector<LedCandidate> candidates = candidates_of(square, kFacing);
   std::swap(candidates[1], candidates[2]);  // the two greens in the other order
   EXPECT_EQ(identify(square, relations, candidates, 2000), (Assignment{0, 2, 1, 3}))

@@ -19,13 +19,17 @@ struct LedParams {
   int white_v_min = 220;
   int white_s_max = 70;
 
-  // II.F area limits, contour area in px: a 10 mm emitter at 4 m is about 1 px across, but its saturated glow a
-  // few; 3 px keeps the single hot pixels of sensor noise out. 2000 px is a glow 50 px across, nearer than 0.3 m.
-  double min_area_px = 3;
+  // II.F area limits, the contour's pixels: a 10 mm emitter at 4 m is about 1 px across and its clipped core 1-4
+  // px (led-pool and led-surface at 3-4 m: the smallest core 1 px in 2 of 352 frames, 2 px in 31), so every core
+  // passes; a hot pixel of sensor noise has no halo and fails the colour check. 2000 px is a core 50 px across,
+  // nearer than 0.3 m.
+  double min_area_px = 1;
   double max_area_px = 2000;
-  // II.F shape: contour area over its minimum enclosing circle's. A rasterised disc of 2-3 px gives ~0.6, a
-  // larger one over 0.8; sun rays and glints on the surface are streaks well under 0.5.
-  double min_circularity = 0.5;
+  // II.F shape: the contour's pixels over its minimum enclosing circle's area (the circle round the pixels
+  // themselves, not their centres). A disc of any size gives 0.65-1; a core of 3 px in a line, the least a light
+  // 1-2 px across clips to (led-pool and led-surface at 2-3 m, the lowest there), 0.42; a line of 4 px 0.32, and
+  // sun rays and glints on the surface are longer streaks, well under that.
+  double min_circularity = 0.4;
   // II.F noise: a contour survives when within this of a contour seen in the last history_frames frames. At
   // 25 fps a vehicle crossing at 0.5 m/s at 1 m moves ~10 px a frame; 40 px leaves room for its turns.
   double max_jump_px = 40;
@@ -39,10 +43,24 @@ struct LedParams {
   int colour_v_min = 60;
   double colour_radius_factor = 3;
   int colour_min_px = 4;
+  // ... and when that circle holds too few, it grows a pixel at a time up to this much farther, to the first
+  // radius where a colour has colour_min_px. The glow's width does not scale with the core: its hue shows only
+  // where it falls below the clip level, past the fringe where its second channel clips too, and a far light's
+  // core is 1-2 px across. On led-pool and led-surface the hue lies at most 4.3 px past the paper's circle (at
+  // 1-2 m, the fringe), within 1.2 at 2-4 m; the glow model (host/sim, the lens' 2 px plus the water's 1.2 px/m:
+  // 6.8 px at 4 m) puts it about one e-folding farther at one stop more exposure. 8 is that: see
+  // docs/led-monocular.md, which says this default was set knowing led-high-exposure needs 7.
+  double colour_reach_px = 8;
 
   // II.I disposition: two lights are left/right (above/below) of each other when their marker x (y) differ by
   // more than this; a smaller difference makes no relation. 20 mm keeps the default marker's 30 mm steps.
   double relation_tolerance_mm = 20;
+  // ... and when the line between them is at least this steep against the other axis (a vertical relation: this
+  // far from the horizontal). Perspective and roll turn such a line in the image: on led-pool and led-surface the
+  // default marker's lines 8.5 degrees from level (A-C, C-E) swap above/below at 1-2 m with the marker yawed and
+  // off the axis, those at 11 degrees (A-D, B-E) come within 1.5 degrees of it, those at 31 and more stay 21
+  // degrees clear; 20 keeps the steep ones, which alone tell a surface reflection, and drops the rest.
+  double relation_min_angle_deg = 20;
 
   // II.L velocities: the first-order low-pass after the derivative, its time constant. 0.2 s = 5 frames.
   double velocity_time_constant_s = 0.2;

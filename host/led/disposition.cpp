@@ -1,7 +1,9 @@
 #include "host/led/disposition.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace dualeye::led {
 namespace {
@@ -75,26 +77,41 @@ class Search {
   long visits_ = 0;
 };
 
-double spread(const std::vector<LedCandidate>& candidates, const Assignment& assignment) {
-  const cv::Point2d centre = image_centroid(candidates, assignment);
-  double sum = 0;
-  for (const int c : assignment)
-    if (c >= 0) {
-      const cv::Point2d d = candidates[c].blob.centre_px - centre;
-      sum += d.dot(d);
-    }
-  return sum / assigned_lights(assignment);
+// How unequally the identified pairs are scaled from the marker to the image: the coefficient of variation of
+// their px per mm. The marker's own lights agree within the cosine of its tilt; a candidate that is not the light
+// it stands for (a white spot where three halos overlap, between the lights; a reflection; a distractor) stretches
+// or shrinks its pairs against the others.
+double scale_spread(const LedMarker& marker, const std::vector<LedCandidate>& candidates,
+                    const Assignment& assignment) {
+  double sum = 0, sum2 = 0;
+  int n = 0;
+  for (const int p : identified_pairs(marker, assignment)) {
+    const auto [i, j] = marker.pairs[p];
+    const double scale =
+        cv::norm(candidates[assignment[i]].blob.centre_px - candidates[assignment[j]].blob.centre_px) /
+        marker.pair_length_mm(p);
+    sum += scale;
+    sum2 += scale * scale;
+    ++n;
+  }
+  const double mean = sum / n;
+  return std::sqrt(std::max(0.0, sum2 / n - mean * mean)) / mean;
 }
 
 }  // namespace
 
-Relations disposition_relations(const LedMarker& marker, double tolerance_mm) {
+Relations disposition_relations(const LedMarker& marker, double tolerance_mm, double min_angle_deg) {
+  const double min_slope = std::tan(min_angle_deg * std::numbers::pi / 180);
+  // Along one axis, a difference beyond the tolerance and steep enough against the other axis's difference.
+  const auto relation = [&](double along, double across) {
+    return std::abs(along) >= min_slope * std::abs(across) ? sign_beyond(along, tolerance_mm) : 0;
+  };
   const std::size_t n = marker.leds.size();
   Relations relations(n, std::vector<Relation>(n));
   for (std::size_t a = 0; a < n; ++a)
     for (std::size_t b = 0; b < n; ++b) {
       const Eigen::Vector3d d = marker.leds[b].position_mm - marker.leds[a].position_mm;
-      relations[a][b] = {sign_beyond(d.x(), tolerance_mm), sign_beyond(d.y(), tolerance_mm)};
+      relations[a][b] = {relation(d.x(), d.y()), relation(d.y(), d.x())};
     }
   return relations;
 }
@@ -134,7 +151,7 @@ Assignment identify(const LedMarker& marker, const Relations& relations, const s
   for_each_assignment(marker, relations, candidates, kMinPaperLights, max_visits, [&](const Assignment& a) {
     const int lights = assigned_lights(a);
     if (lights < best_lights) return;
-    const double s = spread(candidates, a);
+    const double s = scale_spread(marker, candidates, a);
     if (lights > best_lights || s < best_spread) {
       best = a;
       best_lights = lights;

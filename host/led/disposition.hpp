@@ -21,9 +21,14 @@ struct Relation {
   int right = 0, below = 0;
 };
 
-// relations[a][b] for every two lights; relations[b][a] is its negation.
+// relations[a][b] for every two lights; relations[b][a] is its negation. A relation along one axis needs the
+// lights' difference along it beyond tolerance_mm and their line at least min_angle_deg from the other axis:
+// the image turns and shears a line between two lights (the marker's roll; perspective, when the marker is yawed
+// and off the optical axis, scales its near side up), so two lights nearly level (A and C of the default
+// marker, 30 mm apart in y over 200 in x, 8.5 degrees) swap above/below in the image where lights on a steeper
+// line keep theirs.
 using Relations = std::vector<std::vector<Relation>>;
-Relations disposition_relations(const LedMarker& marker, double tolerance_mm);
+Relations disposition_relations(const LedMarker& marker, double tolerance_mm, double min_angle_deg);
 
 // candidate_of_led[i]: the index in the candidates of light i, or -1 when the light is not found.
 using Assignment = std::vector<int>;
@@ -43,9 +48,11 @@ long for_each_assignment(const LedMarker& marker, const Relations& relations,
                          const std::vector<LedCandidate>& candidates, int min_lights, long max_visits,
                          const std::function<void(const Assignment&)>& visit);
 
-// The paper's choice among the assignments: the most lights, then the most compact (the least mean squared
-// image distance of its candidates from their centroid, which a reflection or a distractor far away loses),
-// with at least 3 lights and one pair. Empty (no light assigned) when there is none.
+// The paper's choice among the assignments: the most lights, then the one whose identified pairs are scaled most
+// alike from the marker to the image (the least coefficient of variation of their px per mm: eq 2's distances
+// agree), with at least 3 lights and one pair. A white spot where the halos of three lights overlap (high
+// exposure at 3-4 m), a reflection or a distractor standing for a light stretches its pairs against the others.
+// Empty (no light assigned) when there is none.
 inline constexpr int kMinPaperLights = 3;
 Assignment identify(const LedMarker& marker, const Relations& relations, const std::vector<LedCandidate>& candidates,
                     long max_visits);

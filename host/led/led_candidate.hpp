@@ -11,8 +11,8 @@ namespace dualeye::led {
 // One white contour, in the undistorted image (px; x right, y down).
 struct Blob {
   cv::Point2d centre_px;  // the contour's centroid (its moments), where the light is
-  double radius_px = 0;   // its minimum enclosing circle's
-  double area_px = 0;     // the contour's own area (cv::contourArea)
+  double radius_px = 0;   // its pixels' minimum enclosing circle's (their centres' circle, grown by half a pixel)
+  double area_px = 0;     // its pixels, holes included (the region the outer contour bounds)
 };
 
 struct LedCandidate {

@@ -17,7 +17,8 @@ const LedParams& validated(const LedParams& params) {
 
 LedPipeline::LedPipeline(const CameraIntrinsics& camera, LedMarker marker, const LedParams& params)
     : camera_(camera), marker_(std::move(marker)), params_(validated(params)),
-      relations_(disposition_relations(marker_, params.relation_tolerance_mm)), undistortion_(camera),
+      relations_(disposition_relations(marker_, params.relation_tolerance_mm, params.relation_min_angle_deg)),
+      undistortion_(camera),
       noise_(params), velocity_(params.velocity_time_constant_s) {}
 
 void LedPipeline::detect(const cv::Mat& bgr) {
@@ -25,14 +26,20 @@ void LedPipeline::detect(const cv::Mat& bgr) {
   to_hsv(undistorted_, hsv_);
   white_mask(hsv_, params_, mask_);
   find_contours(mask_, contours_);
-  blobs_.clear();
+  stages_.contours.clear();
+  stages_.area.clear();
+  stages_.shape.clear();
   for (const Contour& contour : contours_) {
     const Blob blob = measure(contour);
-    if (passes_area(blob, params_) && passes_shape(blob, params_)) blobs_.push_back(blob);
+    stages_.contours.push_back(blob);
+    if (!passes_area(blob, params_)) continue;
+    stages_.area.push_back(blob);
+    if (passes_shape(blob, params_)) stages_.shape.push_back(blob);
   }
-  noise_.apply(blobs_);
+  stages_.noise = stages_.shape;
+  noise_.apply(stages_.noise);
   candidates_.clear();
-  for (const Blob& blob : blobs_)
+  for (const Blob& blob : stages_.noise)
     if (const auto colour = predominant_colour(colour_counts(hsv_, blob, params_), params_))
       candidates_.push_back({blob, *colour});
 }

@@ -37,6 +37,12 @@ struct LedEstimate {
   Assignment assignment;  // candidate of each light, -1 where none
 };
 
+// One frame's blobs through the filters (II.F), in the undistorted image: those measured and those that passed
+// each filter in turn.
+struct LedStages {
+  std::vector<Blob> contours, area, shape, noise;
+};
+
 class LedPipeline {
  public:
   // `camera`: the calibration with the frames' size set (check_image_size). std::invalid_argument naming the
@@ -49,6 +55,9 @@ class LedPipeline {
   // This frame's candidates (after every filter, in the undistorted image), for inspection and tests.
   const std::vector<LedCandidate>& candidates() const { return candidates_; }
   const cv::Mat& undistorted() const { return undistorted_; }
+  // This frame's white mask and its blobs step by step, for the diagnostics (where a light is lost).
+  const cv::Mat& white() const { return mask_; }
+  const LedStages& stages() const { return stages_; }
 
  private:
   void detect(const cv::Mat& bgr);
@@ -64,7 +73,7 @@ class LedPipeline {
   // Per-frame buffers, kept across frames.
   cv::Mat undistorted_, hsv_, mask_;
   std::vector<Contour> contours_;
-  std::vector<Blob> blobs_;
+  LedStages stages_;
   std::vector<LedCandidate> candidates_;
 };
 

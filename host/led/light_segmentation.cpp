@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <numbers>
+#include <numeric>
 
 #include <opencv2/imgproc.hpp>
 
@@ -18,13 +20,33 @@ void find_contours(const cv::Mat& mask, std::vector<Contour>& contours) {
   cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
 }
 
+namespace {
+
+// The pixels on the contour's closed path, its vertices included: an edge from (x0, y0) to (x1, y1) passes
+// through gcd(|dx|, |dy|) of them past its start (CHAIN_APPROX_SIMPLE keeps only horizontal, vertical and
+// diagonal runs, whose every step is a pixel).
+double boundary_pixels(const Contour& contour) {
+  double n = 0;
+  for (std::size_t i = 0; i < contour.size(); ++i) {
+    const cv::Point d = contour[(i + 1) % contour.size()] - contour[i];
+    n += std::gcd(std::abs(d.x), std::abs(d.y));
+  }
+  return n;
+}
+
+}  // namespace
+
 Blob measure(const Contour& contour) {
   Blob blob;
   cv::Point2f centre;
   float radius = 0;
   cv::minEnclosingCircle(contour, centre, radius);
-  blob.radius_px = radius;
-  blob.area_px = cv::contourArea(contour);
+  // The contour runs through the centres of its outermost pixels, and each pixel reaches half a pixel further.
+  blob.radius_px = radius + 0.5;
+  // cv::contourArea is the area inside the path through the pixel centres: 0 for a core of one pixel or a
+  // line, 1 for a 2x2 square, about a core's perimeter / 2 short of its pixels at any size, which is most of a
+  // far light's few. Pick's theorem gives the pixels themselves, inside the path and on it: A + B / 2 + 1.
+  blob.area_px = cv::contourArea(contour) + boundary_pixels(contour) / 2 + 1;
   const cv::Moments m = cv::moments(contour);
   // A contour of one pixel or one line has no area: its enclosing circle's centre is the best there is.
   blob.centre_px = m.m00 > 0 ? cv::Point2d(m.m10 / m.m00, m.m01 / m.m00) : cv::Point2d(centre);
@@ -59,8 +81,11 @@ std::array<int, 3> colour_counts(const cv::Mat& hsv, const Blob& blob, const Led
   // A lookup per hue: 180 entries, so each pixel costs a comparison pair and one load.
   std::array<signed char, 180> class_of{};
   for (int h = 0; h < 180; ++h) class_of[h] = static_cast<signed char>(hue_class(h, params.hue_half_width_deg));
-  std::array<int, 3> counts{};
-  const double r = params.colour_radius_factor * std::max(blob.radius_px, 0.5);
+  // Ring 0 is the paper's circle; ring k the k-th pixel of growth past it.
+  const double r0 = params.colour_radius_factor * blob.radius_px;
+  const int rings = static_cast<int>(std::ceil(params.colour_reach_px)) + 1;
+  const double r = r0 + params.colour_reach_px;
+  std::vector<std::array<int, 3>> per_ring(rings, std::array<int, 3>{});
   const int x0 = std::max(0, static_cast<int>(std::floor(blob.centre_px.x - r)));
   const int x1 = std::min(hsv.cols - 1, static_cast<int>(std::ceil(blob.centre_px.x + r)));
   const int y0 = std::max(0, static_cast<int>(std::floor(blob.centre_px.y - r)));
@@ -70,12 +95,22 @@ std::array<int, 3> colour_counts(const cv::Mat& hsv, const Blob& blob, const Led
     const double dy = y - blob.centre_px.y;
     for (int x = x0; x <= x1; ++x) {
       const double dx = x - blob.centre_px.x;
-      if (dx * dx + dy * dy > r * r) continue;
+      const double d2 = dx * dx + dy * dy;
+      if (d2 > r * r) continue;
       const cv::Vec3b& p = row[x];
       if (p[1] < params.colour_s_min || p[2] < params.colour_v_min) continue;
       const int c = class_of[std::min<int>(p[0], 179)];
-      if (c >= 0) ++counts[c];
+      if (c < 0) continue;
+      const int ring = d2 <= r0 * r0 ? 0 : std::min(rings - 1, static_cast<int>(std::ceil(std::sqrt(d2) - r0)));
+      ++per_ring[ring][c];
     }
+  }
+  // Outward from the core until a colour has colour_min_px: the nearest hue is the light's own, a neighbour's
+  // glow lies farther out (the halos of the default marker's lights 14 px apart at 4 m overlap).
+  std::array<int, 3> counts{};
+  for (const auto& ring : per_ring) {
+    for (int c = 0; c < 3; ++c) counts[c] += ring[c];
+    if (*std::max_element(counts.begin(), counts.end()) >= params.colour_min_px) break;
   }
   return counts;
 }

@@ -36,8 +36,9 @@ bool passes_shape(const Blob& blob, const LedParams& params);
 
 // II.G: the pixels of the red, green and blue masks (hue within hue_half_width_deg of 0, 120, 240 degrees, S >=
 // colour_s_min, V >= colour_v_min) inside the circle of colour_radius_factor x the blob's radius around its
-// centre, in LedColour's order. Counted on the HSV image directly, inside the circle's box only, so that no
-// full-frame mask is built per colour.
+// centre, in LedColour's order; when no colour has colour_min_px there, inside the circle grown a pixel at a
+// time (up to colour_reach_px) to the first radius where one has. Counted on the HSV image directly, inside the
+// circle's box only, so that no full-frame mask is built per colour.
 std::array<int, 3> colour_counts(const cv::Mat& hsv, const Blob& blob, const LedParams& params);
 
 // The colour with the most pixels; none when that count is under colour_min_px (the paper's "no predominant
