@@ -10,6 +10,10 @@ endforeach()
 # The tracker against the feature-based baseline (host/baseline/) on rendered sequences: a plain program.
 add_executable(bench_robustness bench_robustness.cpp realism_matrix.cpp)
 target_link_libraries(bench_robustness PRIVATE dualeye_host)
+# Paper 004's LED pipeline on the rendered LED sequences, both methods: the matrix and the timing of
+# docs/led-monocular.md (a plain program, like bench_robustness).
+add_executable(bench_ledtrack bench_ledtrack.cpp)
+target_link_libraries(bench_ledtrack PRIVATE dualeye_host)
 # The figure of docs/tracking.md's lighting adaptation section (a plain program, like bench_robustness).
 add_executable(adaptation_figure adaptation_figure.cpp)
 target_link_libraries(adaptation_figure PRIVATE dualeye_host)

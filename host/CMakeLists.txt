@@ -9,7 +9,7 @@
 #   dualeye_dock      the closed docking loop and its outputs                                  -> sim, io
 #   dualeye_perf      the bench frame and `dualeye bench`'s headline set                       -> sim, io
 #   dualeye_hil       the simulator as a live vehicle: UDP commands in, RTP camera streams out -> dock, io, net
-#   dualeye_analysis  fullsearch and gasweep                                                   -> sim, io
+#   dualeye_analysis  fullsearch, gasweep, the LED pipeline scored on rendered sequences       -> sim, io, led
 #   dualeye_baseline  the blob-triangulation baseline the tracker is measured against          -> engine internals
 #   dualeye_net       UDP endpoints and sockets                                                -> the C++ library alone
 #   dualeye_mavlink   MAVLink 2 for ArduSub: CRC, messages, frames, the dock pose and its stream  -> net, Eigen, core
@@ -33,7 +33,7 @@ dualeye_host_library(dualeye_sim sim dualeye_internal dualeye_opencv)
 dualeye_host_library(dualeye_dock dock dualeye_sim dualeye_io Threads::Threads)
 dualeye_host_library(dualeye_hil hil dualeye_dock dualeye_io dualeye_net)
 dualeye_host_library(dualeye_perf perf dualeye_sim dualeye_io Threads::Threads)
-dualeye_host_library(dualeye_analysis analysis dualeye_sim dualeye_io)
+dualeye_host_library(dualeye_analysis analysis dualeye_sim dualeye_io dualeye_led)
 dualeye_host_library(dualeye_baseline baseline dualeye_internal dualeye_opencv)
 # net and mavlink stand outside the engine and OpenCV, so the MAVLink driver plug-in (plugins/mavlink_driver)
 # links them into its shared library. mavlink takes only to_rpy_deg from the
