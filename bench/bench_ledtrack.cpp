@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <numeric>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -118,29 +119,30 @@ void timing(std::uint64_t seed) {
   cv::setNumThreads(1);
   std::printf(
       "One thread (cv::setNumThreads(1)), every frame of each condition's 600 in order, rendering excluded: "
-      "the mean and the slowest frame of LedPipeline::process, ms.\n\n");
-  std::printf("| condition | method | mean (ms) | slowest (ms) | frames/s |\n|---|---|---|---|---|\n");
+      "the mean, the 95th percentile and the slowest frame of LedPipeline::process, ms.\n\n");
+  std::printf(
+      "| condition | method | mean (ms) | p95 (ms) | slowest (ms) | frames/s (mean) |\n|---|---|---|---|---|---|\n");
   for (const sim::LedCondition& c : sim::led_conditions()) {
     const sim::LedSequence sequence(c);
     std::vector<cv::Mat> frames;
     for (int k = 0; k < sequence.frames(); ++k) frames.push_back(sequence.render(k, seed));
     for (const led::LedParams& p : methods()) {
       led::LedPipeline pipeline(c.scene.camera, c.scene.marker, p);
-      double total = 0, worst = 0;
+      std::vector<double> ms;
       int identified = 0;
       for (int k = 0; k < sequence.frames(); ++k) {
         const auto start = std::chrono::steady_clock::now();
         identified += pipeline.process(frames[k], k / c.fps).identified ? 1 : 0;
-        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-        total += ms;
-        worst = std::max(worst, ms);
+        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
       }
       if (identified == 0) {
         std::fprintf(stderr, "bench_ledtrack: %s %s identified nothing\n", c.name.c_str(), p.method.c_str());
         std::exit(1);
       }
-      const double mean = total / sequence.frames();
-      std::printf("| %s | %s | %.2f | %.2f | %.0f |\n", c.name.c_str(), p.method.c_str(), mean, worst, 1000 / mean);
+      const double mean = std::accumulate(ms.begin(), ms.end(), 0.0) / static_cast<double>(ms.size());
+      std::sort(ms.begin(), ms.end());
+      std::printf("| %s | %s | %.2f | %.2f | %.2f | %.0f |\n", c.name.c_str(), p.method.c_str(), mean,
+                  ms[ms.size() * 95 / 100], ms.back(), 1000 / mean);
     }
   }
 }

@@ -2,7 +2,7 @@
 # Regenerates the measured tables of docs/results/, one file per table, each stamped with the command that made
 # it, the commit it ran on and the machine, so that design docs quote no number that a command cannot remake.
 # Usage: scripts/results.sh NAME...   (after scripts/build.sh)
-#   NAME: robustness realism accuracy polish acquisition docking loop_cost
+#   NAME: robustness realism accuracy polish acquisition docking loop_cost led
 #   DOCK_RUNS=N sets the docking sweep's seeds per scenario (default 4; the papers' laws get as many).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -170,10 +170,28 @@ print(f"{len(rows)} frames of 33.3 ms: {summary['sim_time_s']:.1f} s simulated i
 EOF
 }
 
-[ $# -gt 0 ] || { echo "usage: scripts/results.sh robustness|realism|accuracy|polish|acquisition|docking|loop_cost ..." >&2; exit 2; }
+# Paper 004's LED pipeline on the five rendered LED conditions, both methods (bench_ledtrack prints its own
+# markdown; docs/led-monocular.md's "Measured" says which conditions chose the defaults): sensor noise seed 1 (led-pool
+# and led-surface chose the defaults on it), seed 2 (chose nothing), then the time per frame on one thread.
+led() {
+  stamp led "Paper 004's LED pipeline on the rendered LED sequences"
+  echo "## Sensor noise seed 1"
+  echo
+  build/bench/bench_ledtrack matrix 1
+  echo
+  echo "## Sensor noise seed 2"
+  echo
+  build/bench/bench_ledtrack matrix 2
+  echo
+  echo "## Time per frame"
+  echo
+  build/bench/bench_ledtrack time 1
+}
+
+[ $# -gt 0 ] || { echo "usage: scripts/results.sh robustness|realism|accuracy|polish|acquisition|docking|loop_cost|led ..." >&2; exit 2; }
 for name in "$@"; do
   case $name in
-    robustness | realism | accuracy | polish | acquisition | docking | loop_cost) "$name" >"$work/$name.md" ;;
+    robustness | realism | accuracy | polish | acquisition | docking | loop_cost | led) "$name" >"$work/$name.md" ;;
     *) echo "scripts/results.sh: unknown table '$name'" >&2; exit 2 ;;
   esac
   mv "$work/$name.md" "docs/results/$name.md"
