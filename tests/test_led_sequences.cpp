@@ -2,7 +2,8 @@
 // the two conditions that hold everything the pipeline filters against at once, the water surface's reflections,
 // sun rays and distractor lights, a stop under and a stop over the default exposure, every frame of the 24 s path
 // at 1-4 m with yaw to 30 deg. Sensor noise seed 2, which none of the defaults was chosen on (they were chosen on
-// led-pool and led-surface with seed 1). Per condition: the marker identified on >= 95 % of the frames with every
+// led-pool and led-surface with seed 1, but for led.colour_reach_px, set knowing led-high-exposure's seed 1 needs
+// 7 px: docs/led-monocular.md, "Measured"). Per condition: the marker identified on >= 95 % of the frames with every
 // light, overall and at 1-2, 2-3 and 3-4 m; no pose on a frame without it; pnp's median position error within 2 %
 // of the range and no more than paper's; paper's error growing with the marker's yaw. bench/bench_ledtrack runs
 // all five conditions.
