@@ -16,6 +16,11 @@
 namespace dualeye::led {
 namespace {
 
+// The disposition relations the pipeline derives from the params.
+Relations relations_of(const LedMarker& marker, const LedParams& params) {
+  return disposition_relations(marker, params.relation_tolerance_mm, params.relation_min_angle_deg);
+}
+
 using test::led_camera;
 constexpr double kPi = std::numbers::pi;
 
@@ -130,8 +135,7 @@ TEST(LedPnp, NoiseFreeProjectionsGiveThePose) {
   const Transform truth = oblique_pose();
   const LedParams params;
   const PnpEstimate e =
-      estimate_pnp(marker, disposition_relations(marker, params.relation_tolerance_mm, params.relation_min_angle_deg), camera,
-                   projected(marker, camera, truth), params);
+      estimate_pnp(marker, relations_of(marker, params), camera, projected(marker, camera, truth), params);
   ASSERT_TRUE(e.found);
   EXPECT_EQ(e.assignment, (Assignment{0, 1, 2, 3, 4}));
   EXPECT_LT((e.solution.T_cam_marker.translation_mm - truth.translation_mm).norm(), 1e-3);
@@ -171,7 +175,7 @@ TEST(LedPnp, HalfAPixelOfNoiseGivesTheErrorsTheGeometryPredicts) {
   const Transform truth = oblique_pose();
   const LedParams params;
   const auto [sigma_rad, sigma_mm] = predicted_sigmas(marker, camera, truth, 0.5);
-  const Relations relations = disposition_relations(marker, params.relation_tolerance_mm, params.relation_min_angle_deg);
+  const Relations relations = relations_of(marker, params);
   std::mt19937 random(16);
   std::normal_distribution<double> noise(0, 0.5);
   std::vector<double> position_mm, rotation_rad;
@@ -210,8 +214,7 @@ TEST(LedPnp, TheAssignmentIsFoundAmongShuffledCandidatesAndADistractor) {
   const std::vector<int> order{5, 3, 0, 4, 1, 2};  // candidate k of the shuffled list is c[order[k]]
   std::vector<LedCandidate> shuffled;
   for (const int k : order) shuffled.push_back(c[k]);
-  const PnpEstimate e =
-      estimate_pnp(marker, disposition_relations(marker, params.relation_tolerance_mm, params.relation_min_angle_deg), camera, shuffled, params);
+  const PnpEstimate e = estimate_pnp(marker, relations_of(marker, params), camera, shuffled, params);
   ASSERT_TRUE(e.found);
   for (int led = 0; led < 5; ++led)
     EXPECT_EQ(order[e.assignment[led]], led) << marker.leds[led].name << " assigned to the distractor or another";
@@ -226,8 +229,7 @@ TEST(LedPnp, NoPoseFromAWrongMarker) {
   std::vector<LedCandidate> c = projected(marker, led_camera(), {Eigen::Quaterniond::Identity(), {0, 0, 1500}});
   c[2].blob.centre_px.y -= 40;  // C 125 mm higher than it is
   c[4].blob.centre_px.x += 60;  // E far to the right
-  const PnpEstimate e =
-      estimate_pnp(marker, disposition_relations(marker, params.relation_tolerance_mm, params.relation_min_angle_deg), led_camera(), c, params);
+  const PnpEstimate e = estimate_pnp(marker, relations_of(marker, params), led_camera(), c, params);
   if (e.found) {
     EXPECT_LT(assigned_lights(e.assignment), 5) << "not all five";
     EXPECT_LE(e.solution.rms_px, params.pnp_max_reprojection_px);
