@@ -125,9 +125,8 @@ TEST(DockCli, UnknownEstimatorIsAUsageError) {
 // The same scenario and seed with the LED pipeline: summary.json names it, run.csv has its estimate and the truth.
 TEST(DockCli, LedEstimatorRunNamesItselfAndFillsTheEstimate) {
   ScratchDir dir("dock-cli-led");
-  write_text(dir / "led.yml", "led: {min_area_px: 1}\n");  // bench/led-dock.yml's: the cores at 2.5-3.5 m
-  const auto r = run_dualeye("dock --scenario led-regulate-0 --estimator led-pnp --duration 1 --config '" +
-                             (dir / "led.yml") + "' --out '" + dir.path().string() + "'");
+  const auto r = run_dualeye("dock --scenario led-regulate-0 --estimator led-pnp --duration 1 --out '" +
+                             dir.path().string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string summary = read_text(dir / "summary.json");
   EXPECT_NE(summary.find("\"estimator\": \"led-pnp\""), std::string::npos) << summary;

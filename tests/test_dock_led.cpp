@@ -18,12 +18,9 @@
 namespace dualeye::dock {
 namespace {
 
-// The LED pipeline's default area limit (3 px) drops the 1-2 px cores of the lights at 2.5-3.5 m on this
-// camera (docs/led-monocular.md, "In the loop"); 1 px is what bench/led-dock.yml runs with.
 DockSettings led_settings(const std::string& estimator, std::uint64_t seed, double duration_s) {
   DockSettings settings;
   settings.estimator = estimator;
-  settings.led.min_area_px = 1;
   settings.seed = seed;
   settings.duration_s = duration_s;
   return settings;
@@ -45,9 +42,11 @@ double mean_regulation_mm(const std::vector<DockFrame>& rows, double from_s) {
   return n ? sum / n : -1;
 }
 
-// Seed 3 starts 650 mm from the reference (-2.5, 0.5) m. 8 s of the 30 s scenario: in bench_led_dock's runs
-// (docs/led-monocular.md) the approach is over within 6 s, and after it the regulation error of both LED methods
-// stays under 250 mm; its mean over the last 2 s here is held under 150 mm, a quarter of the start's.
+// Seed 3 starts 660 mm from the reference (-2.5, 0.5) m. 8 s of the 30 s scenario: in bench_led_dock's runs
+// (docs/led-monocular.md) the approach is over within 6 s. The loop drives the estimate to the reference, so the
+// vehicle truly sits off it by the estimate's bias (paper's grows with the marker's bearing: about 100 mm here),
+// plus the sway the estimate's noise and sta leave: the mean over the last 2 s is held under the median estimate
+// error + 100 mm, and under a quarter of the start's.
 TEST(DockLed, BothLedMethodsRegulateTheBlueRov2ToThePapersReference) {
   const DockScenario& scenario = find_dock_scenario("led-regulate-0.5");
   ASSERT_EQ(scenario.vehicle, "bluerov2");
@@ -66,19 +65,19 @@ TEST(DockLed, BothLedMethodsRegulateTheBlueRov2ToThePapersReference) {
     }
     const double start_mm = regulation_error_mm(rows.front());
     const double end_mm = mean_regulation_mm(rows, 6);
+    const RunStats stats = run_stats(rows, 0, 200);
     EXPECT_GT(start_mm, 500);
-    EXPECT_LT(end_mm, 150);
+    EXPECT_LT(end_mm, stats.estimate.median_mm + 100);
     EXPECT_LT(end_mm, start_mm / 4);
 
-    const RunStats stats = run_stats(rows, 0, 200);
     std::printf("%s: regulation error %.0f mm at the start, %.0f mm over 6-8 s; estimate error mean %.1f, median "
                 "%.1f, max %.1f mm over %d frames (%.0f %% detected)\n",
                 estimator, start_mm, end_mm, stats.estimate.mean_mm, stats.estimate.median_mm, stats.estimate.max_mm,
                 stats.estimate.samples, 100 * stats.detected_share);
     RecordProperty(std::string(estimator) + "_estimate_median_mm", std::to_string(stats.estimate.median_mm));
-    EXPECT_GT(stats.detected_share, 0.75);  // paper needs 3 lights, pnp 4: 95 % and 80 % of these frames
-    // At 2.5-3.2 m: paper's frames-parallel assumption costs it up to ~5 % of the range with the marker 0.5 m
-    // to the side; pnp's solved pose is within 2 %.
+    EXPECT_GT(stats.detected_share, 0.9);  // 100 % of these frames with either
+    // At 2.5-3.2 m: paper's depth-as-range and linear angle (eqs 2-6) cost it about 4 % of the range with the
+    // marker 0.5 m to the side (108 mm here); pnp's solved pose is within 2 %.
     EXPECT_LT(stats.estimate.median_mm, std::string(estimator) == kLedPnpEstimator ? 50 : 160);
   }
 }
