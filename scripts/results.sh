@@ -2,7 +2,7 @@
 # Regenerates the measured tables of docs/results/, one file per table, each stamped with the command that made
 # it, the commit it ran on and the machine, so that design docs quote no number that a command cannot remake.
 # Usage: scripts/results.sh NAME...   (after scripts/build.sh)
-#   NAME: robustness realism accuracy polish acquisition docking loop_cost led
+#   NAME: robustness realism accuracy polish acquisition docking loop_cost led led_dock
 #   DOCK_RUNS=N sets the docking sweep's seeds per scenario (default 4; the papers' laws get as many).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -110,10 +110,12 @@ acquisition() {
 }
 
 # Seeded closed-loop docking runs per scenario with the default control, then the papers' P laws on
-# pool-docking; tracker error over the regulated states (scripts/dock-error-stats.py).
+# pool-docking; tracker error over the regulated states (scripts/dock-error-stats.py). The led-* scenarios never
+# dock (paper 004's regulation and tracking): their table is led_dock's.
 docking() {
   local runs=${DOCK_RUNS:-4} scenarios
-  mapfile -t scenarios < <("$bin" scenarios | awk '/^dock scenarios/{on=1; next} /^render/{on=0} on{print $1}')
+  mapfile -t scenarios < <("$bin" scenarios |
+    awk '/^dock scenarios/{on=1; next} /^render/{on=0} on && $1 !~ /^led-/ {print $1}')
   stamp docking "Docking: every scenario, seeded runs"
   echo "Seeds 1-$runs per row (\`dualeye dock --scenario S --runs $runs --seed 1\`, law: the scenario's own). Final"
   echo "error: the rod's distance from the hole's axis as it went in (31 mm touches the wall); for runs that never"
@@ -188,10 +190,23 @@ led() {
   build/bench/bench_ledtrack time 1
 }
 
-[ $# -gt 0 ] || { echo "usage: scripts/results.sh robustness|realism|accuracy|polish|acquisition|docking|loop_cost|led ..." >&2; exit 2; }
+# Paper 004's regulation and tracking in the closed loop, every estimator on the same scenarios and seeds 1-3
+# (bench_led_dock prints its own markdown; docs/led-monocular.md's "In the loop" quotes it), and the two figures
+# of that section (LED estimators only: the stereo tracker sees nothing at 2.5 m and would flatten their scale).
+led_dock() {
+  stamp led_dock "Paper 004's experiments in the closed loop, each estimator"
+  build/bench/bench_led_dock --seeds 3 --threads 2
+  build/bench/bench_led_dock --seeds 1 --threads 2 --scenarios led-regulate-0.5,led-track \
+    --estimators led-paper,led-pnp --figure led-regulate-0.5:1:docs/img/led-dock-regulate-0.5.png \
+    --figure led-track:1:docs/img/led-dock-track.png >/dev/null
+}
+
+usage="robustness|realism|accuracy|polish|acquisition|docking|loop_cost|led|led_dock"
+[ $# -gt 0 ] || { echo "usage: scripts/results.sh $usage ..." >&2; exit 2; }
 for name in "$@"; do
   case $name in
-    robustness | realism | accuracy | polish | acquisition | docking | loop_cost | led) "$name" >"$work/$name.md" ;;
+    robustness | realism | accuracy | polish | acquisition | docking | loop_cost | led | led_dock)
+      "$name" >"$work/$name.md" ;;
     *) echo "scripts/results.sh: unknown table '$name'" >&2; exit 2 ;;
   esac
   mv "$work/$name.md" "docs/results/$name.md"
