@@ -10,9 +10,9 @@ namespace dualeye::dock {
 
 struct DockSummary {
   std::string scenario, vehicle, controller;
-  std::string estimator;             // the pose estimator: stereo, led-paper or led-pnp
   std::uint64_t seed = 1;            // the first run's seed; run i uses seed + i
   std::vector<DockOutcome> runs;     // one or more
+  std::string estimator;             // the pose estimator: stereo, led-paper or led-pnp
 };
 
 struct SummaryStats {
