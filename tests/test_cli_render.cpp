@@ -159,6 +159,35 @@ TEST(RenderCli, LedWritesEachConditionsFramesAndTruth) {
   }
 }
 
+// The folder holds what `ledtrack` needs beside the frames: its calibration and marker are the ones the frames
+// were rendered with, so pnp finds frame 0's marker where the truth has it (2.5 m ahead) within 2 % of range.
+TEST(RenderCli, LedFoldersCalibrationAndMarkerAreWhatLedtrackReads) {
+  const ScratchDir dir("render-cli-led-track");
+  ASSERT_EQ(run_dualeye("render --led led-pool --frames 2 --out '" + (dir / "seq") + "'").exit_code, 0);
+  const std::string folder = dir / "seq/led-pool";
+  test::write_text(folder + "/pnp.yml", "led:\n  method: pnp\n");
+  const auto r = run_dualeye("ledtrack --calib '" + folder + "/calib.yml' --marker '" + folder + "/leds.yml' --config '" +
+                             folder + "/pnp.yml' --source '" + folder + "/frame_%04d.png' --fps 25 --out '" + folder +
+                             "/poses.csv'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string poses = test::read_text(folder + "/poses.csv");
+  const char* row = std::strchr(poses.c_str(), '\n') + 1;  // frame 0, after the header
+  int frame = -1, identified = 0, lights = 0;
+  double time_s, x, y, z;
+  ASSERT_EQ(std::sscanf(row, "%d,%lf,%d,%d,pnp,%lf,%lf,%lf", &frame, &time_s, &identified, &lights, &x, &y, &z), 7)
+      << row;
+  EXPECT_EQ(identified, 1);
+  EXPECT_EQ(lights, 5);
+  const std::string truth = test::read_text(folder + "/truth.csv");
+  const char* truth_row = std::strchr(truth.c_str(), '\n') + 1;
+  double tx, ty, tz;
+  int ints[5];
+  ASSERT_EQ(std::sscanf(truth_row, "%d,%lf,%d,%d,%d,%d,%lf,%lf,%lf", &ints[0], &time_s, &ints[1], &ints[2], &ints[3],
+                        &ints[4], &tx, &ty, &tz),
+            9);
+  EXPECT_LT(std::hypot(x - tx, y - ty, z - tz), 0.02 * std::hypot(tx, ty, tz));
+}
+
 TEST(RenderCli, AnUnknownLedConditionIsAUsageErrorListingTheKnownOnes) {
   const ScratchDir dir("render-cli-led-bad");
   const auto r = run_dualeye("render --led led-pool,led-lake --frames 1 --out '" + (dir / "seq") + "'");
