@@ -10,7 +10,7 @@
 #include <random>
 
 #include "engine/fitness/reference_backend.hpp"
-#include "engine/fitness/simd/narrow_prefix.hpp"
+#include "engine/fitness/simd/kernel_tables.hpp"
 #include "engine/fitness/simd/simd_backend.hpp"
 #include "engine/fitness/simd/simd_kernels.hpp"
 #include "engine/segmentation/segmented_image.hpp"
@@ -114,9 +114,9 @@ TEST(SimdBackend, IdenticalToReferenceWithOtherRings) {
 void check_lattice_circles() {
   const perf::BenchFrame& f = perf::bench_frame();
   std::vector<std::uint16_t> table;
-  simd::narrow_prefix(f.left, table);
   simd::KernelCamera camera;
-  camera.width = f.left.width(), camera.height = f.left.height(), camera.table = table.data();
+  camera.width = f.left.width(), camera.height = f.left.height();
+  simd::attach_tables(f.left, table, camera);
   const auto around = [](double v) {
     return std::vector<double>{std::nextafter(v, -1e300), v, std::nextafter(v, 1e300)};
   };
@@ -169,9 +169,9 @@ TEST(SimdBackend, CountsIdenticalOnLatticeCircles) { check_lattice_circles(); }
 void check_grazing_circles() {
   const perf::BenchFrame& f = perf::bench_frame();
   std::vector<std::uint16_t> table;
-  simd::narrow_prefix(f.left, table);
   simd::KernelCamera camera;
-  camera.width = f.left.width(), camera.height = f.left.height(), camera.table = table.data();
+  camera.width = f.left.width(), camera.height = f.left.height();
+  simd::attach_tables(f.left, table, camera);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> unit(0, 1);
   int checked = 0;
@@ -223,9 +223,9 @@ void check_image_edge_circles() {
     }
   }
   std::vector<std::uint16_t> table;
-  simd::narrow_prefix(image, table);
   simd::KernelCamera camera;
-  camera.width = image.width(), camera.height = image.height(), camera.table = table.data();
+  camera.width = image.width(), camera.height = image.height();
+  simd::attach_tables(image, table, camera);
   const double width = camera.width, height = camera.height;
   int checked = 0;
   for (double ring_scale : {1.5, 1.0}) {

@@ -15,6 +15,7 @@
 #include <optional>
 
 #include "engine/fitness/backend.hpp"
+#include "engine/fitness/simd/disk_parts-inl.h"
 #include "engine/fitness/simd/lanes-inl.h"
 #include "engine/fitness/simd/row_spans-inl.h"
 #include "engine/fitness/simd/simd_kernels.hpp"
@@ -37,7 +38,15 @@ struct CircleGeometry {
   std::int64_t disk_first, disk_last;  // the rows that can have a disk span
   CircleColumns columns;
   double tol;  // CertifiedSpans' margin
+  bool has_ring;
 };
+
+// CertifiedSpans' margin for lines of a disk of this reach centred `centre` (the larger of |cx|, |cy|) from the
+// origin: its end error bound ((|centre| + 2 reach) 2^-23 for the float centre, sqrt and sum), twice over, plus the
+// predicate's margin (2e-8 reach < reach 2^-21) and 2^-20 for the rounding of the fractions near 0.
+inline double SpanTolerance(double centre, double reach) {
+  return reach < kMaxCertifiedReach ? 0x1p-20 + reach * 0x1p-21 + (centre + 2 * reach) * 0x1p-22 : 1.0;
+}
 
 // nullopt: the circle is scored as unseen (radius negative or NaN, or reaching past kMaxCoordinatePx).
 inline std::optional<CircleGeometry> MakeGeometry(double cx, double cy, double r, double ring_scale) {
@@ -48,9 +57,9 @@ inline std::optional<CircleGeometry> MakeGeometry(double cx, double cy, double r
   CircleGeometry g;
   g.cx = cx, g.cy = cy, g.r2 = r * r;
   const double r_outer2 = (ring_scale * r) * (ring_scale * r);
-  const bool has_ring = r_outer2 > g.r2;
-  g.R2_outer = has_ring ? r_outer2 : g.r2;
-  g.reach = has_ring ? std::sqrt(r_outer2) : r;
+  g.has_ring = r_outer2 > g.r2;
+  g.R2_outer = g.has_ring ? r_outer2 : g.r2;
+  g.reach = g.has_ring ? std::sqrt(r_outer2) : r;
   g.first = static_cast<std::int64_t>(std::floor(cy - g.reach)) - 1;
   g.last = static_cast<std::int64_t>(std::ceil(cy + g.reach)) + 1;
   // Rows further than r + 1 from cy have empty disk spans (dy2 > r2 by far more than rounding), as the
@@ -60,9 +69,7 @@ inline std::optional<CircleGeometry> MakeGeometry(double cx, double cy, double r
   const double f = std::floor(cx);
   const double da = (f - cx) * (f - cx), db = (f + 1 - cx) * (f + 1 - cx);
   g.columns = {cx, da <= db ? f : f + 1, std::min(da, db)};
-  // The end error bound of CertifiedSpans (float cx, sqrt and sum: (|cx| + 2 reach) 2^-23), twice over, plus the
-  // predicate's margin (2e-8 reach < reach 2^-21) and 2^-20 for the rounding of the fractions near 0.
-  g.tol = g.reach < kMaxCertifiedReach ? 0x1p-20 + g.reach * 0x1p-21 + (std::abs(cx) + 2 * g.reach) * 0x1p-22 : 1.0;
+  g.tol = SpanTolerance(std::abs(cx), g.reach);
   return g;
 }
 
@@ -75,13 +82,13 @@ struct DiskArea {
 
 // The disk's and the outer spans of the N rows at dy2 (rows - cy, squared), certified or else proven; proven
 // ends are clamped to [0, width] here, certified ones by the index clipping. Their disk areas go to `area`.
-HWY_INLINE RowEnds SpansOfRows(const KernelCamera& cam, const CircleGeometry& g, V dy2, DiskArea& area) {
+HWY_INLINE SpanPair SpansOfRows(const KernelCamera& cam, const CircleGeometry& g, V dy2, DiskArea& area) {
   const D d;
   const DF df;
-  RowEnds ends;
-  if (HWY_LIKELY(CertifiedRowSpans(dy2, hn::Set(d, g.r2), hn::Set(d, g.R2_outer), static_cast<float>(g.cx),
-                                   static_cast<float>(g.tol), ends))) {
-    area.certified = hn::Add(area.certified, hn::Sub(ends.disk_end, ends.disk_lo));
+  SpanPair ends;
+  if (HWY_LIKELY(CertifiedPair(hn::Sub(hn::Set(d, g.r2), dy2), hn::Sub(hn::Set(d, g.R2_outer), dy2),
+                               static_cast<float>(g.cx), static_cast<float>(g.tol), ends))) {
+    area.certified = hn::Add(area.certified, hn::Sub(ends.first_end, ends.first_lo));
     return ends;
   }
   const V one = hn::Set(d, 1.0), width = hn::Set(d, cam.width);
@@ -89,9 +96,9 @@ HWY_INLINE RowEnds SpansOfRows(const KernelCamera& cam, const CircleGeometry& g,
   V lo, hi;
   RowSpans(g.columns, dy2, g.r2, lo, hi);
   area.proven = hn::Add(area.proven, hn::Add(hn::Sub(hi, lo), one));
-  ends.disk_lo = to_column(lo), ends.disk_end = to_column(hn::Add(hi, one));
+  ends.first_lo = to_column(lo), ends.first_end = to_column(hn::Add(hi, one));
   RowSpans(g.columns, dy2, g.R2_outer, lo, hi);
-  ends.outer_lo = to_column(lo), ends.outer_end = to_column(hn::Add(hi, one));
+  ends.second_lo = to_column(lo), ends.second_end = to_column(hn::Add(hi, one));
   return ends;
 }
 
@@ -138,17 +145,17 @@ class TableLookups {
   // The four span ends' indices (disk lo, end, outer lo, end) of the next `queued` of N rows; lanes past those
   // are left out of the run, and overwritten by the next row vector.
   template <bool kClip>
-  HWY_INLINE void Queue(const TableRows& rows, const RowEnds& ends, std::size_t queued) {
+  HWY_INLINE void Queue(const TableRows& rows, const SpanPair& ends, std::size_t queued) {
     const DF df;
     const DU du;
     const auto index = [&](VF col, std::uint32_t* out) {
       if constexpr (kClip) col = hn::Min(hn::Max(col, hn::Zero(df)), rows.col_max);
       hn::Store(hn::Add(rows.base, hn::BitCast(du, hn::Add(col, hn::Set(df, 0x1p23f)))), du, out + queued_);
     };
-    index(ends.disk_lo, idx_[0]);
-    index(ends.disk_end, idx_[1]);
-    index(ends.outer_lo, idx_[2]);
-    index(ends.outer_end, idx_[3]);
+    index(ends.first_lo, idx_[0]);
+    index(ends.first_end, idx_[1]);
+    index(ends.second_lo, idx_[2]);
+    index(ends.second_end, idx_[3]);
     queued_ += queued;
     if (queued_ + hn::Lanes(du) > kRunRows) LookUp();
   }
@@ -189,23 +196,28 @@ HWY_INLINE void CountRows(const KernelCamera& cam, int class_index, const Circle
   for (std::int64_t row0 = g.first; row0 <= g.last; row0 += N) {
     const V rows = hn::Add(hn::Set(d, static_cast<double>(row0)), hn::Iota(d, 0));
     const V dy = hn::Sub(rows, hn::Set(d, g.cy)), dy2 = hn::Mul(dy, dy);
-    const RowEnds ends = SpansOfRows(cam, g, dy2, area);
+    const SpanPair ends = SpansOfRows(cam, g, dy2, area);
     lookups.Queue<kClip>(RowsOfTable<kClip>(cam, class_base, row0, rows), ends,
                          static_cast<std::size_t>(std::min(N, g.last - row0 + 1)));
   }
 }
 
-// count_disk of the circle (cx, cy, r) with its ring at ring_scale r, on the camera's table of class_index.
-inline DiskCounts CountCircle(const KernelCamera& cam, int class_index, double cx, double cy, double r,
-                              double ring_scale) {
+// Whether the circle's rows and columns all lie inside the image, with a column's slack for the float ends.
+inline bool InsideImage(const KernelCamera& cam, const CircleGeometry& g) {
+  return g.first >= 0 && g.last < cam.height && g.cx - g.reach >= 1 && g.cx + g.reach + 2 <= cam.width;
+}
+
+// count_disk of the circle (cx, cy, r) with its ring at ring_scale r, on the camera's table of class_index, row by
+// row: the circles the parts cannot count (disk_parts-inl.h).
+inline DiskCounts CountCircleRows(const KernelCamera& cam, int class_index, double cx, double cy, double r,
+                                  double ring_scale) {
   const std::optional<CircleGeometry> g = MakeGeometry(cx, cy, r, ring_scale);
   if (!g) return {};
   const D d;
   DiskArea area{hn::Zero(d), hn::Zero(DF())};
   TableLookups lookups(cam.table, *g);
-  // A circle whose rows and columns all lie inside the image (with a column's slack for the float ends) needs no
-  // clamping: a fifth of a row vector's instructions.
-  if (g->first >= 0 && g->last < cam.height && cx - g->reach >= 1 && cx + g->reach + 2 <= cam.width) {
+  // A circle inside the image needs no clamping: a fifth of a row vector's instructions.
+  if (InsideImage(cam, *g)) {
     CountRows<false>(cam, class_index, *g, area, lookups);
   } else {
     CountRows<true>(cam, class_index, *g, area, lookups);
@@ -217,6 +229,22 @@ inline DiskCounts CountCircle(const KernelCamera& cam, int class_index, double c
   counts.inside_class = lookups.disk_sum();
   counts.ring_class = static_cast<std::int64_t>(lookups.outer_sum()) - lookups.disk_sum();
   return counts;
+}
+
+// count_disk of the circle (cx, cy, r) with its ring at ring_scale r, on the camera's table of class_index: in
+// parts where they can count it (every lane holding the circle), else row by row.
+inline DiskCounts CountCircle(const KernelCamera& cam, int class_index, double cx, double cy, double r,
+                              double ring_scale) {
+  const D d;
+  const V cxv = hn::Set(d, cx), cyv = hn::Set(d, cy), rv = hn::Set(d, r);
+  V r_outer2, reach;
+  M has_ring;
+  if (hn::AllTrue(d, PartsLanes(cam, cxv, cyv, rv, ring_scale, r_outer2, reach, has_ring))) {
+    DiskCounts counts[kMaxLanes];
+    CountByParts(cam, class_index, cxv, cyv, rv, r_outer2, reach, has_ring, counts);
+    return counts[0];
+  }
+  return CountCircleRows(cam, class_index, cx, cy, r, ring_scale);
 }
 
 }  // namespace dualeye::simd::HWY_NAMESPACE

@@ -105,27 +105,27 @@ HWY_INLINE bool CertifiedSpans(DFloat df, VFloat w2, VFloat cxf, VFloat tol, VFl
   return hn::AllTrue(df, certified);
 }
 
-// The two spans a row vector is counted over, as float columns: [disk_lo, disk_end) and [outer_lo, outer_end).
-struct RowEnds {
-  VF disk_lo, disk_end, outer_lo, outer_end;
+// The spans of two vectors of N lines on the same centre `along` (the disk's and the outer span of N rows, or N
+// lines of each of two parts of one disk), from their w2 = R2 - d2 in doubles: both in one vector of twice the
+// lanes, so the float work is done once, except on the scalar target, whose one lane cannot be doubled.
+struct SpanPair {
+  VF first_lo, first_end, second_lo, second_end;
 };
 
-// The disk's and the outer spans of N rows: both in one vector of twice the lanes, so the float work is done
-// once, except on the scalar target, whose one lane cannot be doubled.
-HWY_INLINE bool CertifiedRowSpans(V dy2, V r2v, V R2_outer_v, float cx, float tol, RowEnds& ends) {
+HWY_INLINE bool CertifiedPair(V w2_first, V w2_second, float along, float tol, SpanPair& ends) {
   const DF df;
-  const VF w2_disk = hn::DemoteTo(df, hn::Sub(r2v, dy2)), w2_outer = hn::DemoteTo(df, hn::Sub(R2_outer_v, dy2));
+  const VF w2_a = hn::DemoteTo(df, w2_first), w2_b = hn::DemoteTo(df, w2_second);
 #if HWY_TARGET == HWY_SCALAR
-  const VF cxf = hn::Set(df, cx), tol_f = hn::Set(df, tol), one_minus_tol_f = hn::Set(df, 1 - tol);
-  return CertifiedSpans(df, w2_disk, cxf, tol_f, one_minus_tol_f, ends.disk_lo, ends.disk_end) &&
-         CertifiedSpans(df, w2_outer, cxf, tol_f, one_minus_tol_f, ends.outer_lo, ends.outer_end);
+  const VF centre = hn::Set(df, along), tol_f = hn::Set(df, tol), one_minus_tol_f = hn::Set(df, 1 - tol);
+  return CertifiedSpans(df, w2_a, centre, tol_f, one_minus_tol_f, ends.first_lo, ends.first_end) &&
+         CertifiedSpans(df, w2_b, centre, tol_f, one_minus_tol_f, ends.second_lo, ends.second_end);
 #else
   const hn::Twice<DF> df2;
   hn::Vec<decltype(df2)> lo, end;
-  const bool certified = CertifiedSpans(df2, hn::Combine(df2, w2_outer, w2_disk), hn::Set(df2, cx),
-                                        hn::Set(df2, tol), hn::Set(df2, 1 - tol), lo, end);
-  ends.disk_lo = hn::LowerHalf(df, lo), ends.outer_lo = hn::UpperHalf(df, lo);
-  ends.disk_end = hn::LowerHalf(df, end), ends.outer_end = hn::UpperHalf(df, end);
+  const bool certified = CertifiedSpans(df2, hn::Combine(df2, w2_b, w2_a), hn::Set(df2, along), hn::Set(df2, tol),
+                                        hn::Set(df2, 1 - tol), lo, end);
+  ends.first_lo = hn::LowerHalf(df, lo), ends.second_lo = hn::UpperHalf(df, lo);
+  ends.first_end = hn::LowerHalf(df, end), ends.second_end = hn::UpperHalf(df, end);
   return certified;
 #endif
 }

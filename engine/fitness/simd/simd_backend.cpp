@@ -4,7 +4,7 @@
 #include <string>
 
 #include "engine/fitness/reference_backend.hpp"
-#include "engine/fitness/simd/narrow_prefix.hpp"
+#include "engine/fitness/simd/kernel_tables.hpp"
 #include "engine/fitness/simd/simd_kernels.hpp"
 #include "engine/fitness/simd/worker_pool.hpp"
 #include "engine/geometry/camera_model.hpp"
@@ -82,10 +82,12 @@ SimdBackend::~SimdBackend() = default;
 void SimdBackend::set_frame(const SegmentedImage& left, const SegmentedImage& right) {
   impl_->checks.set_frame(left, right);
   const SegmentedImage* images[2] = {&left, &right};
-  for (int cam = 0; cam < 2; ++cam) {
-    simd::narrow_prefix(*images[cam], impl_->tables[cam]);
-    impl_->model.cameras[cam].table = impl_->tables[cam].data();
-  }
+  // Writing a camera's tables is bound by memory bandwidth (about 5.5 MB for 640x480 and three classes), so the
+  // two cameras are written on two threads where there are two; the pool's threads must not throw.
+  for (const SegmentedImage* image : images) simd::check_table_width(*image);
+  impl_->pool.run(2, [&](std::size_t cam) {
+    simd::attach_tables(*images[cam], impl_->tables[cam], impl_->model.cameras[cam]);
+  });
   impl_->has_frame = true;
 }
 

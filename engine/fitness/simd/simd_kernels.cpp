@@ -22,25 +22,51 @@ namespace simd {
 namespace HWY_NAMESPACE {
 
 // The scores of one block's circles, one (camera, sphere) at a time over the block: its circles are near each
-// other, so their rows share the cache lines of one region of one class table.
+// other, so their rows share the cache lines of one region of one class table. N circles at a time are counted in
+// parts; those the parts cannot count are counted row by row.
 void ScoreBlock(const KernelModel& model, const BlockCircles& circles, std::size_t count, std::vector<double>& scores,
                 SphereTrace* traces) {
-  const std::size_t spheres = model.spheres.size();
+  const D d;
+  const std::size_t N = hn::Lanes(d), spheres = model.spheres.size();
   for (int cam = 0; cam < 2; ++cam) {
+    const KernelCamera& camera = model.cameras[cam];
     for (std::size_t s = 0; s < spheres; ++s) {
-      for (std::size_t i = 0; i < count; ++i) {
-        const std::size_t at = (cam * spheres + s) * kBlock + i;
-        SphereTrace* trace = traces ? &traces[(i * 2 + cam) * spheres + s] : nullptr;
-        scores[at] = 0;
-        if (circles.visible[at] == 0) {
-          if (trace) *trace = {};
-          continue;
+      const int class_index = model.spheres[s].class_index;
+      for (std::size_t i0 = 0; i0 < count; i0 += N) {
+        const std::size_t at0 = (cam * spheres + s) * kBlock + i0;
+        V cx = hn::LoadU(d, &circles.cx[at0]), cy = hn::LoadU(d, &circles.cy[at0]), r = hn::LoadU(d, &circles.r[at0]);
+        const M visible = hn::And(hn::Ne(hn::LoadU(d, &circles.visible[at0]), hn::Zero(d)),
+                                  hn::FirstN(d, count - i0));
+        V r_outer2, reach;
+        M has_ring;
+        const M parts = hn::And(visible, PartsLanes(camera, cx, cy, r, model.ring_scale, r_outer2, reach, has_ring));
+        DiskCounts counts[kMaxLanes];
+        if (!hn::AllFalse(d, parts)) {
+          // The other lanes take the first counted lane's circle, so that they walk no further than it.
+          const std::size_t first = static_cast<std::size_t>(hn::FindFirstTrue(d, parts));
+          const auto lane = [&](V v) { return hn::IfThenElse(parts, v, hn::Set(d, hn::ExtractLane(v, first))); };
+          cx = lane(cx), cy = lane(cy), r = lane(r), r_outer2 = lane(r_outer2), reach = lane(reach);
+          has_ring = hn::Ne(lane(hn::IfThenElseZero(has_ring, hn::Set(d, 1.0))), hn::Zero(d));
+          CountByParts(camera, class_index, cx, cy, r, r_outer2, reach, has_ring, counts);
         }
-        const Circle circle{circles.cx[at], circles.cy[at], circles.r[at]};
-        const DiskCounts counts = CountCircle(model.cameras[cam], model.spheres[s].class_index, circle.cx_px,
-                                              circle.cy_px, circle.r_px, model.ring_scale);
-        scores[at] = model.definition.sphere_term(counts);
-        if (trace) *trace = {true, circle, counts, 0};
+        alignas(64) double in_parts[kMaxLanes], seen[kMaxLanes];
+        hn::Store(hn::IfThenElseZero(parts, hn::Set(d, 1.0)), d, in_parts);
+        hn::Store(hn::IfThenElseZero(visible, hn::Set(d, 1.0)), d, seen);
+        for (std::size_t j = 0; j < N && i0 + j < count; ++j) {
+          const std::size_t at = at0 + j, i = i0 + j;
+          SphereTrace* trace = traces ? &traces[(i * 2 + cam) * spheres + s] : nullptr;
+          scores[at] = 0;
+          if (seen[j] == 0) {
+            if (trace) *trace = {};
+            continue;
+          }
+          const Circle circle{circles.cx[at], circles.cy[at], circles.r[at]};
+          if (in_parts[j] == 0) {
+            counts[j] = CountCircleRows(camera, class_index, circle.cx_px, circle.cy_px, circle.r_px, model.ring_scale);
+          }
+          scores[at] = model.definition.sphere_term(counts[j]);
+          if (trace) *trace = {true, circle, counts[j], 0};
+        }
       }
     }
   }

@@ -16,8 +16,10 @@ struct KernelCamera {
   double tilt[9] = {};  // row-major
   double fx = 0, fy = 0, cx = 0, cy = 0, max_valid_radius = 0;
   int width = 0, height = 0;
-  // 16-bit prefix sums, [class][row][col], width + 1 entries a row; set per frame.
+  // The frame's 16-bit class tables (kernel_tables.hpp), set per frame: the row prefix sums at `table`, the column
+  // and the 2-D prefix sums at these offsets from it.
   const std::uint16_t* table = nullptr;
+  std::uint32_t columns_offset = 0, squares_offset = 0;
 };
 
 struct KernelSphere {
