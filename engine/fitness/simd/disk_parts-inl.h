@@ -85,8 +85,8 @@ HWY_INLINE LaneDisks DisksOf(V cx, V cy, V R2, V reach) {
   return disks;
 }
 
-// The lookups of one disk of N circles, queued as index vectors (lane j holds circle j's) and summed per lane in
-// one tight loop.
+// The lookups of one disk of N circles, queued as index vectors (lane j holds circle j's; 32-bit two's complement)
+// and summed per lane in one tight loop.
 class LaneLookups {
  public:
   HWY_INLINE void Queue(VU lo, VU end) {
@@ -101,7 +101,10 @@ class LaneLookups {
     for (std::size_t j = 0; j < N; ++j) sums[j] = 0;
     for (std::size_t e = 0; e < queued_; e += N) {
 #pragma GCC unroll 8
-      for (std::size_t j = 0; j < N; ++j) sums[j] += table[end_[e + j]] - table[lo_[e + j]];
+      for (std::size_t j = 0; j < N; ++j) {
+        // Signed: a line past the image's first row or column indexes the guard before the tables.
+        sums[j] += table[static_cast<std::int32_t>(end_[e + j])] - table[static_cast<std::int32_t>(lo_[e + j])];
+      }
     }
   }
 
@@ -151,14 +154,20 @@ class LanePartWalk {
     const V steps_a = hn::Sub(start_a_, hn::Sub(kColumns ? disks.col_first : disks.row_first, one));
     const V steps_b = hn::Sub(hn::Add(kColumns ? disks.col_last : disks.row_last, one), start_b_);
     steps_ = static_cast<std::int64_t>(hn::GetLane(hn::MaxOfLanes(d, hn::Max(steps_a, steps_b))));
-    // A line's table row: rows are width + 1 entries apart, columns 1. Lines past the image (past a part's end)
-    // are clamped into it: their spans are empty, so any row serves.
-    line_max_ = hn::Set(d, (kColumns ? cam.width : cam.height) - 1.0);
-    line_stride_ = hn::Set(d, kColumns ? 1.0 : cam.width + 1.0);
-    // A position in [0, 2^23) as a float plus 2^23 has it in its low mantissa bits (see circle_count-inl.h), so the
-    // base carries minus 2^23's bit pattern.
-    base_ = hn::Set(d, static_cast<double>(table_base) - hn::GetLane(hn::BitCast(DU(), hn::Set(DF(), 0x1p23f))));
+    // Where each lane's first line starts in the table (rows are width + 1 entries apart, columns 1). A position
+    // in [0, 2^23) as a float plus 2^23 has it in its low mantissa bits (see circle_count-inl.h), so the bases carry
+    // minus 2^23's bit pattern. Lines past a part's end may lie past the image, up to kMaxPartSteps lines: the
+    // tables' guard (kernel_tables.hpp) keeps their lookups, which cancel, inside the allocation.
+    const double line_stride = kColumns ? 1.0 : cam.width + 1.0;
+    const V base = hn::Set(d, static_cast<double>(table_base) - hn::GetLane(hn::BitCast(DU(), hn::Set(DF(), 0x1p23f))));
+    const auto to_index = [&](V line) {
+      return hn::BitCast(DU(), hn::DemoteTo(hn::Rebind<std::int32_t, D>(), hn::Add(base, hn::Mul(line, hn::Set(d, line_stride)))));
+    };
+    base_a_ = to_index(start_a_), base_b_ = to_index(start_b_);
+    line_stride_ = static_cast<std::uint32_t>(line_stride);
     width_ = static_cast<float>(cam.width);
+    core_lo_ = hn::DemoteTo(DF(), disks.core_row0);
+    core_end_ = hn::DemoteTo(DF(), hn::Add(disks.core_row1, one));
   }
 
   std::int64_t steps() const { return steps_; }
@@ -176,22 +185,17 @@ class LanePartWalk {
       ProveLanes(centres_, disks_.R2, d2a, d2b, s);
     }
     if constexpr (kColumns) {
-      const VF core_lo = hn::DemoteTo(df, disks_.core_row0);
-      const VF core_end = hn::DemoteTo(df, hn::Add(disks_.core_row1, hn::Set(d, 1.0)));
-      s.first_lo = hn::Max(s.first_lo, core_lo), s.second_lo = hn::Max(s.second_lo, core_lo);
-      s.first_end = hn::Max(hn::Min(s.first_end, core_end), s.first_lo);
-      s.second_end = hn::Max(hn::Min(s.second_end, core_end), s.second_lo);
+      s.first_lo = hn::Max(s.first_lo, core_lo_), s.second_lo = hn::Max(s.second_lo, core_lo_);
+      s.first_end = hn::Max(hn::Min(s.first_end, core_end_), s.first_lo);
+      s.second_end = hn::Max(hn::Min(s.second_end, core_end_), s.second_lo);
     }
     area = hn::Add(area, hn::Add(hn::Sub(s.first_end, s.first_lo), hn::Sub(s.second_end, s.second_lo)));
-    const auto base = [&](V line) {
-      const V clamped = hn::Min(hn::Max(line, hn::Zero(d)), line_max_);
-      return hn::BitCast(du, hn::DemoteTo(hn::Rebind<std::int32_t, D>(), hn::Add(base_, hn::Mul(clamped, line_stride_))));
-    };
     const auto index = [&](VU line_base, VF position) {
       if constexpr (kColumns) position = hn::Mul(position, hn::Set(df, width_));
       return hn::Add(line_base, hn::BitCast(du, hn::Add(position, hn::Set(df, 0x1p23f))));
     };
-    const VU base_a = base(line_a), base_b = base(line_b);
+    const VU offset = hn::Set(du, static_cast<std::uint32_t>(i) * line_stride_);
+    const VU base_a = hn::Sub(base_a_, offset), base_b = hn::Add(base_b_, offset);
     lookups.Queue(index(base_a, s.first_lo), index(base_a, s.first_end));
     lookups.Queue(index(base_b, s.second_lo), index(base_b, s.second_end));
   }
@@ -220,8 +224,11 @@ class LanePartWalk {
   const LaneDisks& disks_;
   V across_;
   LaneCentres centres_;
-  V start_a_, start_b_, line_max_, line_stride_, base_;
+  V start_a_, start_b_;
+  VU base_a_, base_b_;
+  VF core_lo_, core_end_;
   std::int64_t steps_;
+  std::uint32_t line_stride_;
   float width_;
 };
 

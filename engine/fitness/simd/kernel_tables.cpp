@@ -1,6 +1,5 @@
 #include "engine/fitness/simd/kernel_tables.hpp"
 
-#include <algorithm>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
@@ -31,20 +30,18 @@ void attach_tables(const SegmentedImage& image, std::vector<std::uint16_t>& tabl
   check_table_width(image);
   const std::size_t w = image.width(), h = image.height(), classes = image.num_classes();
   const std::size_t rows_size = classes * h * (w + 1), columns_size = classes * (h + 1) * w;
-  tables.resize(rows_size + columns_size + classes * (h + 1) * (w + 1));
-  camera.table = tables.data();
+  const std::size_t guard = kTableGuardRows * (w + 1);
+  tables.assign(guard + rows_size + columns_size + classes * (h + 1) * (w + 1) + guard, 0);
+  std::uint16_t* rows = tables.data() + guard;
+  camera.table = rows;
   camera.columns_offset = static_cast<std::uint32_t>(rows_size);
   camera.squares_offset = static_cast<std::uint32_t>(rows_size + columns_size);
-  if (tables.empty()) return;
-  std::uint16_t* rows = tables.data();
   // The classes' rows are one contiguous array; a prefix never exceeds the width, so 16 bits hold it.
   const std::int32_t* in = image.prefix_row(0, 0);
   for (std::size_t i = 0; i < rows_size; ++i) rows[i] = static_cast<std::uint16_t>(in[i]);
   for (std::size_t k = 0; k < classes; ++k) {
-    std::uint16_t* columns = tables.data() + camera.columns_offset + k * (h + 1) * w;
-    std::uint16_t* squares = tables.data() + camera.squares_offset + k * (h + 1) * (w + 1);
-    std::fill(columns, columns + w, 0);
-    std::fill(squares, squares + w + 1, 0);
+    std::uint16_t* columns = rows + camera.columns_offset + k * (h + 1) * w;
+    std::uint16_t* squares = rows + camera.squares_offset + k * (h + 1) * (w + 1);
     for (std::size_t r = 0; r < h; ++r) {
       const std::uint16_t* row = rows + (k * h + r) * (w + 1);
       accumulate_row(row, columns + r * w, squares + r * (w + 1), columns + (r + 1) * w, squares + (r + 1) * (w + 1), w);

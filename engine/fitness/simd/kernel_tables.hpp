@@ -7,9 +7,11 @@
 //            is the class pixels of rows [0, r) and columns [0, c). A rectangle's count is exact from four of
 //            them while its area is under 2^16.
 // The disk kernel counts caps of rows on the first, lenses of columns on the second and a core rectangle on the
-// third (disk_parts-inl.h).
+// third (disk_parts-inl.h). A guard of kTableGuardRows rows of zeros before and after the tables keeps the lookups
+// of its lines past the image (which cancel) inside the allocation.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -17,6 +19,9 @@
 #include "engine/segmentation/segmented_image.hpp"
 
 namespace dualeye::simd {
+
+// At least the lines a part of a disk can take (disk_parts-inl.h: kMaxPartSteps) and one more.
+inline constexpr std::size_t kTableGuardRows = 64;
 
 // Throws std::invalid_argument for a frame wider than 65535 pixels, whose row sums 16 bits cannot hold.
 void check_table_width(const SegmentedImage& image);
