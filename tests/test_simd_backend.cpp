@@ -255,6 +255,46 @@ void check_image_edge_circles() {
 
 TEST(SimdBackend, CountsIdenticalAtTheImageEdges) { check_image_edge_circles(); }
 
+// The kernel counts a disk of a usual size inside the image in parts (core rectangle, caps of rows, lenses of
+// columns; disk_parts-inl.h) and others row by row. Disks of every size either side of the limits of the parts
+// (radius 2, an outer reach of 180 px), on a random image of three classes where every pixel matters, with rings
+// and without: each count must be the reference's.
+void check_disk_sizes() {
+  SegmentedImage image(640, 480, 3);
+  std::mt19937 rng(11);
+  for (int k = 0; k < image.num_classes(); ++k) {
+    for (int row = 0; row < image.height(); ++row) {
+      std::int32_t* prefix = image.prefix_row(k, row);
+      for (int col = 0; col < image.width(); ++col) prefix[col + 1] = prefix[col] + static_cast<std::int32_t>(rng() % 2);
+    }
+  }
+  std::vector<std::uint16_t> table;
+  simd::KernelCamera camera;
+  camera.width = image.width(), camera.height = image.height();
+  simd::attach_tables(image, table, camera);
+  std::uniform_real_distribution<double> unit(0, 1);
+  int checked = 0;
+  for (double ring_scale : {1.5, 1.0, 2.0}) {
+    for (double r : {1.99, 2.0, 2.01, 3.7, 11.2, 21.8, 44.4, 89.99, 90.0, 90.01, 119.99, 120.0, 120.01, 179.99, 180.01}) {
+      for (int trial = 0; trial < 12; ++trial) {
+        const double reach = std::max(r, ring_scale * r) + 2;
+        const double cx = reach + (image.width() - 2 * reach) * unit(rng), cy = reach + (image.height() - 2 * reach) * unit(rng);
+        const Circle circle{cx, cy, r};
+        char where[160];
+        std::snprintf(where, sizeof where, "circle %.17g %.17g %.17g ring %g", cx, cy, r, ring_scale);
+        for (int c = 0; c < image.num_classes(); ++c) {
+          expect_same_counts(simd::count_circle(camera, c, circle, ring_scale), count_disk(image, c, circle, ring_scale),
+                             where);
+          ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 1000);
+}
+
+TEST(SimdBackend, CountsIdenticalForDisksOfEverySize) { check_disk_sizes(); }
+
 // The kernels differ per instruction set (lane counts; the scalar target certifies spans one by one): every
 // target compiled in that this machine runs, the scalar one always among them, must give the reference's counts
 // and fitness.
@@ -272,6 +312,7 @@ TEST(SimdBackend, EveryTargetIdenticalToReference) {
     check_lattice_circles();
     check_grazing_circles();
     check_image_edge_circles();
+    check_disk_sizes();
   }
   simd::dispatch_to_for_test(nullptr);
   EXPECT_NE(std::find(covered.begin(), covered.end(), "SCALAR"), covered.end());
