@@ -35,6 +35,27 @@ void expect_same_counts(const DiskCounts& a, const DiskCounts& b, const std::str
   EXPECT_EQ(a.ring_class, b.ring_class) << where;
 }
 
+// The simd kernels' camera on the image's tables (kept in `table`); no lens model: count_circle needs none.
+simd::KernelCamera kernel_camera(const SegmentedImage& image, std::vector<std::uint16_t>& table) {
+  simd::KernelCamera camera;
+  camera.width = image.width(), camera.height = image.height();
+  simd::attach_tables(image, table, camera);
+  return camera;
+}
+
+// An image whose every pixel is in each class with probability 1/2: every span end changes a count.
+SegmentedImage random_classes(int width, int height, int classes, unsigned seed) {
+  SegmentedImage image(width, height, classes);
+  std::mt19937 rng(seed);
+  for (int k = 0; k < image.num_classes(); ++k) {
+    for (int row = 0; row < image.height(); ++row) {
+      std::int32_t* prefix = image.prefix_row(k, row);
+      for (int col = 0; col < image.width(); ++col) prefix[col + 1] = prefix[col] + static_cast<std::int32_t>(rng() % 2);
+    }
+  }
+  return image;
+}
+
 // Every trace, and fitness from evaluate, equal to the reference's; visible counts the visible spheres.
 void expect_identical(const std::vector<Transform>& poses, int threads, std::size_t& visible,
                       const FitnessParams& params = {}) {
@@ -114,9 +135,7 @@ TEST(SimdBackend, IdenticalToReferenceWithOtherRings) {
 void check_lattice_circles() {
   const perf::BenchFrame& f = perf::bench_frame();
   std::vector<std::uint16_t> table;
-  simd::KernelCamera camera;
-  camera.width = f.left.width(), camera.height = f.left.height();
-  simd::attach_tables(f.left, table, camera);
+  const simd::KernelCamera camera = kernel_camera(f.left, table);
   const auto around = [](double v) {
     return std::vector<double>{std::nextafter(v, -1e300), v, std::nextafter(v, 1e300)};
   };
@@ -169,9 +188,7 @@ TEST(SimdBackend, CountsIdenticalOnLatticeCircles) { check_lattice_circles(); }
 void check_grazing_circles() {
   const perf::BenchFrame& f = perf::bench_frame();
   std::vector<std::uint16_t> table;
-  simd::KernelCamera camera;
-  camera.width = f.left.width(), camera.height = f.left.height();
-  simd::attach_tables(f.left, table, camera);
+  const simd::KernelCamera camera = kernel_camera(f.left, table);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> unit(0, 1);
   int checked = 0;
@@ -214,18 +231,9 @@ TEST(SimdBackend, CountsIdenticalWhenSpanEndsGrazeTheLattice) { check_grazing_ci
 // column of slack inside the image on the left, two on the right, rows from 0 to height - 1).
 // The rendered frames have no class pixels at their borders, so the image here is random pixels of two classes.
 void check_image_edge_circles() {
-  SegmentedImage image(97, 71, 2);
-  std::mt19937 rng(5);
-  for (int k = 0; k < image.num_classes(); ++k) {
-    for (int row = 0; row < image.height(); ++row) {
-      std::int32_t* prefix = image.prefix_row(k, row);
-      for (int col = 0; col < image.width(); ++col) prefix[col + 1] = prefix[col] + static_cast<std::int32_t>(rng() % 2);
-    }
-  }
+  const SegmentedImage image = random_classes(97, 71, 2, 5);
   std::vector<std::uint16_t> table;
-  simd::KernelCamera camera;
-  camera.width = image.width(), camera.height = image.height();
-  simd::attach_tables(image, table, camera);
+  const simd::KernelCamera camera = kernel_camera(image, table);
   const double width = camera.width, height = camera.height;
   int checked = 0;
   for (double ring_scale : {1.5, 1.0}) {
@@ -260,18 +268,10 @@ TEST(SimdBackend, CountsIdenticalAtTheImageEdges) { check_image_edge_circles(); 
 // (radius 2, an outer reach of 180 px), on a random image of three classes where every pixel matters, with rings
 // and without: each count must be the reference's.
 void check_disk_sizes() {
-  SegmentedImage image(640, 480, 3);
+  const SegmentedImage image = random_classes(640, 480, 3, 11);
   std::mt19937 rng(11);
-  for (int k = 0; k < image.num_classes(); ++k) {
-    for (int row = 0; row < image.height(); ++row) {
-      std::int32_t* prefix = image.prefix_row(k, row);
-      for (int col = 0; col < image.width(); ++col) prefix[col + 1] = prefix[col] + static_cast<std::int32_t>(rng() % 2);
-    }
-  }
   std::vector<std::uint16_t> table;
-  simd::KernelCamera camera;
-  camera.width = image.width(), camera.height = image.height();
-  simd::attach_tables(image, table, camera);
+  const simd::KernelCamera camera = kernel_camera(image, table);
   std::uniform_real_distribution<double> unit(0, 1);
   int checked = 0;
   for (double ring_scale : {1.5, 1.0, 2.0}) {
