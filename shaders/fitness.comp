@@ -11,14 +11,13 @@ layout(local_size_x = 64) in;
 // Per pose: quaternion x y z w, translation x y z (mm), T_cam_marker of the left camera.
 layout(std430, binding = 2) readonly buffer Poses { float poses[]; };
 layout(std430, binding = 3) writeonly buffer Fitness { float fitness[]; };
-// Per (pose, camera, sphere), when `trace` is set: visible, cx, cy, r (float bits), inside_class, ring_class,
+// Per (pose, camera, sphere), in the kTrace pipeline: visible, cx, cy, r (float bits), inside_class, ring_class,
 // area lo, area hi, bounds signature.
 layout(std430, binding = 4) writeonly buffer Trace { uint trace_words[]; };
 
 layout(push_constant) uniform Push {
   uint count;      // poses in the buffers
   uint base_pose;  // first pose of this dispatch (dispatches are split at the group-count limit)
-  uint trace;      // non-zero: write Trace
 };
 
 const uint kTraceWords = 9;
@@ -59,10 +58,10 @@ void main() {
     const bool visible = project_sphere(cameras[cam], C, sp.radius, circle);
     Counts c = Counts(0, 0, 0u, 0u, 0u);
     if (visible) {
-      c = count_disk(cameras[cam], sp.class_index, circle, trace != 0u);
+      c = count_disk(cameras[cam], sp.class_index, circle);
       score = sphere_score(c);
     }
-    if (trace != 0u) {
+    if (kTrace) {
       const uint o = ((pose * 2u + uint(cam)) * uint(num_spheres) + uint(sphere)) * kTraceWords;
       trace_words[o] = visible ? 1u : 0u;
       trace_words[o + 1] = floatBitsToUint(circle.x);

@@ -12,6 +12,17 @@ struct CameraParams {
   uint table_offset;  // first 16-bit entry of this camera's prefix tables
 };
 
+// Constant per backend, so the compiler folds them: the marker's sphere count, the ring's scale and whether the
+// kernel writes the trace (the row signature is a third of the row work, left out of the evaluation pipeline).
+layout(constant_id = 0) const int num_spheres = 1;
+layout(constant_id = 1) const float ring_scale = 1.5;
+layout(constant_id = 2) const bool kTrace = false;
+// Lens-model terms some camera of the rig uses (OpenCV's rational k4..k6, thin prism s1..s4, tilt): the others
+// are exact no-ops for the rig, and leaving them out saves two divisions per vertex.
+layout(constant_id = 3) const bool kRational = true;
+layout(constant_id = 4) const bool kThinPrism = true;
+layout(constant_id = 5) const bool kTilted = true;
+
 struct SphereParams {
   float x, y, z, radius;  // centre in the marker frame, mm
   int class_index;
@@ -21,8 +32,6 @@ layout(std430, binding = 0) readonly buffer Params {
   CameraParams cameras[2];
   float R_right_left[9];  // row-major
   float t_right_left[3];
-  float ring_scale;
-  int num_spheres;
   int table_classes;  // classes per camera in the tables (the highest class a sphere uses, plus one)
   SphereParams spheres[];
 };
@@ -50,9 +59,11 @@ vec2 distort_to_pixel(CameraParams c, vec2 xy) {
   const float r2 = x * x + y * y, r4 = r2 * r2, r6 = r4 * r2;
   const float a1 = 2 * x * y, a2 = r2 + 2 * x * x, a3 = r2 + 2 * y * y;
   const float cdist = 1 + c.k[0] * r2 + c.k[1] * r4 + c.k[4] * r6;
-  const float icdist2 = 1. / (1 + c.k[5] * r2 + c.k[6] * r4 + c.k[7] * r6);
-  const float xd0 = x * cdist * icdist2 + c.k[2] * a1 + c.k[3] * a2 + c.k[8] * r2 + c.k[9] * r4;
-  const float yd0 = y * cdist * icdist2 + c.k[2] * a3 + c.k[3] * a1 + c.k[10] * r2 + c.k[11] * r4;
+  const float icdist2 = kRational ? 1. / (1 + c.k[5] * r2 + c.k[6] * r4 + c.k[7] * r6) : 1.;
+  const vec2 prism = kThinPrism ? vec2(c.k[8] * r2 + c.k[9] * r4, c.k[10] * r2 + c.k[11] * r4) : vec2(0);
+  const float xd0 = x * cdist * icdist2 + c.k[2] * a1 + c.k[3] * a2 + prism.x;
+  const float yd0 = y * cdist * icdist2 + c.k[2] * a3 + c.k[3] * a1 + prism.y;
+  if (!kTilted) return vec2(c.fx * xd0 + c.cx, c.fy * yd0 + c.cy);
   const vec3 tilted = vec3(c.tilt[0] * xd0 + c.tilt[1] * yd0 + c.tilt[2],
                            c.tilt[3] * xd0 + c.tilt[4] * yd0 + c.tilt[5],
                            c.tilt[6] * xd0 + c.tilt[7] * yd0 + c.tilt[8]);
@@ -72,33 +83,30 @@ bool project_sphere(CameraParams cam, vec3 C, float r, out vec3 circle) {
   const vec2 major = s > 0 ? C.xy / s : vec2(1, 0);
   const vec2 minor = vec2(-major.y, major.x);
   const float semi_major = r * sqrt(k) / D, semi_minor = r / sqrt(D);
-  const vec2 vertices[4] = vec2[4](center + semi_major * major, center - semi_major * major,
-                                   center + semi_minor * minor, center - semi_minor * minor);
-  vec2 pixels[4];
-  for (int i = 0; i < 4; ++i) {
-    if (!(length(vertices[i]) <= cam.max_radius)) return false;
-    pixels[i] = distort_to_pixel(cam, vertices[i]);
-  }
-  const vec2 mid = 0.25 * (pixels[0] + pixels[1] + pixels[2] + pixels[3]);
-  const float half_major = 0.5 * length(pixels[0] - pixels[1]);
-  const float half_minor = 0.5 * length(pixels[2] - pixels[3]);
+  // The vertices one by one, no local arrays: lavapipe keeps an indexed array in per-lane scratch memory.
+  const vec2 v0 = center + semi_major * major, v1 = center - semi_major * major;
+  const vec2 v2 = center + semi_minor * minor, v3 = center - semi_minor * minor;
+  if (!all(lessThanEqual(vec4(length(v0), length(v1), length(v2), length(v3)), vec4(cam.max_radius)))) return false;
+  const vec2 p0 = distort_to_pixel(cam, v0), p1 = distort_to_pixel(cam, v1);
+  const vec2 p2 = distort_to_pixel(cam, v2), p3 = distort_to_pixel(cam, v3);
+  const vec2 mid = 0.25 * (p0 + p1 + p2 + p3);
+  const float half_major = 0.5 * length(p0 - p1);
+  const float half_minor = 0.5 * length(p2 - p3);
   circle = vec3(mid, sqrt(half_major * half_minor));
   return true;
 }
 
-// disk_counts.cpp row_span: the columns of a row with (col - cx)^2 + dy^2 <= r2, ends settled by the predicate.
-ivec2 row_span(float cx, float dy, float r2) {
-  const float dy2 = dy * dy;
-  if (dy2 > r2) return ivec2(0, -1);
-  const float w = sqrt(r2 - dy2);
-  ivec2 s = ivec2(int(ceil(cx - w)), int(floor(cx + w)));
+// disk_counts.cpp row_span: the columns of a row with (col - cx)^2 + dy2 <= r2, ends settled by the predicate.
+// The float sqrt puts each end within a column of the predicate's, so one step either way settles it; written
+// without branches, as lavapipe runs both sides of every divergent branch. An empty row is (0, -1).
+ivec2 row_span(float cx, float dy2, float r2) {
+  const float w = sqrt(max(r2 - dy2, 0.0));
+  const int lo = int(ceil(cx - w)), hi = int(floor(cx + w));
 #define DUALEYE_INSIDE(col) ((float(col) - cx) * (float(col) - cx) + dy2 <= r2)
-  while (DUALEYE_INSIDE(s.x - 1)) --s.x;
-  while (s.x <= s.y && !DUALEYE_INSIDE(s.x)) ++s.x;
-  while (DUALEYE_INSIDE(s.y + 1)) ++s.y;
-  while (s.y >= s.x && !DUALEYE_INSIDE(s.y)) --s.y;
+  const int first = DUALEYE_INSIDE(lo - 1) ? lo - 1 : (DUALEYE_INSIDE(lo) ? lo : lo + 1);
+  const int last = DUALEYE_INSIDE(hi + 1) ? hi + 1 : (DUALEYE_INSIDE(hi) ? hi : hi - 1);
 #undef DUALEYE_INSIDE
-  return s;
+  return dy2 > r2 ? ivec2(0, -1) : ivec2(first, last);
 }
 
 struct Counts {
@@ -107,14 +115,10 @@ struct Counts {
   uint signature;         // disk_counts.hpp bounds_signature of the spans counted
 };
 
-// Class pixels of a clipped span; 0 when it is empty.
-int span_count(uint row_entry, ivec2 clipped) {
-  if (clipped.x > clipped.y) return 0;
-  return int(prefix_at(row_entry + uint(clipped.y + 1))) - int(prefix_at(row_entry + uint(clipped.x)));
-}
-
-// disk_counts.cpp count_disk (+ bounds_signature when `sign`): one pass over the rows the ring can touch.
-Counts count_disk(CameraParams cam, int class_index, vec3 circle, bool sign) {
+// disk_counts.cpp count_disk (+ bounds_signature with kTrace): one pass over the rows the ring can touch. A span
+// [lo, hi] clipped to a row of `width` columns is [a, b) with b == a when empty: its class count is
+// table[b] - table[a] whether empty or not, and rows outside the image get width 0, so no lookup is skipped.
+Counts count_disk(CameraParams cam, int class_index, vec3 circle) {
   Counts c = Counts(0, 0, 0u, 0u, kFnvOffset);
   const float cx = circle.x, cy = circle.y, r = circle.z;
   const float r_outer = max(r, abs(ring_scale) * r);
@@ -122,29 +126,31 @@ Counts count_disk(CameraParams cam, int class_index, vec3 circle, bool sign) {
   const float r2 = r * r, r_outer2 = (ring_scale * r) * (ring_scale * r);
   const bool has_ring = r_outer2 > r2;
   const float reach = has_ring ? sqrt(r_outer2) : r;
+  const float outer2 = has_ring ? r_outer2 : r2;  // without a ring the outer span is the disk's
   const int first = int(floor(cy - reach)) - 1, last = int(ceil(cy + reach)) + 1;
-  const uint class_base = cam.table_offset + uint(class_index * cam.height) * uint(cam.width + 1);
+  const uint stride = uint(cam.width + 1);
+  const uint class_base = cam.table_offset + uint(class_index * cam.height) * stride;
   for (int row = first; row <= last; ++row) {
-    const float dy = float(row) - cy;
-    const ivec2 disk = row_span(cx, dy, r2);
+    const float dy = float(row) - cy, dy2 = dy * dy;
+    const ivec2 disk = row_span(cx, dy2, r2), outer = row_span(cx, dy2, outer2);
     uint carry;
     c.area_lo = uaddCarry(c.area_lo, uint(max(0, disk.y - disk.x + 1)), carry);
     c.area_hi += carry;
-    if (row < 0 || row >= cam.height) continue;
-    const ivec2 outer = has_ring ? row_span(cx, dy, r_outer2) : disk;
-    const ivec2 disk_clip = ivec2(max(disk.x, 0), min(disk.y, cam.width - 1));
-    const ivec2 outer_clip = ivec2(max(outer.x, 0), min(outer.y, cam.width - 1));
-    const uint row_entry = class_base + uint(row) * uint(cam.width + 1);
-    const int inside = span_count(row_entry, disk_clip);
+    const bool in_image = row >= 0 && row < cam.height;
+    const int width = in_image ? cam.width : 0;
+    const int a = clamp(disk.x, 0, width), b = clamp(disk.y + 1, a, width);
+    const int oa = clamp(outer.x, 0, width), ob = clamp(outer.y + 1, oa, width);
+    const uint row_entry = class_base + uint(clamp(row, 0, cam.height - 1)) * stride;
+    const int inside = int(prefix_at(row_entry + uint(b))) - int(prefix_at(row_entry + uint(a)));
     c.inside_class += inside;
-    if (outer != disk) c.ring_class += span_count(row_entry, outer_clip) - inside;
-    if (sign && outer_clip.x <= outer_clip.y) {
-      const bool disk_empty = disk_clip.x > disk_clip.y;
+    c.ring_class += int(prefix_at(row_entry + uint(ob))) - int(prefix_at(row_entry + uint(oa))) - inside;
+    if (kTrace && oa < ob) {
+      const bool disk_empty = a == b;
       c.signature = fnv1a(c.signature, row);
-      c.signature = fnv1a(c.signature, disk_empty ? 0 : disk_clip.x);
-      c.signature = fnv1a(c.signature, disk_empty ? -1 : disk_clip.y);
-      c.signature = fnv1a(c.signature, outer_clip.x);
-      c.signature = fnv1a(c.signature, outer_clip.y);
+      c.signature = fnv1a(c.signature, disk_empty ? 0 : a);
+      c.signature = fnv1a(c.signature, disk_empty ? -1 : b - 1);
+      c.signature = fnv1a(c.signature, oa);
+      c.signature = fnv1a(c.signature, ob - 1);
     }
   }
   return c;

@@ -276,7 +276,7 @@ ComputePipeline::ComputePipeline(const VulkanContext& context, std::span<const s
 
 ComputePipeline::ComputePipeline(const VulkanContext& context, std::span<const std::uint32_t> spirv,
                                  std::span<const VkDescriptorType> types, std::uint32_t push_constant_bytes,
-                                 std::uint32_t max_sets)
+                                 std::uint32_t max_sets, std::span<const std::uint32_t> specialization)
     : device_(context.device()), types_(types.begin(), types.end()), push_bytes_(push_constant_bytes) {
   const auto bindings = static_cast<std::uint32_t>(types_.size());
   try {
@@ -314,12 +314,19 @@ ComputePipeline::ComputePipeline(const VulkanContext& context, std::span<const s
     layout_info.pPushConstantRanges = &range;
     check(vkCreatePipelineLayout(device_, &layout_info, nullptr, &layout_), "vkCreatePipelineLayout");
 
+    std::vector<VkSpecializationMapEntry> entries(specialization.size());
+    for (std::uint32_t i = 0; i < entries.size(); ++i) {
+      entries[i] = {i, static_cast<std::uint32_t>(i * sizeof(std::uint32_t)), sizeof(std::uint32_t)};
+    }
+    const VkSpecializationInfo specialization_info{static_cast<std::uint32_t>(entries.size()), entries.data(),
+                                                   specialization.size_bytes(), specialization.data()};
     VkComputePipelineCreateInfo pipeline_info{};
     pipeline_info.sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO;
     pipeline_info.stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
     pipeline_info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
     pipeline_info.stage.module = module_;
     pipeline_info.stage.pName = "main";
+    pipeline_info.stage.pSpecializationInfo = &specialization_info;
     pipeline_info.layout = layout_;
     check(vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &pipeline_info, nullptr, &pipeline_),
           "vkCreateComputePipelines");

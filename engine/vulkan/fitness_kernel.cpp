@@ -1,6 +1,7 @@
 #include "engine/vulkan/fitness_kernel.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstring>
 #include <stdexcept>
@@ -29,14 +30,12 @@ struct ParamsHeader {
   CameraParams cameras[2];
   float R_right_left[9];
   float t_right_left[3];
-  float ring_scale;
-  std::int32_t num_spheres;
   std::int32_t table_classes;
 };
-static_assert(sizeof(CameraParams) == 31 * 4 && sizeof(SphereParams) == 5 * 4 && sizeof(ParamsHeader) == 77 * 4);
+static_assert(sizeof(CameraParams) == 31 * 4 && sizeof(SphereParams) == 5 * 4 && sizeof(ParamsHeader) == 75 * 4);
 
 struct Push {
-  std::uint32_t count, base_pose, trace;
+  std::uint32_t count, base_pose;
 };
 
 constexpr std::uint32_t kWorkgroupSize = 64;  // local_size_x of fitness.comp
@@ -110,16 +109,14 @@ CameraParams camera_params(const CameraIntrinsics& intrinsics, std::uint32_t tab
   return c;
 }
 
-void write_params(const DeviceBuffer& buffer, const StereoRig& rig, const Marker& marker, const FitnessParams& params,
-                  int classes, const std::size_t* table_offset) {
+void write_params(const DeviceBuffer& buffer, const StereoRig& rig, const Marker& marker, int classes,
+                  const std::size_t* table_offset) {
   ParamsHeader h{};
   h.cameras[0] = camera_params(rig.left, static_cast<std::uint32_t>(table_offset[0]));
   h.cameras[1] = camera_params(rig.right, static_cast<std::uint32_t>(table_offset[1]));
   const Eigen::Matrix3d R = rig.T_right_left.rotation_matrix();
   for (int i = 0; i < 9; ++i) h.R_right_left[i] = static_cast<float>(R(i / 3, i % 3));
   for (int i = 0; i < 3; ++i) h.t_right_left[i] = static_cast<float>(rig.T_right_left.translation_mm[i]);
-  h.ring_scale = static_cast<float>(params.ring_scale);
-  h.num_spheres = static_cast<std::int32_t>(marker.spheres.size());
   h.table_classes = classes;
   auto* out = static_cast<unsigned char*>(buffer.data());
   std::memcpy(out, &h, sizeof h);
@@ -132,6 +129,26 @@ void write_params(const DeviceBuffer& buffer, const StereoRig& rig, const Marker
   }
 }
 
+// fitness_common.glsl's specialization constants: num_spheres, ring_scale (float bits), kTrace, then whether some
+// camera uses the rational terms, the thin prism or a tilt.
+std::array<std::uint32_t, FitnessKernel::kSpecializationConstants> specialization(const StereoRig& rig,
+    const Marker& marker, const FitnessParams& params, bool trace) {
+  bool rational = false, thin_prism = false, tilted = false;
+  for (const CameraIntrinsics* in : {&rig.left, &rig.right}) {
+    const CameraModel model(*in);
+    const double* k = model.distortion_coefficients();
+    rational = rational || k[5] != 0 || k[6] != 0 || k[7] != 0;
+    thin_prism = thin_prism || k[8] != 0 || k[9] != 0 || k[10] != 0 || k[11] != 0;
+    tilted = tilted || !model.tilt_matrix().isIdentity(0);
+  }
+  return {static_cast<std::uint32_t>(marker.spheres.size()),
+          std::bit_cast<std::uint32_t>(static_cast<float>(params.ring_scale)),
+          trace,
+          rational,
+          thin_prism,
+          tilted};
+}
+
 }  // namespace
 
 FitnessKernel::FitnessKernel(const VulkanContext& context, const StereoRig& rig, const Marker& marker,
@@ -142,12 +159,14 @@ FitnessKernel::FitnessKernel(const VulkanContext& context, const StereoRig& rig,
       width_{rig.left.width_px, rig.right.width_px},
       height_{rig.left.height_px, rig.right.height_px},
       table_offset_{0, camera_entries(rig.left, table_classes(marker))},
-      pipeline_(context, fitness_spv, kBindingTypes, sizeof(Push), kRecordsPerSubmission),
       params_(context, params_bytes(marker)),
+      pipeline_(context, fitness_spv, kBindingTypes, sizeof(Push), kRecordsPerSubmission,
+                specialization(rig, marker, params, false)),
+      trace_specialization_(specialization(rig, marker, params, true)),
       tables_(context, table_bytes(context, rig, marker)),
       no_trace_(context, 4),
       tables_view_(context, tables_, kTableFormat) {
-  write_params(params_, rig, marker, params, table_classes_, table_offset_);
+  write_params(params_, rig, marker, table_classes_, table_offset_);
   std::memset(tables_.data(), 0, tables_.size());
   for (std::uint32_t i = 0; i < kRecordsPerSubmission; ++i) {
     const Binding bindings[] = {&params_, &tables_view_, &no_trace_, &no_trace_, &no_trace_};
@@ -195,12 +214,18 @@ void FitnessKernel::record(VkCommandBuffer cmd, const DeviceBuffer& poses, const
     *bound = {poses.id(), fitness.id(), trace_out.id(), bound->set};
   }
   const VkDescriptorSet set = bound->set;
+  // The trace variant is compiled on first use: most backends never trace. Its bindings are defined as the
+  // evaluation pipeline's, so the sets made from that one's layout are compatible with it.
+  if (trace != nullptr && !trace_pipeline_) {
+    trace_pipeline_.emplace(context_, fitness_spv, kBindingTypes, sizeof(Push), 1, trace_specialization_);
+  }
+  const ComputePipeline& pipeline = trace != nullptr ? *trace_pipeline_ : pipeline_;
   const auto poses_per_group = static_cast<std::uint32_t>(kWorkgroupSize / (2 * spheres_));
   const std::uint32_t max_groups = context_.limits().maxComputeWorkGroupCount[0];
   for (std::uint32_t base = 0; base < count;) {
     const std::uint32_t groups = std::min((count - base + poses_per_group - 1) / poses_per_group, max_groups);
-    const Push push{count, base, trace != nullptr ? 1u : 0u};
-    pipeline_.dispatch(cmd, set, &push, groups);
+    const Push push{count, base};
+    pipeline.dispatch(cmd, set, &push, groups);
     base += groups * poses_per_group;
   }
 }

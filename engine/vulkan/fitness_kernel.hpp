@@ -3,8 +3,10 @@
 // appends a dispatch, so other kernels (GPU-resident evolution) can run before and after it in one submission.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -44,6 +46,9 @@ class FitnessKernel {
   void record(VkCommandBuffer cmd, const DeviceBuffer& poses, const DeviceBuffer& fitness, std::uint32_t count,
               const DeviceBuffer* trace = nullptr);
 
+  // Of fitness_common.glsl, constant_id 0 up.
+  static constexpr std::size_t kSpecializationConstants = 6;
+
   std::size_t spheres() const { return spheres_; }
   static void pack_poses(std::span<const Transform> T_cam_marker, std::span<float> out);
   static SphereTrace unpack_trace(const std::uint32_t* words);
@@ -54,8 +59,11 @@ class FitnessKernel {
   int table_classes_ = 0;
   int width_[2] = {}, height_[2] = {};
   std::size_t table_offset_[2] = {};  // 16-bit entries
+  DeviceBuffer params_;
   ComputePipeline pipeline_;
-  DeviceBuffer params_, tables_, no_trace_;
+  std::array<std::uint32_t, kSpecializationConstants> trace_specialization_;
+  std::optional<ComputePipeline> trace_pipeline_;
+  DeviceBuffer tables_, no_trace_;
   TexelView tables_view_;
   struct BoundSet {
     std::uint64_t poses = 0, fitness = 0, trace = 0;  // DeviceBuffer ids; 0 for none
