@@ -58,7 +58,7 @@ void main() {
     const bool visible = project_sphere(cameras[cam], C, sp.radius, circle);
     Counts c = Counts(0, 0, 0u, 0u, 0u);
     if (visible) {
-      c = count_disk(cameras[cam], sp.class_index, circle);
+      c = count_disk(cam, sp.class_index, circle);
       score = sphere_score(c);
     }
     if (kTrace) {

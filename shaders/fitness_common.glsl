@@ -8,8 +8,6 @@ struct CameraParams {
   float k[14];     // OpenCV's distortion vector, zero-padded
   float tilt[9];   // the tilt projection, row-major
   float max_radius;  // normalised radius past which the lens model is not trusted
-  int width, height;
-  uint table_offset;  // first 16-bit entry of this camera's prefix tables
 };
 
 // Constant per backend, so the compiler folds them: the marker's sphere count, the ring's scale and whether the
@@ -22,6 +20,23 @@ layout(constant_id = 2) const bool kTrace = false;
 layout(constant_id = 3) const bool kRational = true;
 layout(constant_id = 4) const bool kThinPrism = true;
 layout(constant_id = 5) const bool kTilted = true;
+// The frames' sizes and the classes per camera in the tables (the highest class a sphere uses, plus one):
+// constants in the row loop, where lavapipe would otherwise load them from the buffer lane by lane every row.
+layout(constant_id = 6) const int kLeftWidth = 1;
+layout(constant_id = 7) const int kLeftHeight = 1;
+layout(constant_id = 8) const int kRightWidth = 1;
+layout(constant_id = 9) const int kRightHeight = 1;
+layout(constant_id = 10) const int kTableClasses = 1;
+
+ivec2 image_size(int cam) { return cam == 0 ? ivec2(kLeftWidth, kLeftHeight) : ivec2(kRightWidth, kRightHeight); }
+
+// The first table entry of a camera's class: the left camera's tables, then the right's, each class after class
+// and row after row, width + 1 entries a row.
+uint class_table(int cam, int class_index) {
+  const ivec2 size = image_size(cam);
+  const uint camera_base = cam == 0 ? 0u : uint(kTableClasses * kLeftHeight * (kLeftWidth + 1));
+  return camera_base + uint(class_index * size.y) * uint(size.x + 1);
+}
 
 struct SphereParams {
   float x, y, z, radius;  // centre in the marker frame, mm
@@ -32,7 +47,6 @@ layout(std430, binding = 0) readonly buffer Params {
   CameraParams cameras[2];
   float R_right_left[9];  // row-major
   float t_right_left[3];
-  int table_classes;  // classes per camera in the tables (the highest class a sphere uses, plus one)
   SphereParams spheres[];
 };
 
@@ -115,10 +129,36 @@ struct Counts {
   uint signature;         // disk_counts.hpp bounds_signature of the spans counted
 };
 
-// disk_counts.cpp count_disk (+ bounds_signature with kTrace): one pass over the rows the ring can touch. A span
-// [lo, hi] clipped to a row of `width` columns is [a, b) with b == a when empty: its class count is
-// table[b] - table[a] whether empty or not, and rows outside the image get width 0, so no lookup is skipped.
-Counts count_disk(CameraParams cam, int class_index, vec3 circle) {
+// One row of disk_counts.cpp count_disk (+ bounds_signature with kTrace) into c. A span [lo, hi] clipped to a row
+// of `width` columns is [a, b) with b == a when empty: its class count is table[b] - table[a] whether empty or
+// not, and rows outside the image get width 0, so no lookup is skipped. with_disk: false for a row the disk
+// cannot reach, whose disk span is empty. g: cx, cy, r^2, the outer radius^2.
+void count_row(ivec2 size, uint class_base, vec4 g, int row, bool with_disk, inout Counts c) {
+  const float dy = float(row) - g.y, dy2 = dy * dy;
+  const ivec2 disk = with_disk ? row_span(g.x, dy2, g.z) : ivec2(0, -1), outer = row_span(g.x, dy2, g.w);
+  uint carry;
+  c.area_lo = uaddCarry(c.area_lo, uint(max(0, disk.y - disk.x + 1)), carry);
+  c.area_hi += carry;
+  const bool in_image = row >= 0 && row < size.y;
+  const int width = in_image ? size.x : 0;
+  const int a = clamp(disk.x, 0, width), b = clamp(disk.y + 1, a, width);
+  const int oa = clamp(outer.x, 0, width), ob = clamp(outer.y + 1, oa, width);
+  const uint row_entry = class_base + uint(clamp(row, 0, size.y - 1)) * uint(size.x + 1);
+  const int inside = with_disk ? int(prefix_at(row_entry + uint(b))) - int(prefix_at(row_entry + uint(a))) : 0;
+  c.inside_class += inside;
+  c.ring_class += int(prefix_at(row_entry + uint(ob))) - int(prefix_at(row_entry + uint(oa))) - inside;
+  if (kTrace && oa < ob) {
+    const bool disk_empty = a == b;
+    c.signature = fnv1a(c.signature, row);
+    c.signature = fnv1a(c.signature, disk_empty ? 0 : a);
+    c.signature = fnv1a(c.signature, disk_empty ? -1 : b - 1);
+    c.signature = fnv1a(c.signature, oa);
+    c.signature = fnv1a(c.signature, ob - 1);
+  }
+}
+
+// disk_counts.cpp count_disk (+ bounds_signature with kTrace): the rows the ring can touch.
+Counts count_disk(int cam, int class_index, vec3 circle) {
   Counts c = Counts(0, 0, 0u, 0u, kFnvOffset);
   const float cx = circle.x, cy = circle.y, r = circle.z;
   const float r_outer = max(r, abs(ring_scale) * r);
@@ -126,32 +166,22 @@ Counts count_disk(CameraParams cam, int class_index, vec3 circle) {
   const float r2 = r * r, r_outer2 = (ring_scale * r) * (ring_scale * r);
   const bool has_ring = r_outer2 > r2;
   const float reach = has_ring ? sqrt(r_outer2) : r;
-  const float outer2 = has_ring ? r_outer2 : r2;  // without a ring the outer span is the disk's
+  // Without a ring the outer span is the disk's.
+  const vec4 g = vec4(cx, cy, r2, has_ring ? r_outer2 : r2);
   const int first = int(floor(cy - reach)) - 1, last = int(ceil(cy + reach)) + 1;
-  const uint stride = uint(cam.width + 1);
-  const uint class_base = cam.table_offset + uint(class_index * cam.height) * stride;
-  for (int row = first; row <= last; ++row) {
-    const float dy = float(row) - cy, dy2 = dy * dy;
-    const ivec2 disk = row_span(cx, dy2, r2), outer = row_span(cx, dy2, outer2);
-    uint carry;
-    c.area_lo = uaddCarry(c.area_lo, uint(max(0, disk.y - disk.x + 1)), carry);
-    c.area_hi += carry;
-    const bool in_image = row >= 0 && row < cam.height;
-    const int width = in_image ? cam.width : 0;
-    const int a = clamp(disk.x, 0, width), b = clamp(disk.y + 1, a, width);
-    const int oa = clamp(outer.x, 0, width), ob = clamp(outer.y + 1, oa, width);
-    const uint row_entry = class_base + uint(clamp(row, 0, cam.height - 1)) * stride;
-    const int inside = int(prefix_at(row_entry + uint(b))) - int(prefix_at(row_entry + uint(a)));
-    c.inside_class += inside;
-    c.ring_class += int(prefix_at(row_entry + uint(ob))) - int(prefix_at(row_entry + uint(oa))) - inside;
-    if (kTrace && oa < ob) {
-      const bool disk_empty = a == b;
-      c.signature = fnv1a(c.signature, row);
-      c.signature = fnv1a(c.signature, disk_empty ? 0 : a);
-      c.signature = fnv1a(c.signature, disk_empty ? -1 : b - 1);
-      c.signature = fnv1a(c.signature, oa);
-      c.signature = fnv1a(c.signature, ob - 1);
-    }
+  const ivec2 size = image_size(cam);
+  const uint class_base = class_table(cam, class_index);
+  if (kTrace) {  // the signature hashes the rows in order
+    for (int row = first; row <= last; ++row) count_row(size, class_base, g, row, true, c);
+    return c;
+  }
+  // Rows further than r + 1 from cy have empty disk spans (dy2 > r2 by far more than float rounding): the
+  // ring's rows above and below the disk's are counted without it, a third of the rows at ring_scale 1.5.
+  const int disk_first = max(first, int(floor(cy - r)) - 1), disk_last = min(last, int(ceil(cy + r)) + 1);
+  for (int row = disk_first; row <= disk_last; ++row) count_row(size, class_base, g, row, true, c);
+  const int above = disk_first - first, ring_rows = above + last - disk_last;
+  for (int j = 0; j < ring_rows; ++j) {
+    count_row(size, class_base, g, j < above ? first + j : disk_last + 1 + j - above, false, c);
   }
   return c;
 }

@@ -19,8 +19,6 @@ struct CameraParams {
   float k[14];
   float tilt[9];
   float max_radius;
-  std::int32_t width, height;
-  std::uint32_t table_offset;
 };
 struct SphereParams {
   float x, y, z, radius;
@@ -30,9 +28,8 @@ struct ParamsHeader {
   CameraParams cameras[2];
   float R_right_left[9];
   float t_right_left[3];
-  std::int32_t table_classes;
 };
-static_assert(sizeof(CameraParams) == 31 * 4 && sizeof(SphereParams) == 5 * 4 && sizeof(ParamsHeader) == 75 * 4);
+static_assert(sizeof(CameraParams) == 28 * 4 && sizeof(SphereParams) == 5 * 4 && sizeof(ParamsHeader) == 68 * 4);
 
 struct Push {
   std::uint32_t count, base_pose;
@@ -93,7 +90,7 @@ VkDeviceSize params_bytes(const Marker& marker) {
   return sizeof(ParamsHeader) + marker.spheres.size() * sizeof(SphereParams);
 }
 
-CameraParams camera_params(const CameraIntrinsics& intrinsics, std::uint32_t table_offset) {
+CameraParams camera_params(const CameraIntrinsics& intrinsics) {
   const CameraModel model(intrinsics);
   CameraParams c{};
   c.fx = static_cast<float>(intrinsics.fx_px);
@@ -103,21 +100,16 @@ CameraParams camera_params(const CameraIntrinsics& intrinsics, std::uint32_t tab
   for (int i = 0; i < 14; ++i) c.k[i] = static_cast<float>(model.distortion_coefficients()[i]);
   for (int i = 0; i < 9; ++i) c.tilt[i] = static_cast<float>(model.tilt_matrix()(i / 3, i % 3));
   c.max_radius = static_cast<float>(model.max_valid_radius());
-  c.width = intrinsics.width_px;
-  c.height = intrinsics.height_px;
-  c.table_offset = table_offset;
   return c;
 }
 
-void write_params(const DeviceBuffer& buffer, const StereoRig& rig, const Marker& marker, int classes,
-                  const std::size_t* table_offset) {
+void write_params(const DeviceBuffer& buffer, const StereoRig& rig, const Marker& marker) {
   ParamsHeader h{};
-  h.cameras[0] = camera_params(rig.left, static_cast<std::uint32_t>(table_offset[0]));
-  h.cameras[1] = camera_params(rig.right, static_cast<std::uint32_t>(table_offset[1]));
+  h.cameras[0] = camera_params(rig.left);
+  h.cameras[1] = camera_params(rig.right);
   const Eigen::Matrix3d R = rig.T_right_left.rotation_matrix();
   for (int i = 0; i < 9; ++i) h.R_right_left[i] = static_cast<float>(R(i / 3, i % 3));
   for (int i = 0; i < 3; ++i) h.t_right_left[i] = static_cast<float>(rig.T_right_left.translation_mm[i]);
-  h.table_classes = classes;
   auto* out = static_cast<unsigned char*>(buffer.data());
   std::memcpy(out, &h, sizeof h);
   for (std::size_t i = 0; i < marker.spheres.size(); ++i) {
@@ -129,8 +121,8 @@ void write_params(const DeviceBuffer& buffer, const StereoRig& rig, const Marker
   }
 }
 
-// fitness_common.glsl's specialization constants: num_spheres, ring_scale (float bits), kTrace, then whether some
-// camera uses the rational terms, the thin prism or a tilt.
+// fitness_common.glsl's specialization constants: num_spheres, ring_scale (float bits), kTrace, whether some
+// camera uses the rational terms, the thin prism or a tilt, the frames' sizes and the table's classes.
 std::array<std::uint32_t, FitnessKernel::kSpecializationConstants> specialization(const StereoRig& rig,
     const Marker& marker, const FitnessParams& params, bool trace) {
   bool rational = false, thin_prism = false, tilted = false;
@@ -146,7 +138,12 @@ std::array<std::uint32_t, FitnessKernel::kSpecializationConstants> specializatio
           trace,
           rational,
           thin_prism,
-          tilted};
+          tilted,
+          static_cast<std::uint32_t>(rig.left.width_px),
+          static_cast<std::uint32_t>(rig.left.height_px),
+          static_cast<std::uint32_t>(rig.right.width_px),
+          static_cast<std::uint32_t>(rig.right.height_px),
+          static_cast<std::uint32_t>(table_classes(marker))};
 }
 
 }  // namespace
@@ -166,7 +163,7 @@ FitnessKernel::FitnessKernel(const VulkanContext& context, const StereoRig& rig,
       tables_(context, table_bytes(context, rig, marker)),
       no_trace_(context, 4),
       tables_view_(context, tables_, kTableFormat) {
-  write_params(params_, rig, marker, table_classes_, table_offset_);
+  write_params(params_, rig, marker);
   std::memset(tables_.data(), 0, tables_.size());
   for (std::uint32_t i = 0; i < kRecordsPerSubmission; ++i) {
     const Binding bindings[] = {&params_, &tables_view_, &no_trace_, &no_trace_, &no_trace_};

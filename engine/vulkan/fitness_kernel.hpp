@@ -47,7 +47,7 @@ class FitnessKernel {
               const DeviceBuffer* trace = nullptr);
 
   // Of fitness_common.glsl, constant_id 0 up.
-  static constexpr std::size_t kSpecializationConstants = 6;
+  static constexpr std::size_t kSpecializationConstants = 11;
 
   std::size_t spheres() const { return spheres_; }
   static void pack_poses(std::span<const Transform> T_cam_marker, std::span<float> out);
