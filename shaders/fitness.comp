@@ -1,7 +1,9 @@
 #version 450
-// Fitness of a population: one invocation per (pose, camera, sphere) projects its sphere and counts its disk
-// and ring; the invocations of a pose then meet in shared memory and one of them averages the scores as
-// ReferenceBackend::evaluate_detail does (over spheres, then over the two cameras).
+// Fitness of a population: one invocation per pose projects and counts its circles one after the other and
+// averages their scores as ReferenceBackend::evaluate_detail does (over spheres, then over the two cameras).
+// Neighbouring invocations so work on the same camera's sphere at the same moment: the same class table, nearby
+// rows of it and nearly equal loop lengths. (A subgroup per circle with a lane per row, summed by a subgroup
+// reduction, measured twice as slow on lavapipe, and one invocation per circle 4 % slower: docs/performance.md.)
 #extension GL_GOOGLE_include_directive : require
 
 layout(local_size_x = 64) in;
@@ -21,7 +23,6 @@ layout(push_constant) uniform Push {
 };
 
 const uint kTraceWords = 9;
-shared float scores[gl_WorkGroupSize.x];
 
 vec3 marker_point_in_camera(uint pose, vec3 p) {
   const uint o = pose * 7u;
@@ -39,54 +40,42 @@ vec3 right_from_left(vec3 X) {
          vec3(t_right_left[0], t_right_left[1], t_right_left[2]);
 }
 
-void main() {
-  const uint lane = gl_LocalInvocationID.x;
-  const uint per_pose = uint(2 * num_spheres);
-  const uint poses_per_group = gl_WorkGroupSize.x / per_pose;
-  const uint pose_in_group = lane / per_pose;
-  const uint item = lane % per_pose;
-  const uint pose = base_pose + gl_WorkGroupID.x * poses_per_group + pose_in_group;
-  const bool in_use = pose_in_group < poses_per_group && pose < count;
-
+// The score of one circle (disk_counts.cpp sphere_score), and its trace with kTrace.
+float circle_score(uint pose, int cam, int sphere) {
+  const SphereParams sp = spheres[sphere];
+  vec3 C = marker_point_in_camera(pose, vec3(sp.x, sp.y, sp.z));
+  if (cam == 1) C = right_from_left(C);
+  vec3 circle;
+  const bool visible = project_sphere(cameras[cam], C, sp.radius, circle);
+  Counts c = Counts(0, 0, 0u, 0u, 0u);
   float score = 0;
-  if (in_use) {
-    const int cam = int(item) / num_spheres, sphere = int(item) % num_spheres;
-    const SphereParams sp = spheres[sphere];
-    vec3 C = marker_point_in_camera(pose, vec3(sp.x, sp.y, sp.z));
-    if (cam == 1) C = right_from_left(C);
-    vec3 circle;
-    const bool visible = project_sphere(cameras[cam], C, sp.radius, circle);
-    Counts c = Counts(0, 0, 0u, 0u, 0u);
-    if (visible) {
-      c = count_disk(cam, sp.class_index, circle);
-      score = sphere_score(c);
-    }
-    if (kTrace) {
-      const uint o = ((pose * 2u + uint(cam)) * uint(num_spheres) + uint(sphere)) * kTraceWords;
-      trace_words[o] = visible ? 1u : 0u;
-      trace_words[o + 1] = floatBitsToUint(circle.x);
-      trace_words[o + 2] = floatBitsToUint(circle.y);
-      trace_words[o + 3] = floatBitsToUint(circle.z);
-      trace_words[o + 4] = uint(c.inside_class);
-      trace_words[o + 5] = uint(c.ring_class);
-      trace_words[o + 6] = c.area_lo;
-      trace_words[o + 7] = c.area_hi;
-      trace_words[o + 8] = c.signature;
-    }
+  if (visible) {
+    c = count_disk(cam, sp.class_index, circle);
+    score = sphere_score(c);
   }
-  scores[lane] = score;
-  barrier();
-  if (lane < poses_per_group) {
-    const uint p = base_pose + gl_WorkGroupID.x * poses_per_group + lane;
-    if (p < count) {
-      const uint first = lane * per_pose;
-      float camera_fitness[2] = float[2](0, 0);
-      for (int cam = 0; cam < 2; ++cam) {
-        float sum = 0;
-        for (int s = 0; s < num_spheres; ++s) sum += scores[first + uint(cam * num_spheres + s)];
-        camera_fitness[cam] = sum / float(num_spheres);
-      }
-      fitness[p] = (camera_fitness[0] + camera_fitness[1]) / 2.0;
-    }
+  if (kTrace) {
+    const uint o = ((pose * 2u + uint(cam)) * uint(num_spheres) + uint(sphere)) * kTraceWords;
+    trace_words[o] = visible ? 1u : 0u;
+    trace_words[o + 1] = floatBitsToUint(circle.x);
+    trace_words[o + 2] = floatBitsToUint(circle.y);
+    trace_words[o + 3] = floatBitsToUint(circle.z);
+    trace_words[o + 4] = uint(c.inside_class);
+    trace_words[o + 5] = uint(c.ring_class);
+    trace_words[o + 6] = c.area_lo;
+    trace_words[o + 7] = c.area_hi;
+    trace_words[o + 8] = c.signature;
   }
+  return score;
+}
+
+void main() {
+  const uint pose = base_pose + gl_GlobalInvocationID.x;
+  if (pose >= count) return;
+  float camera_fitness[2] = float[2](0, 0);
+  for (int cam = 0; cam < 2; ++cam) {
+    float sum = 0;
+    for (int s = 0; s < num_spheres; ++s) sum += circle_score(pose, cam, s);
+    camera_fitness[cam] = sum / float(num_spheres);
+  }
+  fitness[pose] = (camera_fitness[0] + camera_fitness[1]) / 2.0;
 }

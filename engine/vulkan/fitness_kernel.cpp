@@ -35,7 +35,7 @@ struct Push {
   std::uint32_t count, base_pose;
 };
 
-constexpr std::uint32_t kWorkgroupSize = 64;  // local_size_x of fitness.comp
+constexpr std::uint32_t kPosesPerGroup = 64;  // local_size_x of fitness.comp: one invocation per pose
 constexpr VkFormat kTableFormat = VK_FORMAT_R16_UINT;
 // Bindings of fitness.comp: params, tables, poses, fitness, trace.
 constexpr VkDescriptorType kBindingTypes[] = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER,
@@ -82,11 +82,8 @@ VkDeviceSize table_bytes(const VulkanContext& context, const StereoRig& rig, con
 }
 
 VkDeviceSize params_bytes(const Marker& marker) {
-  // poses_per_group = 64 / (2 * spheres) must be at least one.
-  if (marker.spheres.empty() || marker.spheres.size() * 2 > kWorkgroupSize) {
-    throw VulkanUnavailable("the fitness kernel handles 1 to " + std::to_string(kWorkgroupSize / 2) +
-                            " spheres, the marker has " + std::to_string(marker.spheres.size()));
-  }
+  // The mean over no spheres has no value (and Vulkan no empty buffer).
+  if (marker.spheres.empty()) throw VulkanUnavailable("the fitness kernel needs a marker with spheres");
   return sizeof(ParamsHeader) + marker.spheres.size() * sizeof(SphereParams);
 }
 
@@ -217,13 +214,12 @@ void FitnessKernel::record(VkCommandBuffer cmd, const DeviceBuffer& poses, const
     trace_pipeline_.emplace(context_, fitness_spv, kBindingTypes, sizeof(Push), 1, trace_specialization_);
   }
   const ComputePipeline& pipeline = trace != nullptr ? *trace_pipeline_ : pipeline_;
-  const auto poses_per_group = static_cast<std::uint32_t>(kWorkgroupSize / (2 * spheres_));
   const std::uint32_t max_groups = context_.limits().maxComputeWorkGroupCount[0];
   for (std::uint32_t base = 0; base < count;) {
-    const std::uint32_t groups = std::min((count - base + poses_per_group - 1) / poses_per_group, max_groups);
+    const std::uint32_t groups = std::min((count - base + kPosesPerGroup - 1) / kPosesPerGroup, max_groups);
     const Push push{count, base};
     pipeline.dispatch(cmd, set, &push, groups);
-    base += groups * poses_per_group;
+    base += groups * kPosesPerGroup;
   }
 }
 

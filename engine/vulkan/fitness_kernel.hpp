@@ -32,7 +32,8 @@ class FitnessKernel {
   static constexpr std::uint32_t kRecordsPerSubmission = 16;
 
   // Throws VulkanUnavailable when the rig's frames or the marker exceed what the kernel handles (16-bit
-  // tables, the device's texel buffer size, 32 spheres), std::invalid_argument for a sphere with an unknown class.
+  // tables, the device's texel buffer size, a marker without spheres), std::invalid_argument for a sphere with
+  // an unknown class.
   FitnessKernel(const VulkanContext& context, const StereoRig& rig, const Marker& marker,
                 const FitnessParams& params);
 
