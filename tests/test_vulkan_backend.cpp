@@ -30,6 +30,8 @@
 #include "engine/fitness/reference_backend.hpp"
 #include "engine/tracker/fallback_backend.hpp"
 #include "engine/tracker/make_backend.hpp"
+#include "engine/vulkan/context.hpp"
+#include "engine/vulkan/fitness_kernel.hpp"
 #include "engine/vulkan/vulkan_backend.hpp"
 #include "host/perf/bench_frame.hpp"
 #include "host/sim/scene.hpp"
@@ -201,6 +203,32 @@ TEST_F(VulkanAgainstReference, FullLensModel) {
   print("full lens model, uniform", uniform);
   Agreement total = near;
   expect_agreement(total += uniform);
+}
+
+// The staging path (what a discrete GPU without host-visible device-local memory takes), forced on this device:
+// tables copied from a staging buffer must score every pose exactly as tables written in place, and the truth
+// well (so that two kernels reading no tables at all could not agree by both scoring nothing).
+TEST_F(VulkanAgainstReference, StagedTablesScoreAsTablesWrittenInPlace) {
+  const vk::VulkanContext context("");
+  EXPECT_FALSE(vk::DeviceBuffer(context, 64, vk::Memory::kDeviceOnly).mapped());
+  const std::vector<Transform> poses = perf::population_near(truth_, 1000, 5);
+  const auto score = [&](vk::Memory tables) {
+    vk::FitnessKernel kernel(context, scene_.rig, scene_.marker, FitnessParams{}, tables);
+    kernel.set_frame(left_, right_);
+    vk::DeviceBuffer pose_buffer(context, poses.size() * vk::FitnessKernel::kPoseFloats * sizeof(float));
+    vk::DeviceBuffer fitness(context, poses.size() * sizeof(float));
+    vk::FitnessKernel::pack_poses(poses, pose_buffer.as<float>());
+    vk::CommandStream stream(context);
+    const VkCommandBuffer cmd = stream.begin();
+    kernel.record(cmd, pose_buffer, fitness, static_cast<std::uint32_t>(poses.size()));
+    vk::compute_barrier(cmd);
+    stream.submit_and_wait();
+    const std::span<const float> out = fitness.as<const float>();
+    return std::vector<float>(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(poses.size()));
+  };
+  const std::vector<float> in_place = score(vk::Memory::kDeviceLocal), staged = score(vk::Memory::kDeviceOnly);
+  EXPECT_GT(in_place.front(), 0.5f) << "the truth scores poorly: the tables were not read";
+  for (std::size_t i = 0; i < poses.size(); ++i) EXPECT_EQ(staged[i], in_place[i]) << "pose " << i;
 }
 
 TEST(VulkanDevices, SelectedByIndexAndByNameIgnoringCase) {

@@ -193,19 +193,29 @@ VulkanContext::~VulkanContext() {
   vkDestroyInstance(instance_, nullptr);
 }
 
-std::uint32_t VulkanContext::memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags flags) const {
+int VulkanContext::find_memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags flags) const {
   for (std::uint32_t i = 0; i < memory_.memoryTypeCount; ++i) {
-    if ((type_bits & (1u << i)) && (memory_.memoryTypes[i].propertyFlags & flags) == flags) return i;
+    if ((type_bits & (1u << i)) && (memory_.memoryTypes[i].propertyFlags & flags) == flags) return static_cast<int>(i);
   }
-  throw VulkanUnavailable("device '" + info_.name + "' has no host-visible coherent memory for storage buffers");
+  return -1;
 }
 
-DeviceBuffer::DeviceBuffer(const VulkanContext& context, VkDeviceSize size)
+std::uint32_t VulkanContext::memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags flags) const {
+  const int type = find_memory_type(type_bits, flags);
+  if (type < 0) {
+    throw VulkanUnavailable("device '" + info_.name + "' has no memory with property flags " + std::to_string(flags) +
+                            " for storage buffers");
+  }
+  return static_cast<std::uint32_t>(type);
+}
+
+DeviceBuffer::DeviceBuffer(const VulkanContext& context, VkDeviceSize size, Memory memory)
     : device_(context.device()), size_(size), id_(next_buffer_id++) {
   VkBufferCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO;
   info.size = std::max<VkDeviceSize>(size, 4);  // Vulkan forbids empty buffers
-  info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
+  info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
+               VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   try {
     check(vkCreateBuffer(device_, &info, nullptr, &buffer_), "vkCreateBuffer");
@@ -214,11 +224,22 @@ DeviceBuffer::DeviceBuffer(const VulkanContext& context, VkDeviceSize size)
     VkMemoryAllocateInfo alloc{};
     alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
     alloc.allocationSize = req.size;
-    alloc.memoryTypeIndex =
-        context.memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    constexpr VkMemoryPropertyFlags host = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+    constexpr VkMemoryPropertyFlags local = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+    const int local_host =
+        memory == Memory::kDeviceLocal ? context.find_memory_type(req.memoryTypeBits, local | host) : -1;
+    bool map = true;
+    if (local_host >= 0) {
+      alloc.memoryTypeIndex = static_cast<std::uint32_t>(local_host);
+    } else if (memory == Memory::kHostVisible) {
+      alloc.memoryTypeIndex = context.memory_type(req.memoryTypeBits, host);
+    } else {
+      alloc.memoryTypeIndex = context.memory_type(req.memoryTypeBits, local);
+      map = false;
+    }
     check(vkAllocateMemory(device_, &alloc, nullptr, &memory_), "vkAllocateMemory");
     check(vkBindBufferMemory(device_, buffer_, memory_, 0), "vkBindBufferMemory");
-    check(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_), "vkMapMemory");
+    if (map) check(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_), "vkMapMemory");
   } catch (...) {
     release();
     throw;
@@ -417,6 +438,17 @@ void compute_barrier(VkCommandBuffer cmd) {
   vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                        VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &barrier, 0, nullptr,
                        0, nullptr);
+}
+
+void record_copy(VkCommandBuffer cmd, const DeviceBuffer& from, const DeviceBuffer& to, VkDeviceSize bytes) {
+  const VkBufferCopy region{0, 0, bytes};
+  vkCmdCopyBuffer(cmd, from.handle(), to.handle(), 1, &region);
+  VkMemoryBarrier barrier{};
+  barrier.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER;
+  barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+  barrier.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &barrier, 0,
+                       nullptr, 0, nullptr);
 }
 
 CommandStream::CommandStream(const VulkanContext& context) : context_(context) {

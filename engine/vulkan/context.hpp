@@ -39,6 +39,8 @@ class VulkanContext {
   const VkPhysicalDeviceLimits& limits() const { return limits_; }
   // A memory type with all of `flags` among `type_bits`; throws VulkanUnavailable when there is none.
   std::uint32_t memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags flags) const;
+  // The same, or -1 when there is none.
+  int find_memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags flags) const;
 
  private:
   VkInstance instance_ = VK_NULL_HANDLE;
@@ -51,12 +53,18 @@ class VulkanContext {
   VkPhysicalDeviceMemoryProperties memory_{};
 };
 
-// A storage buffer in host-visible, coherent memory, mapped for its whole life: the host writes inputs and
-// reads results through data() with no explicit flushes (enough on lavapipe and unified-memory devices; a
-// staging path for discrete GPUs can come behind the same interface).
+// Where a DeviceBuffer's memory lives. kHostVisible: host-visible and coherent, mapped for the buffer's whole life:
+// the host writes inputs and reads results through data() with no explicit flushes. kDeviceLocal: device-local,
+// and mapped as well where the device has device-local memory the host can see (lavapipe and integrated GPUs
+// have only that; discrete GPUs with a resizable BAR some); otherwise unmapped, filled by record_copy from a
+// host-visible staging buffer. kDeviceOnly: device-local and never mapped, so always staged (any device can
+// run the staging path this way).
+enum class Memory { kHostVisible, kDeviceLocal, kDeviceOnly };
+
+// A buffer for storage, uniform texel and transfer use, in the memory asked for.
 class DeviceBuffer {
  public:
-  DeviceBuffer(const VulkanContext& context, VkDeviceSize size);
+  DeviceBuffer(const VulkanContext& context, VkDeviceSize size, Memory memory = Memory::kHostVisible);
   ~DeviceBuffer();
   DeviceBuffer(DeviceBuffer&& other) noexcept;
   DeviceBuffer& operator=(DeviceBuffer&& other) noexcept;
@@ -68,6 +76,8 @@ class DeviceBuffer {
   // can tell whether it still points at this buffer.
   std::uint64_t id() const { return id_; }
   VkDeviceSize size() const { return size_; }
+  // Whether the host can reach the memory through data(); null otherwise.
+  bool mapped() const { return mapped_ != nullptr; }
   void* data() const { return mapped_; }
   template <class T>
   std::span<T> as() const {
@@ -150,6 +160,9 @@ class ComputePipeline {
 // Makes every shader write before it visible to later shader reads and to the host (between chained kernels,
 // and before reading results back).
 void compute_barrier(VkCommandBuffer cmd);
+
+// Copies the first `bytes` of `from` into `to` and makes them visible to later shader reads.
+void record_copy(VkCommandBuffer cmd, const DeviceBuffer& from, const DeviceBuffer& to, VkDeviceSize bytes);
 
 // One primary command buffer and its fence, reused call after call: begin(), record kernels into cmd(),
 // submit_and_wait(). The context must outlive it.

@@ -146,7 +146,7 @@ std::array<std::uint32_t, FitnessKernel::kSpecializationConstants> specializatio
 }  // namespace
 
 FitnessKernel::FitnessKernel(const VulkanContext& context, const StereoRig& rig, const Marker& marker,
-                             const FitnessParams& params)
+                             const FitnessParams& params, Memory tables)
     : context_(context),
       spheres_(marker.spheres.size()),
       table_classes_(table_classes(marker)),
@@ -157,11 +157,14 @@ FitnessKernel::FitnessKernel(const VulkanContext& context, const StereoRig& rig,
       pipeline_(context, fitness_spv, kBindingTypes, sizeof(Push), kRecordsPerSubmission,
                 specialization(rig, marker, params, false)),
       trace_specialization_(specialization(rig, marker, params, true)),
-      tables_(context, table_bytes(context, rig, marker)),
+      tables_(context, table_bytes(context, rig, marker), tables),
       no_trace_(context, 4),
       tables_view_(context, tables_, kTableFormat) {
   write_params(params_, rig, marker);
-  std::memset(tables_.data(), 0, tables_.size());
+  if (!tables_.mapped()) {
+    staging_.emplace(context, tables_.size());
+    upload_.emplace(context);
+  }
   for (std::uint32_t i = 0; i < kRecordsPerSubmission; ++i) {
     const Binding bindings[] = {&params_, &tables_view_, &no_trace_, &no_trace_, &no_trace_};
     sets_.push_back({0, 0, 0, pipeline_.make_set(bindings)});
@@ -170,7 +173,7 @@ FitnessKernel::FitnessKernel(const VulkanContext& context, const StereoRig& rig,
 
 void FitnessKernel::set_frame(const SegmentedImage& left, const SegmentedImage& right) {
   const SegmentedImage* images[2] = {&left, &right};
-  auto* entries = static_cast<std::uint16_t*>(tables_.data());
+  auto* entries = static_cast<std::uint16_t*>(staging_ ? staging_->data() : tables_.data());
   for (int cam = 0; cam < 2; ++cam) {
     const SegmentedImage& image = *images[cam];
     if (image.width() != width_[cam] || image.height() != height_[cam] || image.num_classes() < table_classes_) {
@@ -188,6 +191,10 @@ void FitnessKernel::set_frame(const SegmentedImage& left, const SegmentedImage& 
                              [](std::int32_t v) { return static_cast<std::uint16_t>(v); });
       }
     }
+  }
+  if (staging_) {
+    record_copy(upload_->begin(), *staging_, tables_, tables_.size());
+    upload_->submit_and_wait();
   }
   has_frame_ = true;
 }

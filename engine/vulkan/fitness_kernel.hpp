@@ -1,5 +1,6 @@
-// The fitness compute kernel (shaders/fitness.comp) and the device copies of what it reads: the rig, the
-// marker and ring_scale (uploaded once), the frame's prefix tables (uploaded by set_frame). record() only
+// The fitness compute kernel (shaders/fitness.comp) and the device copies of what it reads: the rig and the
+// marker (uploaded once; the constants among them specialize the pipeline), the frame's prefix tables
+// (uploaded by set_frame, into device-local memory). record() only
 // appends a dispatch, so other kernels (GPU-resident evolution) can run before and after it in one submission.
 #pragma once
 
@@ -34,11 +35,14 @@ class FitnessKernel {
   // Throws VulkanUnavailable when the rig's frames or the marker exceed what the kernel handles (16-bit
   // tables, the device's texel buffer size, a marker without spheres), std::invalid_argument for a sphere with
   // an unknown class.
+  // The tables live in `tables` memory (Memory::kDeviceLocal: written in place where the host can map it, else
+  // through a staging buffer; Memory::kDeviceOnly always stages).
   FitnessKernel(const VulkanContext& context, const StereoRig& rig, const Marker& marker,
-                const FitnessParams& params);
+                const FitnessParams& params, Memory tables = Memory::kDeviceLocal);
 
-  // Uploads both frames' tables; they must match the calibrated sizes (std::invalid_argument otherwise).
-  // Only while no submission that reads them is pending.
+  // Uploads both frames' tables, once (a copy from the staging buffer where the tables are not mapped); they
+  // must match the calibrated sizes (std::invalid_argument otherwise). Only while no submission that reads
+  // them is pending.
   void set_frame(const SegmentedImage& left, const SegmentedImage& right);
 
   // Appends the dispatches scoring poses[0, count) into fitness[0, count) (floats); with `trace`, also writes
@@ -65,6 +69,8 @@ class FitnessKernel {
   std::array<std::uint32_t, kSpecializationConstants> trace_specialization_;
   std::optional<ComputePipeline> trace_pipeline_;
   DeviceBuffer tables_, no_trace_;
+  std::optional<DeviceBuffer> staging_;  // where the tables are not mapped: the host writes here, then copies
+  std::optional<CommandStream> upload_;
   TexelView tables_view_;
   struct BoundSet {
     std::uint64_t poses = 0, fitness = 0, trace = 0;  // DeviceBuffer ids; 0 for none
