@@ -68,14 +68,16 @@ float circle_score(uint pose, int cam, int sphere) {
   return score;
 }
 
+// The mean score of the camera's spheres. Called with a constant camera, so that its parameters are read at a
+// constant index: lavapipe loads those once for all lanes, a varying index lane by lane.
+float camera_fitness(uint pose, const int cam) {
+  float sum = 0;
+  for (int s = 0; s < num_spheres; ++s) sum += circle_score(pose, cam, s);
+  return sum / float(num_spheres);
+}
+
 void main() {
   const uint pose = base_pose + gl_GlobalInvocationID.x;
   if (pose >= count) return;
-  float camera_fitness[2] = float[2](0, 0);
-  for (int cam = 0; cam < 2; ++cam) {
-    float sum = 0;
-    for (int s = 0; s < num_spheres; ++s) sum += circle_score(pose, cam, s);
-    camera_fitness[cam] = sum / float(num_spheres);
-  }
-  fitness[pose] = (camera_fitness[0] + camera_fitness[1]) / 2.0;
+  fitness[pose] = (camera_fitness(pose, 0) + camera_fitness(pose, 1)) / 2.0;
 }
