@@ -24,13 +24,21 @@ layout(push_constant) uniform Push {
 
 const uint kTraceWords = 9;
 
-vec3 marker_point_in_camera(uint pose, vec3 p) {
+// A pose as read from Poses, once per invocation (lavapipe loads a buffer at a varying index lane by lane).
+struct Pose {
+  vec4 q;
+  vec3 t;
+};
+
+Pose load_pose(uint pose) {
   const uint o = pose * 7u;
-  const vec4 q = vec4(poses[o], poses[o + 1], poses[o + 2], poses[o + 3]);
-  const vec3 t = vec3(poses[o + 4], poses[o + 5], poses[o + 6]);
+  return Pose(vec4(poses[o], poses[o + 1], poses[o + 2], poses[o + 3]), vec3(poses[o + 4], poses[o + 5], poses[o + 6]));
+}
+
+vec3 marker_point_in_camera(Pose T, vec3 p) {
   // Hamilton rotation of p by the unit quaternion q: p + 2 w (v x p) + 2 v x (v x p).
-  const vec3 uv = cross(q.xyz, p);
-  return p + 2.0 * (q.w * uv + cross(q.xyz, uv)) + t;
+  const vec3 uv = cross(T.q.xyz, p);
+  return p + 2.0 * (T.q.w * uv + cross(T.q.xyz, uv)) + T.t;
 }
 
 vec3 right_from_left(vec3 X) {
@@ -41,9 +49,9 @@ vec3 right_from_left(vec3 X) {
 }
 
 // The score of one circle (disk_counts.cpp sphere_score), and its trace with kTrace.
-float circle_score(uint pose, int cam, int sphere) {
+float circle_score(uint pose, Pose T, int cam, int sphere) {
   const SphereParams sp = spheres[sphere];
-  vec3 C = marker_point_in_camera(pose, vec3(sp.x, sp.y, sp.z));
+  vec3 C = marker_point_in_camera(T, vec3(sp.x, sp.y, sp.z));
   if (cam == 1) C = right_from_left(C);
   vec3 circle;
   const bool visible = project_sphere(cameras[cam], C, sp.radius, circle);
@@ -70,14 +78,15 @@ float circle_score(uint pose, int cam, int sphere) {
 
 // The mean score of the camera's spheres. Called with a constant camera, so that its parameters are read at a
 // constant index: lavapipe loads those once for all lanes, a varying index lane by lane.
-float camera_fitness(uint pose, const int cam) {
+float camera_fitness(uint pose, Pose T, const int cam) {
   float sum = 0;
-  for (int s = 0; s < num_spheres; ++s) sum += circle_score(pose, cam, s);
+  for (int s = 0; s < num_spheres; ++s) sum += circle_score(pose, T, cam, s);
   return sum / float(num_spheres);
 }
 
 void main() {
   const uint pose = base_pose + gl_GlobalInvocationID.x;
   if (pose >= count) return;
-  fitness[pose] = (camera_fitness(pose, 0) + camera_fitness(pose, 1)) / 2.0;
+  const Pose T = load_pose(pose);
+  fitness[pose] = (camera_fitness(pose, T, 0) + camera_fitness(pose, T, 1)) / 2.0;
 }
