@@ -11,7 +11,8 @@ struct CameraParams {
 };
 
 // Constant per backend, so the compiler folds them: the marker's sphere count, the ring's scale and whether the
-// kernel writes the trace (the row signature is a third of the row work, left out of the evaluation pipeline).
+// kernel writes the trace (the row signature cost 0.7 of 7.4 us an evaluation on lavapipe as a run-time flag:
+// both sides of a branch run there).
 layout(constant_id = 0) const int num_spheres = 1;
 layout(constant_id = 1) const float ring_scale = 1.5;
 layout(constant_id = 2) const bool kTrace = false;
@@ -20,8 +21,8 @@ layout(constant_id = 2) const bool kTrace = false;
 layout(constant_id = 3) const bool kRational = true;
 layout(constant_id = 4) const bool kThinPrism = true;
 layout(constant_id = 5) const bool kTilted = true;
-// The frames' sizes and the classes per camera in the tables (the highest class a sphere uses, plus one):
-// constants in the row loop, where lavapipe would otherwise load them from the buffer lane by lane every row.
+// The frames' sizes and the classes per camera in the tables (the highest class a sphere uses, plus one), constant
+// per backend too: they fold into the row loop's index arithmetic (within noise of buffer reads on lavapipe).
 layout(constant_id = 6) const int kLeftWidth = 1;
 layout(constant_id = 7) const int kLeftHeight = 1;
 layout(constant_id = 8) const int kRightWidth = 1;
