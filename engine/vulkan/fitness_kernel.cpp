@@ -118,10 +118,11 @@ void write_params(const DeviceBuffer& buffer, const StereoRig& rig, const Marker
   }
 }
 
+using Specialization = std::array<std::uint32_t, FitnessKernel::kSpecializationConstants>;
+
 // fitness_common.glsl's specialization constants: num_spheres, ring_scale (float bits), kTrace, whether some
 // camera uses the rational terms, the thin prism or a tilt, the frames' sizes and the table's classes.
-std::array<std::uint32_t, FitnessKernel::kSpecializationConstants> specialization(const StereoRig& rig,
-    const Marker& marker, const FitnessParams& params, bool trace) {
+Specialization specialization(const StereoRig& rig, const Marker& marker, const FitnessParams& params, bool trace) {
   bool rational = false, thin_prism = false, tilted = false;
   for (const CameraIntrinsics* in : {&rig.left, &rig.right}) {
     const CameraModel model(*in);

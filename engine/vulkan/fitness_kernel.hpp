@@ -1,7 +1,7 @@
 // The fitness compute kernel (shaders/fitness.comp) and the device copies of what it reads: the rig and the
 // marker (uploaded once; the constants among them specialize the pipeline), the frame's prefix tables
-// (uploaded by set_frame, into device-local memory). record() only
-// appends a dispatch, so other kernels (GPU-resident evolution) can run before and after it in one submission.
+// (uploaded by set_frame, into device-local memory). record() only appends a dispatch, so other kernels
+// (GPU-resident evolution) can run before and after it in one submission.
 #pragma once
 
 #include <array>
@@ -67,7 +67,7 @@ class FitnessKernel {
   DeviceBuffer params_;
   ComputePipeline pipeline_;
   std::array<std::uint32_t, kSpecializationConstants> trace_specialization_;
-  std::optional<ComputePipeline> trace_pipeline_;
+  std::optional<ComputePipeline> trace_pipeline_;  // built by the first record() with a trace
   DeviceBuffer tables_, no_trace_;
   std::optional<DeviceBuffer> staging_;  // where the tables are not mapped: the host writes here, then copies
   std::optional<CommandStream> upload_;
