@@ -75,8 +75,10 @@ VulkanBackend::VulkanBackend(std::unique_ptr<Impl> impl) : impl_(std::move(impl)
 VulkanBackend::~VulkanBackend() = default;
 
 void VulkanBackend::set_frame(const SegmentedImage& left, const SegmentedImage& right) {
-  // Guarded: where the tables are staged, the upload is a submission.
-  impl_->guarded([&] { impl_->kernel.set_frame(left, right); });
+  if (!impl_->lost.empty()) throw VulkanDeviceLost(impl_->lost);
+  // Not through guarded(): a staged upload that loses the device throws VulkanDeviceLost to the caller all the
+  // same, and a simulated loss is meant for the evaluations (the wide search's device evolution reacts there).
+  impl_->kernel.set_frame(left, right);
 }
 
 void VulkanBackend::evaluate(std::span<const Transform> T_cam_marker, std::span<double> fitness) {
