@@ -162,10 +162,7 @@ FitnessKernel::FitnessKernel(const VulkanContext& context, const StereoRig& rig,
       no_trace_(context, 4),
       tables_view_(context, tables_, kTableFormat) {
   write_params(params_, rig, marker);
-  if (!tables_.mapped()) {
-    staging_.emplace(context, tables_.size());
-    upload_.emplace(context);
-  }
+  if (!tables_.mapped()) staging_.emplace(context, tables_.size());
   for (std::uint32_t i = 0; i < kRecordsPerSubmission; ++i) {
     const Binding bindings[] = {&params_, &tables_view_, &no_trace_, &no_trace_, &no_trace_};
     sets_.push_back({0, 0, 0, pipeline_.make_set(bindings)});
@@ -193,10 +190,7 @@ void FitnessKernel::set_frame(const SegmentedImage& left, const SegmentedImage& 
       }
     }
   }
-  if (staging_) {
-    record_copy(upload_->begin(), *staging_, tables_, tables_.size());
-    upload_->submit_and_wait();
-  }
+  upload_pending_ = staging_.has_value();
   has_frame_ = true;
 }
 
@@ -216,6 +210,12 @@ void FitnessKernel::record(VkCommandBuffer cmd, const DeviceBuffer& poses, const
     *bound = {poses.id(), fitness.id(), trace_out.id(), bound->set};
   }
   const VkDescriptorSet set = bound->set;
+  // The staged tables go up in the first submission that reads them, so set_frame never submits (nor loses the
+  // device) itself: every submission stays with the caller, as the backend's device-loss handling expects.
+  if (upload_pending_) {
+    record_copy(cmd, *staging_, tables_, tables_.size());
+    upload_pending_ = false;
+  }
   // The trace variant is compiled on first use: most backends never trace. Its bindings are defined as the
   // evaluation pipeline's, so the sets made from that one's layout are compatible with it.
   if (trace != nullptr && !trace_pipeline_) {

@@ -40,9 +40,9 @@ class FitnessKernel {
   FitnessKernel(const VulkanContext& context, const StereoRig& rig, const Marker& marker,
                 const FitnessParams& params, Memory tables = Memory::kDeviceLocal);
 
-  // Uploads both frames' tables, once (a copy from the staging buffer where the tables are not mapped); they
-  // must match the calibrated sizes (std::invalid_argument otherwise). Only while no submission that reads
-  // them is pending.
+  // Uploads both frames' tables, once: in place, or where the tables are not mapped into the staging buffer,
+  // which the next record() copies to the tables before its dispatches. They must match the calibrated sizes
+  // (std::invalid_argument otherwise). Only while no submission that reads them is pending.
   void set_frame(const SegmentedImage& left, const SegmentedImage& right);
 
   // Appends the dispatches scoring poses[0, count) into fitness[0, count) (floats); with `trace`, also writes
@@ -70,7 +70,7 @@ class FitnessKernel {
   std::optional<ComputePipeline> trace_pipeline_;  // built by the first record() with a trace
   DeviceBuffer tables_, no_trace_;
   std::optional<DeviceBuffer> staging_;  // where the tables are not mapped: the host writes here, then copies
-  std::optional<CommandStream> upload_;
+  bool upload_pending_ = false;          // staging_ holds a frame the next record() copies first
   TexelView tables_view_;
   struct BoundSet {
     std::uint64_t poses = 0, fitness = 0, trace = 0;  // DeviceBuffer ids; 0 for none

@@ -76,8 +76,6 @@ VulkanBackend::~VulkanBackend() = default;
 
 void VulkanBackend::set_frame(const SegmentedImage& left, const SegmentedImage& right) {
   if (!impl_->lost.empty()) throw VulkanDeviceLost(impl_->lost);
-  // Not through guarded(): a staged upload that loses the device throws VulkanDeviceLost to the caller all the
-  // same, and a simulated loss is meant for the evaluations (the wide search's device evolution reacts there).
   impl_->kernel.set_frame(left, right);
 }
 
