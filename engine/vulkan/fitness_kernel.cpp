@@ -1,6 +1,7 @@
 #include "engine/vulkan/fitness_kernel.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstring>
 #include <stdexcept>
@@ -18,8 +19,6 @@ struct CameraParams {
   float k[14];
   float tilt[9];
   float max_radius;
-  std::int32_t width, height;
-  std::uint32_t table_offset;
 };
 struct SphereParams {
   float x, y, z, radius;
@@ -29,17 +28,14 @@ struct ParamsHeader {
   CameraParams cameras[2];
   float R_right_left[9];
   float t_right_left[3];
-  float ring_scale;
-  std::int32_t num_spheres;
-  std::int32_t table_classes;
 };
-static_assert(sizeof(CameraParams) == 31 * 4 && sizeof(SphereParams) == 5 * 4 && sizeof(ParamsHeader) == 77 * 4);
+static_assert(sizeof(CameraParams) == 28 * 4 && sizeof(SphereParams) == 5 * 4 && sizeof(ParamsHeader) == 68 * 4);
 
 struct Push {
-  std::uint32_t count, base_pose, trace;
+  std::uint32_t count, base_pose;
 };
 
-constexpr std::uint32_t kWorkgroupSize = 64;  // local_size_x of fitness.comp
+constexpr std::uint32_t kPosesPerGroup = 64;  // local_size_x of fitness.comp: one invocation per pose
 constexpr VkFormat kTableFormat = VK_FORMAT_R16_UINT;
 // Bindings of fitness.comp: params, tables, poses, fitness, trace.
 constexpr VkDescriptorType kBindingTypes[] = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER,
@@ -86,15 +82,12 @@ VkDeviceSize table_bytes(const VulkanContext& context, const StereoRig& rig, con
 }
 
 VkDeviceSize params_bytes(const Marker& marker) {
-  // poses_per_group = 64 / (2 * spheres) must be at least one.
-  if (marker.spheres.empty() || marker.spheres.size() * 2 > kWorkgroupSize) {
-    throw VulkanUnavailable("the fitness kernel handles 1 to " + std::to_string(kWorkgroupSize / 2) +
-                            " spheres, the marker has " + std::to_string(marker.spheres.size()));
-  }
+  // The mean over no spheres has no value (and Vulkan no empty buffer).
+  if (marker.spheres.empty()) throw VulkanUnavailable("the fitness kernel needs a marker with spheres");
   return sizeof(ParamsHeader) + marker.spheres.size() * sizeof(SphereParams);
 }
 
-CameraParams camera_params(const CameraIntrinsics& intrinsics, std::uint32_t table_offset) {
+CameraParams camera_params(const CameraIntrinsics& intrinsics) {
   const CameraModel model(intrinsics);
   CameraParams c{};
   c.fx = static_cast<float>(intrinsics.fx_px);
@@ -104,23 +97,16 @@ CameraParams camera_params(const CameraIntrinsics& intrinsics, std::uint32_t tab
   for (int i = 0; i < 14; ++i) c.k[i] = static_cast<float>(model.distortion_coefficients()[i]);
   for (int i = 0; i < 9; ++i) c.tilt[i] = static_cast<float>(model.tilt_matrix()(i / 3, i % 3));
   c.max_radius = static_cast<float>(model.max_valid_radius());
-  c.width = intrinsics.width_px;
-  c.height = intrinsics.height_px;
-  c.table_offset = table_offset;
   return c;
 }
 
-void write_params(const DeviceBuffer& buffer, const StereoRig& rig, const Marker& marker, const FitnessParams& params,
-                  int classes, const std::size_t* table_offset) {
+void write_params(const DeviceBuffer& buffer, const StereoRig& rig, const Marker& marker) {
   ParamsHeader h{};
-  h.cameras[0] = camera_params(rig.left, static_cast<std::uint32_t>(table_offset[0]));
-  h.cameras[1] = camera_params(rig.right, static_cast<std::uint32_t>(table_offset[1]));
+  h.cameras[0] = camera_params(rig.left);
+  h.cameras[1] = camera_params(rig.right);
   const Eigen::Matrix3d R = rig.T_right_left.rotation_matrix();
   for (int i = 0; i < 9; ++i) h.R_right_left[i] = static_cast<float>(R(i / 3, i % 3));
   for (int i = 0; i < 3; ++i) h.t_right_left[i] = static_cast<float>(rig.T_right_left.translation_mm[i]);
-  h.ring_scale = static_cast<float>(params.ring_scale);
-  h.num_spheres = static_cast<std::int32_t>(marker.spheres.size());
-  h.table_classes = classes;
   auto* out = static_cast<unsigned char*>(buffer.data());
   std::memcpy(out, &h, sizeof h);
   for (std::size_t i = 0; i < marker.spheres.size(); ++i) {
@@ -132,23 +118,51 @@ void write_params(const DeviceBuffer& buffer, const StereoRig& rig, const Marker
   }
 }
 
+using Specialization = std::array<std::uint32_t, FitnessKernel::kSpecializationConstants>;
+
+// fitness_common.glsl's specialization constants: num_spheres, ring_scale (float bits), kTrace, whether some
+// camera uses the rational terms, the thin prism or a tilt, the frames' sizes and the table's classes.
+Specialization specialization(const StereoRig& rig, const Marker& marker, const FitnessParams& params, bool trace) {
+  bool rational = false, thin_prism = false, tilted = false;
+  for (const CameraIntrinsics* in : {&rig.left, &rig.right}) {
+    const CameraModel model(*in);
+    const double* k = model.distortion_coefficients();
+    rational = rational || k[5] != 0 || k[6] != 0 || k[7] != 0;
+    thin_prism = thin_prism || k[8] != 0 || k[9] != 0 || k[10] != 0 || k[11] != 0;
+    tilted = tilted || !model.tilt_matrix().isIdentity(0);
+  }
+  return {static_cast<std::uint32_t>(marker.spheres.size()),
+          std::bit_cast<std::uint32_t>(static_cast<float>(params.ring_scale)),
+          trace,
+          rational,
+          thin_prism,
+          tilted,
+          static_cast<std::uint32_t>(rig.left.width_px),
+          static_cast<std::uint32_t>(rig.left.height_px),
+          static_cast<std::uint32_t>(rig.right.width_px),
+          static_cast<std::uint32_t>(rig.right.height_px),
+          static_cast<std::uint32_t>(table_classes(marker))};
+}
+
 }  // namespace
 
 FitnessKernel::FitnessKernel(const VulkanContext& context, const StereoRig& rig, const Marker& marker,
-                             const FitnessParams& params)
+                             const FitnessParams& params, Memory tables)
     : context_(context),
       spheres_(marker.spheres.size()),
       table_classes_(table_classes(marker)),
       width_{rig.left.width_px, rig.right.width_px},
       height_{rig.left.height_px, rig.right.height_px},
       table_offset_{0, camera_entries(rig.left, table_classes(marker))},
-      pipeline_(context, fitness_spv, kBindingTypes, sizeof(Push), kRecordsPerSubmission),
       params_(context, params_bytes(marker)),
-      tables_(context, table_bytes(context, rig, marker)),
+      pipeline_(context, fitness_spv, kBindingTypes, sizeof(Push), kRecordsPerSubmission,
+                specialization(rig, marker, params, false)),
+      trace_specialization_(specialization(rig, marker, params, true)),
+      tables_(context, table_bytes(context, rig, marker), tables),
       no_trace_(context, 4),
       tables_view_(context, tables_, kTableFormat) {
-  write_params(params_, rig, marker, params, table_classes_, table_offset_);
-  std::memset(tables_.data(), 0, tables_.size());
+  write_params(params_, rig, marker);
+  if (!tables_.mapped()) staging_.emplace(context, tables_.size());
   for (std::uint32_t i = 0; i < kRecordsPerSubmission; ++i) {
     const Binding bindings[] = {&params_, &tables_view_, &no_trace_, &no_trace_, &no_trace_};
     sets_.push_back({0, 0, 0, pipeline_.make_set(bindings)});
@@ -157,7 +171,7 @@ FitnessKernel::FitnessKernel(const VulkanContext& context, const StereoRig& rig,
 
 void FitnessKernel::set_frame(const SegmentedImage& left, const SegmentedImage& right) {
   const SegmentedImage* images[2] = {&left, &right};
-  auto* entries = static_cast<std::uint16_t*>(tables_.data());
+  auto* entries = static_cast<std::uint16_t*>(staging_ ? staging_->data() : tables_.data());
   for (int cam = 0; cam < 2; ++cam) {
     const SegmentedImage& image = *images[cam];
     if (image.width() != width_[cam] || image.height() != height_[cam] || image.num_classes() < table_classes_) {
@@ -176,6 +190,7 @@ void FitnessKernel::set_frame(const SegmentedImage& left, const SegmentedImage& 
       }
     }
   }
+  upload_pending_ = staging_.has_value();
   has_frame_ = true;
 }
 
@@ -195,13 +210,24 @@ void FitnessKernel::record(VkCommandBuffer cmd, const DeviceBuffer& poses, const
     *bound = {poses.id(), fitness.id(), trace_out.id(), bound->set};
   }
   const VkDescriptorSet set = bound->set;
-  const auto poses_per_group = static_cast<std::uint32_t>(kWorkgroupSize / (2 * spheres_));
+  // The staged tables go up in the first submission that reads them, so set_frame never submits (nor loses the
+  // device) itself: every submission stays with the caller, as the backend's device-loss handling expects.
+  if (upload_pending_) {
+    record_copy(cmd, *staging_, tables_, tables_.size());
+    upload_pending_ = false;
+  }
+  // The trace variant is compiled on first use: most backends never trace. Its bindings are defined as the
+  // evaluation pipeline's, so the sets made from that one's layout are compatible with it.
+  if (trace != nullptr && !trace_pipeline_) {
+    trace_pipeline_.emplace(context_, fitness_spv, kBindingTypes, sizeof(Push), 1, trace_specialization_);
+  }
+  const ComputePipeline& pipeline = trace != nullptr ? *trace_pipeline_ : pipeline_;
   const std::uint32_t max_groups = context_.limits().maxComputeWorkGroupCount[0];
   for (std::uint32_t base = 0; base < count;) {
-    const std::uint32_t groups = std::min((count - base + poses_per_group - 1) / poses_per_group, max_groups);
-    const Push push{count, base, trace != nullptr ? 1u : 0u};
-    pipeline_.dispatch(cmd, set, &push, groups);
-    base += groups * poses_per_group;
+    const std::uint32_t groups = std::min((count - base + kPosesPerGroup - 1) / kPosesPerGroup, max_groups);
+    const Push push{count, base};
+    pipeline.dispatch(cmd, set, &push, groups);
+    base += groups * kPosesPerGroup;
   }
 }
 

@@ -1,10 +1,13 @@
-// The fitness compute kernel (shaders/fitness.comp) and the device copies of what it reads: the rig, the
-// marker and ring_scale (uploaded once), the frame's prefix tables (uploaded by set_frame). record() only
-// appends a dispatch, so other kernels (GPU-resident evolution) can run before and after it in one submission.
+// The fitness compute kernel (shaders/fitness.comp) and the device copies of what it reads: the rig and the
+// marker (uploaded once; the constants among them specialize the pipeline), the frame's prefix tables
+// (uploaded by set_frame, into device-local memory). record() only appends a dispatch, so other kernels
+// (GPU-resident evolution) can run before and after it in one submission.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -30,12 +33,16 @@ class FitnessKernel {
   static constexpr std::uint32_t kRecordsPerSubmission = 16;
 
   // Throws VulkanUnavailable when the rig's frames or the marker exceed what the kernel handles (16-bit
-  // tables, the device's texel buffer size, 32 spheres), std::invalid_argument for a sphere with an unknown class.
+  // tables, the device's texel buffer size, a marker without spheres), std::invalid_argument for a sphere with
+  // an unknown class.
+  // The tables live in `tables` memory (Memory::kDeviceLocal: written in place where the host can map it, else
+  // through a staging buffer; Memory::kDeviceOnly always stages).
   FitnessKernel(const VulkanContext& context, const StereoRig& rig, const Marker& marker,
-                const FitnessParams& params);
+                const FitnessParams& params, Memory tables = Memory::kDeviceLocal);
 
-  // Uploads both frames' tables; they must match the calibrated sizes (std::invalid_argument otherwise).
-  // Only while no submission that reads them is pending.
+  // Uploads both frames' tables, once: in place, or where the tables are not mapped into the staging buffer,
+  // which the next record() copies to the tables before its dispatches. They must match the calibrated sizes
+  // (std::invalid_argument otherwise). Only while no submission that reads them is pending.
   void set_frame(const SegmentedImage& left, const SegmentedImage& right);
 
   // Appends the dispatches scoring poses[0, count) into fitness[0, count) (floats); with `trace`, also writes
@@ -43,6 +50,9 @@ class FitnessKernel {
   // std::logic_error before the first set_frame.
   void record(VkCommandBuffer cmd, const DeviceBuffer& poses, const DeviceBuffer& fitness, std::uint32_t count,
               const DeviceBuffer* trace = nullptr);
+
+  // Of fitness_common.glsl, constant_id 0 up.
+  static constexpr std::size_t kSpecializationConstants = 11;
 
   std::size_t spheres() const { return spheres_; }
   static void pack_poses(std::span<const Transform> T_cam_marker, std::span<float> out);
@@ -54,8 +64,13 @@ class FitnessKernel {
   int table_classes_ = 0;
   int width_[2] = {}, height_[2] = {};
   std::size_t table_offset_[2] = {};  // 16-bit entries
+  DeviceBuffer params_;
   ComputePipeline pipeline_;
-  DeviceBuffer params_, tables_, no_trace_;
+  std::array<std::uint32_t, kSpecializationConstants> trace_specialization_;
+  std::optional<ComputePipeline> trace_pipeline_;  // built by the first record() with a trace
+  DeviceBuffer tables_, no_trace_;
+  std::optional<DeviceBuffer> staging_;  // where the tables are not mapped: the host writes here, then copies
+  bool upload_pending_ = false;          // staging_ holds a frame the next record() copies first
   TexelView tables_view_;
   struct BoundSet {
     std::uint64_t poses = 0, fitness = 0, trace = 0;  // DeviceBuffer ids; 0 for none
