@@ -119,6 +119,15 @@ TEST(SimdBackend, IdenticalToReferenceAnywhereInTheSearchSpace) {
   EXPECT_GT(visible, 100u);
 }
 
+// A frame that scores 4,096 poses or more writes the parts' tables and counts usual disks in parts (lanes across
+// circles, the others row by row in the same block): populations of every kind past that size.
+TEST(SimdBackend, IdenticalToReferenceInPartsOnLargePopulations) {
+  std::size_t visible = 0;
+  expect_identical(near_truth(4200, 14), 2, visible);
+  expect_identical(perf::population_anywhere(4200, 15), 2, visible);
+  EXPECT_GT(visible, 8000u);
+}
+
 TEST(SimdBackend, IdenticalToReferenceWithOtherRings) {
   for (double ring_scale : {1.0, 0.5, 2.0, -1.5}) {
     SCOPED_TRACE("ring_scale " + std::to_string(ring_scale));
@@ -308,6 +317,7 @@ TEST(SimdBackend, EveryTargetIdenticalToReference) {
     std::size_t visible = 0;
     expect_identical(near_truth(200, 11), 1, visible);
     expect_identical(perf::population_anywhere(200, 12), 1, visible);
+    expect_identical(perf::population_anywhere(4200, 13), 1, visible);  // in parts (see above)
     EXPECT_GT(visible, 0u);
     check_lattice_circles();
     check_grazing_circles();

@@ -234,7 +234,7 @@ class LanePartWalk {
 
 // The lanes of N circles (cx, cy, r) with their ring at ring_scale r that the parts can count: inside the image
 // with a line of slack (as the row walk's unclamped case), r >= kMinPartsRadius, the outer reach up to
-// kMaxPartsReach, and a table of (height + 1) width under 2^23 entries.
+// kMaxPartsReach, with the parts' tables written and (height + 1) width under 2^23.
 HWY_INLINE M PartsLanes(const KernelCamera& cam, V cx, V cy, V r, double ring_scale, V& r_outer2, V& reach,
                         M& has_ring) {
   const D d;
@@ -248,7 +248,9 @@ HWY_INLINE M PartsLanes(const KernelCamera& cam, V cx, V cy, V r, double ring_sc
   ok = hn::And(ok, hn::And(hn::Ge(hn::Sub(cx, reach), hn::Set(d, 1.0)),
                            hn::Le(hn::Add(hn::Add(cx, reach), hn::Set(d, 2.0)), hn::Set(d, cam.width))));
   ok = hn::And(ok, hn::And(hn::Ge(r, hn::Set(d, kMinPartsRadius)), hn::Le(reach, hn::Set(d, kMaxPartsReach))));
-  if (static_cast<std::int64_t>(cam.height + 1) * cam.width >= (std::int64_t{1} << 23)) return hn::FirstN(d, 0);
+  if (cam.columns_offset == 0 || static_cast<std::int64_t>(cam.height + 1) * cam.width >= (std::int64_t{1} << 23)) {
+    return hn::FirstN(d, 0);
+  }
   return ok;
 }
 

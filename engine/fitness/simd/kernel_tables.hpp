@@ -23,10 +23,13 @@ namespace dualeye::simd {
 // At least the lines a part of a disk can take (disk_parts-inl.h: kMaxPartSteps) and one more.
 inline constexpr std::size_t kTableGuardRows = 64;
 
-// Throws std::invalid_argument for a frame wider than 65535 pixels, whose row sums 16 bits cannot hold.
-void check_table_width(const SegmentedImage& image);
-// Fills `tables` from the image and points the camera's table fields into it (tables must outlive that use).
-// Throws as check_table_width.
+// The row sums into `tables` (sized for all three), the camera's table fields pointing into it (tables must outlive
+// that use) and columns_offset 0: no parts' tables, so every circle takes the row walk. Throws
+// std::invalid_argument for a frame wider than 65535 pixels, whose row sums 16 bits cannot hold.
+void attach_row_tables(const SegmentedImage& image, std::vector<std::uint16_t>& tables, KernelCamera& camera);
+// The column and 2-D sums of the same image after attach_row_tables, and their offsets in the camera.
+void attach_parts_tables(const SegmentedImage& image, KernelCamera& camera);
+// Both.
 void attach_tables(const SegmentedImage& image, std::vector<std::uint16_t>& tables, KernelCamera& camera);
 
 }  // namespace dualeye::simd

@@ -17,6 +17,8 @@ constexpr std::size_t kParallelMinPoses = 256;
 // Parts per thread, so a thread slowed by the other tenants of the machine does not hold up the job.
 constexpr std::size_t kPartsPerThread = 4;
 constexpr std::size_t kPartGranularity = 64;
+// See Impl::run.
+constexpr std::size_t kPartsTablesAfterPoses = 4096;
 
 simd::KernelCamera kernel_camera(const CameraIntrinsics& intrinsics) {
   const CameraModel model(intrinsics);
@@ -53,6 +55,14 @@ struct SimdBackend::Impl {
   void run(std::span<const Transform> poses, double* fitness, SphereTrace* traces) {
     if (!has_frame) throw std::logic_error("fitness: evaluate before set_frame");
     const std::size_t n = poses.size();
+    // The parts' tables cost about 0.5 ms a camera to write (bound by memory bandwidth) and the parts save about
+    // 0.5 us an evaluation on a thread, so they are written once a frame has scored this many poses: a default
+    // tracker frame (2,160) never writes them, a large population writes them on its first call. The two cameras'
+    // are written on two threads where there are two.
+    frame_poses += n;
+    if (frame_poses >= kPartsTablesAfterPoses && model.cameras[0].columns_offset == 0) {
+      pool.run(2, [&](std::size_t cam) { simd::attach_parts_tables(*images[cam], model.cameras[cam]); });
+    }
     if (n < kParallelMinPoses || pool.size() == 1) {
       simd::evaluate_poses(model, poses.data(), n, fitness, traces);
       return;
@@ -70,6 +80,8 @@ struct SimdBackend::Impl {
   ReferenceBackend checks;  // set_frame's validation and its messages are the reference's
   simd::KernelModel model;
   std::vector<std::uint16_t> tables[2];
+  const SegmentedImage* images[2] = {nullptr, nullptr};  // the frame's, for the parts' tables
+  std::size_t frame_poses = 0;
   simd::WorkerPool pool;
   bool has_frame = false;
 };
@@ -82,12 +94,11 @@ SimdBackend::~SimdBackend() = default;
 void SimdBackend::set_frame(const SegmentedImage& left, const SegmentedImage& right) {
   impl_->checks.set_frame(left, right);
   const SegmentedImage* images[2] = {&left, &right};
-  // Writing a camera's tables is bound by memory bandwidth (about 5.5 MB for 640x480 and three classes), so the
-  // two cameras are written on two threads where there are two; the pool's threads must not throw.
-  for (const SegmentedImage* image : images) simd::check_table_width(*image);
-  impl_->pool.run(2, [&](std::size_t cam) {
-    simd::attach_tables(*images[cam], impl_->tables[cam], impl_->model.cameras[cam]);
-  });
+  for (int cam = 0; cam < 2; ++cam) {
+    simd::attach_row_tables(*images[cam], impl_->tables[cam], impl_->model.cameras[cam]);
+    impl_->images[cam] = images[cam];
+  }
+  impl_->frame_poses = 0;
   impl_->has_frame = true;
 }
 

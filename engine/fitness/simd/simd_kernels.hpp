@@ -17,7 +17,7 @@ struct KernelCamera {
   double fx = 0, fy = 0, cx = 0, cy = 0, max_valid_radius = 0;
   int width = 0, height = 0;
   // The frame's 16-bit class tables (kernel_tables.hpp), set per frame: the row prefix sums at `table`, the column
-  // and the 2-D prefix sums at these offsets from it.
+  // and the 2-D prefix sums at these offsets from it (0: not written, so no disk is counted in parts).
   const std::uint16_t* table = nullptr;
   std::uint32_t columns_offset = 0, squares_offset = 0;
 };
