@@ -175,6 +175,31 @@ TEST(WideRmGa, ElitesKeepTheirIndexOrderAndTheirFitness) {
   EXPECT_TRUE(std::equal(rescored.begin(), rescored.end(), ga.fitness().begin()));
 }
 
+// Evolved on one fitness (the coarse level's stand-in), then rescored on another: exactly the genes that
+// select_elites keeps get the second fitness, the others keep the first, and the best is the best of the rescored.
+TEST(WideRmGa, RescoreBestRescoresTheHeadAndPicksItsBest) {
+  const GeneFitness coarse = analytic_fitness(Gene{{100, 200, 300, 400, 500, 600}});
+  const GeneFitness exact = analytic_fitness(Gene{{900, 800, 700, 600, 500, 400}});
+  WideRmGa ga(params_for(512));
+  ga.evolve_frame(coarse, 2, 0.0);
+  const std::vector<float> before(ga.fitness().begin(), ga.fitness().end());
+  const std::vector<std::uint32_t> head = wide::select_elites(before, 50);
+  EXPECT_EQ(ga.rescore_best(exact, 50), 50);
+  std::vector<float> want(ga.population().size());
+  exact(ga.population(), want);
+  std::uint32_t best = head.front();
+  for (std::uint32_t i = 0, h = 0; i < 512; ++i) {
+    const bool rescored = h < head.size() && head[h] == i;
+    ASSERT_EQ(ga.fitness()[i], rescored ? want[i] : before[i]) << i;
+    if (rescored && want[i] > want[best]) best = i;
+    h += rescored;
+  }
+  EXPECT_EQ(ga.best_index(), best);
+  EXPECT_EQ(ga.best_fitness(), want[best]);
+  EXPECT_EQ(ga.rescore_best(exact, 100000), 512);  // more than the population: all of it
+  EXPECT_THROW(ga.rescore_best(exact, 0), std::invalid_argument);
+}
+
 TEST(WideRmGa, ALostMarkerRedrawsTheTailOfThePopulationOnly) {
   const GeneFitness fitness = analytic_fitness(Gene{{1, 2, 3, 4, 5, 6}});
   WideRmGa ga(params_for(1000));

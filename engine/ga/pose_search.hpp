@@ -14,6 +14,9 @@ namespace dualeye {
 class PoseSearch {
  public:
   virtual ~PoseSearch() = default;
+  // The frame's tables, given before evolve_frame, for a search that also scores on a level of its own (wide's
+  // ga.coarse_level); they outlive the evolve_frame call. The others score through the backend alone.
+  virtual void set_frame(const SegmentedImage& /*left*/, const SegmentedImage& /*right*/) {}
   // Evolves the surviving population on the frame the backend holds.
   virtual EvolveStats evolve_frame(FitnessBackend& backend, double detect_threshold) = 0;
   virtual void reset() = 0;  // the next frame starts cold, uniformly over the search box

@@ -121,6 +121,21 @@ WideFrameStats WideRmGa::evolve_frame(const GeneFitness& score, int generations,
   return stats;
 }
 
+long WideRmGa::rescore_best(const GeneFitness& exact, std::uint32_t count) {
+  if (count == 0) throw std::invalid_argument("rescore_best: count must be >= 1");
+  const std::vector<std::uint32_t> chosen =
+      wide::select_elites(fitness_, std::min(count, layout_.population));
+  std::vector<Gene> genes(chosen.size());
+  std::vector<float> values(chosen.size());
+  for (std::size_t i = 0; i < chosen.size(); ++i) genes[i] = genes_[chosen[i]];
+  exact(genes, values);
+  // chosen is in index order, so the first maximum is the lowest index among equals.
+  const std::size_t top = static_cast<std::size_t>(std::max_element(values.begin(), values.end()) - values.begin());
+  for (std::size_t i = 0; i < chosen.size(); ++i) fitness_[chosen[i]] = values[i];
+  best_ = chosen[top];
+  return static_cast<long>(chosen.size());
+}
+
 void WideRmGa::select_and_breed(std::uint32_t generation) {
   const std::vector<std::uint32_t> chosen = wide::select_elites(fitness_, layout_.elites);
   for (std::size_t s = 0; s < chosen.size(); ++s) {

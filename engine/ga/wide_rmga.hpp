@@ -30,6 +30,9 @@
 //   3. G times: select; the new population is the E elites in slots 0..E-1 (with their fitness) and the
 //      children bred from them in slots E..N-1; score the children.
 //   4. best = argmax fitness, ties to the lowest index.
+// Off the shared spec, on the CPU alone (rescore_best): the fitness above may be a cheap coarse one
+// (ga.coarse_level), and the frame then ends with the `count` genes best on it scored again on the exact one;
+// best = the argmax of those, ties to the lowest index. Selection and breeding are the spec's either way.
 #pragma once
 
 #include <cstdint>
@@ -82,6 +85,10 @@ class WideRmGa {
 
   WideFrameStats evolve_frame(const GeneFitness& fitness, int generations, double detect_threshold);
   void reset();  // the next frame is a cold start
+  // After evolve_frame: the min(count, N) genes that select_elites would keep get `exact`'s fitness in place,
+  // and best() becomes the best of them (so the next frame's detect_threshold test reads an exact value too).
+  // Returns the evaluations spent.
+  long rescore_best(const GeneFitness& exact, std::uint32_t count);
 
   const wide::Layout& layout() const { return layout_; }
   std::span<const Gene> population() const { return genes_; }

@@ -21,6 +21,7 @@ inline constexpr int kMaxGenes = 1 << 20;        // islands x population
 inline constexpr int kMaxIslands = 64;
 inline constexpr int kMaxGenerations = 10000;    // generations_per_frame
 inline constexpr int kMaxExtraRounds = 1000;     // leader_generations, polish_rounds
+inline constexpr int kMaxCoarseLevel = 16;     // ga.coarse_level: a 640-pixel row is then 40 coarse pixels
 inline constexpr int kMaxRefineIterations = 10000;
 inline constexpr int kMaxCpuThreads = 256;
 inline constexpr double kMaxFrameBudgetMs = 60000;

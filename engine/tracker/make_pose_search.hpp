@@ -11,13 +11,15 @@
 #include "dualeye/gene.hpp"
 #include "engine/fitness/backend.hpp"
 #include "engine/ga/pose_search.hpp"
+#include "engine/tracker/wide_search.hpp"
 
 namespace dualeye {
 
 // islands: IslandSearch. wide: WideSearch, on the device when `backend` scores on Vulkan; the backend must
-// outlive the search. Throws std::invalid_argument for an unknown params.search.
+// outlive the search; `coarse` is what wide's ga.coarse_level scores with (copied). Throws
+// std::invalid_argument for an unknown params.search.
 std::unique_ptr<PoseSearch> make_pose_search(const GeneCodec& codec, const GaParams& params,
                                              const std::vector<Eigen::Vector3d>& pivots_marker_mm,
-                                             FitnessBackend& backend);
+                                             FitnessBackend& backend, const CoarseSetup& coarse);
 
 }  // namespace dualeye

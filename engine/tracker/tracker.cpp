@@ -64,7 +64,8 @@ struct Tracker::Impl {
         stereo{CameraModel(rig.left), CameraModel(rig.right), rig.T_right_left},
         backend(make_backend(config.backend, rig, marker, config.fitness,
                              BackendOptions{config.device, config.cpu_threads, {}})),
-        ga(make_pose_search(codec, config.ga, sphere_centres(marker), *backend)),
+        ga(make_pose_search(codec, config.ga, sphere_centres(marker), *backend,
+                            CoarseSetup{rig, marker, config.fitness, config.cpu_threads})),
         adaptation(marker, config.adaptation, config.fitness.ring_scale),
         filter(config.filter) {}
 
@@ -150,6 +151,7 @@ TrackResult Tracker::track(const ImageViewBGR& left, const ImageViewBGR& right, 
 
   // Step 2: evolve the surviving population on this frame (ga.search picks the GA).
   s.backend->set_frame(s.segmented[0], s.segmented[1]);
+  s.ga->set_frame(s.segmented[0], s.segmented[1]);
   const EvolveStats stats = s.ga->evolve_frame(*s.backend, s.config.fitness.detect_threshold);
   result.generations = stats.generations;
   result.evaluations = stats.evaluations;

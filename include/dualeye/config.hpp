@@ -33,6 +33,11 @@ struct GaParams {
   int island_restart_frames = 8;  // an exploring island that has not taken the lead by then starts again
   int leader_generations = 18;    // extra generations per frame for the island whose best gene is the pose
   int polish_rounds = 8;          // pattern-search rounds on the leader's best gene per frame (0: none)
+  // wide on a CPU backend: the generations score on the frame at 1/coarse_level of its resolution (1: the full
+  // image), then the fine_genes best of them are scored again on the full image and the best of those is the
+  // pose (docs/tracking.md, "Wide search").
+  int coarse_level = 1;
+  int fine_genes = 256;
 };
 
 struct FitnessParams {
