@@ -153,7 +153,8 @@ TEST(TrackerWide, DeviceLossHandsTheFrameToTheCpuTwinWithOneNotice) {
   auto* fallback = dynamic_cast<FallbackBackend*>(backend.get());
   ASSERT_NE(fallback, nullptr) << "no Vulkan device (CI installs lavapipe): " << (notices.empty() ? "" : notices.back());
   const GeneCodec codec(SearchBox{}, 12);
-  WideSearch search(codec, wide_config("vulkan", 16384, 0).ga, *backend);
+  const WideCpuSetup cpu{scene.rig, scene.marker, fitness, 0};
+  WideSearch search(codec, wide_config("vulkan", 16384, 0).ga, *backend, &cpu);
   ASSERT_TRUE(search.on_device());
   const sim::StereoRenderer renderer(scene);
   SegmentedImage images[2];

@@ -200,6 +200,35 @@ TEST(WideRmGa, RescoreBestRescoresTheHeadAndPicksItsBest) {
   EXPECT_THROW(ga.rescore_best(exact, 0), std::invalid_argument);
 }
 
+// The tail replaced between frames: the last slots but the best's take the given genes in order from the end, no
+// elite moves, and the next frame scores them with the rest.
+TEST(WideRmGa, ReplaceTailKeepsTheElitesAndTheBest) {
+  const GeneFitness fitness = analytic_fitness(Gene{{7, 7, 7, 7, 7, 7}});
+  WideRmGa ga(params_for(100));
+  EXPECT_THROW(ga.replace_tail(std::vector<Gene>(1)), std::invalid_argument);  // before the first frame
+  ga.evolve_frame(fitness, 2, 0.0);
+  const std::vector<Gene> before(ga.population().begin(), ga.population().end());
+  const std::uint32_t best = ga.best_index(), elites = ga.layout().elites;  // 60
+  std::vector<Gene> injected(39);
+  for (std::size_t i = 0; i < injected.size(); ++i) injected[i] = Gene{{static_cast<std::uint16_t>(i), 0, 0, 0, 0, 0}};
+  EXPECT_THROW(ga.replace_tail(std::vector<Gene>(40)), std::invalid_argument);  // 40 children, one is kept
+  ga.replace_tail(injected);
+  EXPECT_EQ(ga.best_index(), best);
+  std::uint32_t slot = 100;
+  for (std::uint32_t i = 0; i < 100; ++i) {
+    if (i < elites || i == best) ASSERT_EQ(ga.population()[i], before[i]) << i;
+  }
+  for (const Gene& g : injected) {
+    if (--slot == best) --slot;
+    ASSERT_EQ(ga.population()[slot], g) << slot;
+    EXPECT_TRUE(std::isnan(ga.fitness()[slot]));
+  }
+  ga.evolve_frame(fitness, 0, 0.0);
+  std::vector<float> scored(100);
+  fitness(ga.population(), scored);
+  EXPECT_TRUE(std::equal(scored.begin(), scored.end(), ga.fitness().begin()));
+}
+
 TEST(WideRmGa, ALostMarkerRedrawsTheTailOfThePopulationOnly) {
   const GeneFitness fitness = analytic_fitness(Gene{{1, 2, 3, 4, 5, 6}});
   WideRmGa ga(params_for(1000));

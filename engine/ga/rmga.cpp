@@ -9,6 +9,7 @@
 #include <string>
 
 #include "engine/ga/elite_count.hpp"
+#include "engine/ga/pivot_move.hpp"
 
 
 namespace dualeye {
@@ -89,27 +90,8 @@ Gene RmGa::offspring() {
   return child;
 }
 
-// Turns the parent's marker about a random sphere centre by a random rotation, or about the axis through two
-// sphere centres by a random angle; the pivot spheres keep their place in the camera frame.
 Gene RmGa::pivot_move(const Gene& parent) {
-  const Transform T = codec_.decode(parent);
-  std::uniform_int_distribution<std::size_t> sphere(0, pivots_marker_mm_.size() - 1);
-  std::uniform_real_distribution<double> angle(-params_.pivot_max_deg, params_.pivot_max_deg);
-  const Eigen::Vector3d pivot_marker = pivots_marker_mm_[sphere(rng_)];
-  Eigen::Vector3d axis_cam;
-  const Eigen::Vector3d other_marker = pivots_marker_mm_[sphere(rng_)];
-  if (std::bernoulli_distribution(0.5)(rng_) && (other_marker - pivot_marker).norm() > 1e-9) {
-    axis_cam = T.rotation * (other_marker - pivot_marker).normalized();
-  } else {
-    std::normal_distribution<double> gauss;
-    axis_cam = Eigen::Vector3d(gauss(rng_), gauss(rng_), gauss(rng_)).normalized();
-  }
-  const Eigen::Quaterniond turn(Eigen::AngleAxisd(angle(rng_) * std::numbers::pi / 180.0, axis_cam));
-  const Eigen::Vector3d pivot_cam = T.apply(pivot_marker);
-  Transform moved;
-  moved.rotation = (turn * T.rotation).normalized();
-  moved.translation_mm = pivot_cam - moved.rotation * pivot_marker;
-  return codec_.encode(moved);
+  return dualeye::pivot_move(codec_, parent, pivots_marker_mm_, params_.pivot_max_deg, rng_);
 }
 
 void RmGa::score(FitnessBackend& backend, std::size_t first) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -134,6 +135,19 @@ long WideRmGa::rescore_best(const GeneFitness& exact, std::uint32_t count) {
   for (std::size_t i = 0; i < chosen.size(); ++i) fitness_[chosen[i]] = values[i];
   best_ = chosen[top];
   return static_cast<long>(chosen.size());
+}
+
+void WideRmGa::replace_tail(std::span<const Gene> genes) {
+  const std::uint32_t n = layout_.population;
+  if (cold_ || genes.size() >= n - layout_.elites)
+    throw std::invalid_argument("replace_tail: " + std::to_string(genes.size()) + " genes for a tail of " +
+                                std::to_string(cold_ ? 0 : n - layout_.elites - 1));
+  std::uint32_t slot = n;
+  for (const Gene& g : genes) {
+    if (--slot == best_) --slot;
+    genes_[slot] = g;
+    fitness_[slot] = std::numeric_limits<float>::quiet_NaN();
+  }
 }
 
 void WideRmGa::select_and_breed(std::uint32_t generation) {

@@ -32,7 +32,9 @@
 //   4. best = argmax fitness, ties to the lowest index.
 // Off the shared spec, on the CPU alone (rescore_best): the fitness above may be a cheap coarse one
 // (ga.coarse_level), and the frame then ends with the `count` genes best on it scored again on the exact one;
-// best = the argmax of those, ties to the lowest index. Selection and breeding are the spec's either way.
+// best = the argmax of those, ties to the lowest index. Also the CPU's alone (replace_tail): between frames the
+// last genes may be replaced by genes of the caller's (the wide search's pivot moves of its best). Selection and
+// breeding are the spec's either way.
 #pragma once
 
 #include <cstdint>
@@ -89,6 +91,10 @@ class WideRmGa {
   // and best() becomes the best of them (so the next frame's detect_threshold test reads an exact value too).
   // Returns the evaluations spent.
   long rescore_best(const GeneFitness& exact, std::uint32_t count);
+  // After a frame: the last k slots but best()'s get `genes` (k of them, k < N - E, so no elite goes), their
+  // fitness unknown (NaN) until the next frame scores every gene; best() stays. Throws std::invalid_argument
+  // for k >= N - E or before the first frame.
+  void replace_tail(std::span<const Gene> genes);
 
   const wide::Layout& layout() const { return layout_; }
   std::span<const Gene> population() const { return genes_; }

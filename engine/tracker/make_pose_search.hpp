@@ -20,6 +20,6 @@ namespace dualeye {
 // std::invalid_argument for an unknown params.search.
 std::unique_ptr<PoseSearch> make_pose_search(const GeneCodec& codec, const GaParams& params,
                                              const std::vector<Eigen::Vector3d>& pivots_marker_mm,
-                                             FitnessBackend& backend, const CoarseSetup& coarse);
+                                             FitnessBackend& backend, const WideCpuSetup& coarse);
 
 }  // namespace dualeye

@@ -65,7 +65,7 @@ struct Tracker::Impl {
         backend(make_backend(config.backend, rig, marker, config.fitness,
                              BackendOptions{config.device, config.cpu_threads, {}})),
         ga(make_pose_search(codec, config.ga, sphere_centres(marker), *backend,
-                            CoarseSetup{rig, marker, config.fitness, config.cpu_threads})),
+                            WideCpuSetup{rig, marker, config.fitness, config.cpu_threads})),
         adaptation(marker, config.adaptation, config.fitness.ring_scale),
         filter(config.filter) {}
 

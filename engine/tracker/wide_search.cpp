@@ -1,8 +1,11 @@
 #include "engine/tracker/wide_search.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "engine/fitness/coarse_level.hpp"
+#include "engine/ga/pivot_move.hpp"
 #include "engine/tracker/fallback_backend.hpp"
 #include "engine/tracker/make_backend.hpp"
 #include "engine/vulkan/device_evolution.hpp"
@@ -37,22 +40,30 @@ struct WideSearch::Device {
 struct WideSearch::Coarse {
   int factor;
   std::uint32_t fine_genes;
-  CoarseSetup setup;
+  WideCpuSetup setup;
   SegmentedImage images[2];
   std::unique_ptr<FitnessBackend> backend;
 };
 
 WideSearch::WideSearch(const GeneCodec& codec, const GaParams& params, FitnessBackend& backend,
-                       const CoarseSetup* coarse)
+                       const WideCpuSetup* cpu)
     : codec_(codec),
-      generations_(wide_generations(params.generations_per_frame)),
+      per_frame_(params.generations_per_frame),
       cpu_(params) {
   if (params.coarse_level > 1) {
-    if (coarse == nullptr) throw std::invalid_argument("ga.coarse_level: the wide search was given no coarse setup");
-    CoarseSetup setup = *coarse;
-    setup.rig = coarse_rig(coarse->rig, params.coarse_level);
+    if (cpu == nullptr) throw std::invalid_argument("ga.coarse_level: the wide search was given no CPU setup");
+    WideCpuSetup setup = *cpu;
+    setup.rig = coarse_rig(cpu->rig, params.coarse_level);
     coarse_ = std::make_unique<Coarse>(Coarse{params.coarse_level, static_cast<std::uint32_t>(params.fine_genes),
                                               std::move(setup), {}, nullptr});
+  }
+  if (cpu != nullptr && params.pivot_rate > 0) {
+    for (const Sphere& sphere : cpu->marker.spheres) pivots_marker_mm_.push_back(sphere.center_marker_mm);
+    const std::uint32_t children = cpu_.layout().population - cpu_.layout().elites;
+    // One slot short of the children: replace_tail keeps the best's slot.
+    pivot_genes_ = std::min<std::size_t>(std::lround(params.pivot_rate * children), children - 1);
+    pivot_max_deg_ = params.pivot_max_deg;
+    pivot_rng_.seed(params.seed);
   }
   if (VulkanBackend* vulkan = scoring_vulkan(backend)) device_ = std::make_unique<Device>(*vulkan, codec, params);
 }
@@ -63,7 +74,7 @@ EvolveStats WideSearch::evolve_frame(FitnessBackend& backend, double detect_thre
   if (device_) {
     try {
       vk::DeviceFrameResult r;
-      device_->backend.run_on_device([&] { r = device_->evolution.evolve_frame(generations_, detect_threshold); });
+      device_->backend.run_on_device([&] { r = device_->evolution.evolve_frame(wide_generations(per_frame_, true), detect_threshold); });
       best_ = r.best;
       best_fitness_ = r.best_fitness;
       return as_evolve_stats(r.stats);
@@ -76,13 +87,15 @@ EvolveStats WideSearch::evolve_frame(FitnessBackend& backend, double detect_thre
     }
   }
   const WideFrameStats stats = evolve_on_cpu(backend, detect_threshold);
+  pivot_the_best();
   best_ = cpu_.best();
   best_fitness_ = cpu_.best_fitness();
   return as_evolve_stats(stats);
 }
 
 WideFrameStats WideSearch::evolve_on_cpu(FitnessBackend& backend, double detect_threshold) {
-  if (!coarse_) return cpu_.evolve_frame(backend_fitness(backend, codec_), generations_, detect_threshold);
+  const int generations = wide_generations(per_frame_, false);
+  if (!coarse_) return cpu_.evolve_frame(backend_fitness(backend, codec_), generations, detect_threshold);
   if (frame_[0] == nullptr) throw std::logic_error("WideSearch: ga.coarse_level needs set_frame before evolve_frame");
   Coarse& c = *coarse_;
   if (!c.backend) c.backend = make_backend(backend.name(), c.setup.rig, c.setup.marker, c.setup.fitness,
@@ -90,9 +103,16 @@ WideFrameStats WideSearch::evolve_on_cpu(FitnessBackend& backend, double detect_
   downsample_into(*frame_[0], c.factor, c.images[0]);
   downsample_into(*frame_[1], c.factor, c.images[1]);
   c.backend->set_frame(c.images[0], c.images[1]);
-  WideFrameStats stats = cpu_.evolve_frame(backend_fitness(*c.backend, codec_), generations_, detect_threshold);
+  WideFrameStats stats = cpu_.evolve_frame(backend_fitness(*c.backend, codec_), generations, detect_threshold);
   stats.evaluations += cpu_.rescore_best(backend_fitness(backend, codec_), c.fine_genes);
   return stats;
+}
+
+void WideSearch::pivot_the_best() {
+  if (pivot_genes_ == 0) return;
+  std::vector<Gene> moves(pivot_genes_);
+  for (Gene& g : moves) g = pivot_move(codec_, cpu_.best(), pivots_marker_mm_, pivot_max_deg_, pivot_rng_);
+  cpu_.replace_tail(moves);
 }
 
 std::vector<Gene> WideSearch::population() const {

@@ -8,10 +8,17 @@
 // ga.fine_genes best are scored again on the full tables (WideRmGa::rescore_best), and the best of those is the
 // gene the refinement starts from. The device keeps scoring on the full tables (its kernels' time is not the
 // bound there).
+//
+// Pivots (CPU twin, ga.pivot_rate > 0): one population's bit operators cannot leave a false peak where some
+// spheres match and the rest do not (engine/ga/rmga.hpp), so after each frame lround(pivot_rate * (N - E))
+// genes of the tail are replaced by pivot moves of the best gene (engine/ga/pivot_move.hpp), scored with the
+// rest on the next frame; a turn that matches every sphere then outscores the false peak and breeds.
 #pragma once
 
 #include <array>
 #include <memory>
+#include <random>
+#include <vector>
 
 #include "engine/ga/pose_search.hpp"
 #include "engine/ga/wide_rmga.hpp"
@@ -19,14 +26,20 @@
 
 namespace dualeye {
 
-// generations_per_frame `auto` for the wide search: enough that a population of thousands climbs from a cold
-// draw to the peak in a few frames (docs/tracking.md), few enough to stay in a frame on lavapipe.
+// generations_per_frame `auto` for the wide search. On the device: enough that a population of thousands climbs
+// from a cold draw to the peak in a few frames (docs/tracking.md), few enough to stay in a frame on lavapipe. On
+// the CPU twin: what keeps 16384 genes in a 33 ms frame on two cores at the default coarse level (each frame
+// scores all of them once, then each generation its children; the population carries the climb across frames).
 inline constexpr int kWideAutoGenerations = 10;
-inline int wide_generations(int per_frame) { return per_frame == 0 ? kWideAutoGenerations : per_frame; }
+inline constexpr int kWideCpuAutoGenerations = 2;
+inline int wide_generations(int per_frame, bool on_device) {
+  return per_frame != 0 ? per_frame : on_device ? kWideAutoGenerations : kWideCpuAutoGenerations;
+}
 
-// What the coarse level's backend is made from: make_backend's fall-back keeps references to its arguments, so
-// the search keeps this copy for as long as that backend lives.
-struct CoarseSetup {
+// What the CPU twin's additions are made from: the coarse level's backend (make_backend's fall-back keeps
+// references to its arguments, so the search keeps this copy for as long as that backend lives) and the
+// pivots of the best gene.
+struct WideCpuSetup {
   StereoRig rig;
   Marker marker;
   FitnessParams fitness;
@@ -35,17 +48,17 @@ struct CoarseSetup {
 
 class WideSearch final : public PoseSearch {
  public:
-  // Throws std::invalid_argument as wide::layout does, or for a coarse_level over 1 without `coarse` or with an
-  // image smaller than one coarse pixel. The backend must outlive the search.
+  // Throws std::invalid_argument as wide::layout does, or for a coarse_level over 1 without `cpu` or with an
+  // image smaller than one coarse pixel. The backend must outlive the search. No `cpu`: no pivots either.
   WideSearch(const GeneCodec& codec, const GaParams& params, FitnessBackend& backend,
-             const CoarseSetup* coarse = nullptr);
+             const WideCpuSetup* cpu = nullptr);
   ~WideSearch() override;
 
   void set_frame(const SegmentedImage& left, const SegmentedImage& right) override { frame_ = {&left, &right}; }
   EvolveStats evolve_frame(FitnessBackend& backend, double detect_threshold) override;
   void reset() override;
   void set_generations(int per_frame, int /*leader: one population*/) override {
-    generations_ = wide_generations(per_frame);
+    per_frame_ = per_frame;
   }
   const Gene& best() const override { return best_; }
   double best_fitness() const override { return best_fitness_; }
@@ -57,13 +70,18 @@ class WideSearch final : public PoseSearch {
   struct Coarse;
   // The CPU twin's frame: on the coarse level and then rescored, or on the backend alone.
   WideFrameStats evolve_on_cpu(FitnessBackend& backend, double detect_threshold);
+  void pivot_the_best();
 
   GeneCodec codec_;
-  int generations_;
+  int per_frame_;  // generations_per_frame, 0: auto
   WideRmGa cpu_;
   std::unique_ptr<Device> device_;  // null: the CPU twin runs
   std::unique_ptr<Coarse> coarse_;  // null: ga.coarse_level 1
   std::array<const SegmentedImage*, 2> frame_{};
+  std::vector<Eigen::Vector3d> pivots_marker_mm_;  // empty: no pivots
+  std::size_t pivot_genes_ = 0;
+  double pivot_max_deg_ = 0;
+  std::mt19937_64 pivot_rng_;
   Gene best_;
   double best_fitness_ = 0;
 };

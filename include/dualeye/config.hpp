@@ -13,7 +13,7 @@ struct GaParams {
   // kept on the Vulkan device when the backend scores there (docs/tracking.md, "Wide search").
   std::string search = "islands";
   int population = 60;
-  // 0 means `auto`: islands run as many as fit frame_budget_ms, wide a fixed 10.
+  // 0 means `auto`: islands run as many as fit frame_budget_ms, wide a fixed 10 on the device, 2 on a CPU.
   int generations_per_frame = 9;
   double selection_rate = 0.6;    // top fraction kept unchanged (elites) and used as parents
   double mutation_rate = 0.01;    // per bit, for the offspring
@@ -36,7 +36,7 @@ struct GaParams {
   // wide on a CPU backend: the generations score on the frame at 1/coarse_level of its resolution (1: the full
   // image), then the fine_genes best of them are scored again on the full image and the best of those is the
   // pose (docs/tracking.md, "Wide search").
-  int coarse_level = 1;
+  int coarse_level = 4;
   int fine_genes = 256;
 };
 
