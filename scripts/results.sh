@@ -3,7 +3,7 @@
 # it, the commit it ran on and the machine, so that design docs quote no number that a command cannot remake.
 # Usage: scripts/results.sh NAME...   (after scripts/build.sh)
 #   NAME: robustness realism accuracy polish acquisition docking loop_cost led led_dock ga_study turbidity
-#         papers_control repeated_docking
+#         papers_control repeated_docking wide
 #   DOCK_RUNS=N sets the docking sweep's seeds per scenario (default 4; the papers' laws get as many).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -340,12 +340,53 @@ repeated_docking() {
   python3 scripts/repeated-docking-table.py "${dirs[@]}"
 }
 
-usage="robustness|realism|accuracy|polish|acquisition|docking|loop_cost|led|led_dock|ga_study|turbidity|papers_control|repeated_docking"
+# The wide search against the islands (docs/tracking.md, "Wide search"): one row per configuration and scene,
+# GA seeds 1-3 per cell, on simd; ms is the median frame_ms of the run's CSV (segmentation, search, refinement,
+# adaptation), timed on this machine while whatever else runs on it runs too.
+wide_row() {
+  local label=$1 scene=$2 ga_keys=$3 d="$work/accuracy/$2" acq=() med=() rot=() ms=() seed cells
+  [ -f "$d/truth.csv" ] || "$bin" render --scenario "$scene" --frames 150 --out "$d" 2>/dev/null
+  for seed in 1 2 3; do
+    echo "{backend: simd, ga: {seed: $seed${ga_keys:+, $ga_keys}}}" >"$d/wide.yml"
+    "$bin" track --calib "$d/calib.yml" --marker "$d/marker.yml" --config "$d/wide.yml" \
+      --left "$d/left/%04d.png" --right "$d/right/%04d.png" --out "$d/wide-$seed.csv" 2>/dev/null
+    read -r -a cells <<<"$("$bin" compare --truth "$d/truth.csv" --poses "$d/wide-$seed.csv" | awk '
+      /^acquired: frame/ {acq = $3} /^acquired: never/ {acq = "never"}
+      /^position error/ {med = $5} /^rotation error/ {rmed = $5} END {print acq, med, rmed}')"
+    acq+=("${cells[0]}") med+=("${cells[1]}") rot+=("${cells[2]}")
+    ms+=("$(awk -F, 'NR == 1 {for (i = 1; i <= NF; i++) if ($i == "frame_ms") c = i; next} {print $c}' \
+      "$d/wide-$seed.csv" | sort -g | awk '{v[NR] = $1} END {printf "%.0f", (v[int((NR + 1) / 2)] + v[int(NR / 2) + 1]) / 2}')")
+  done
+  local IFS=,
+  echo "| $label | $scene | ${acq[*]} | ${med[*]} | ${rot[*]} | ${ms[*]} |" | sed 's/,/, /g'
+}
+
+wide() {
+  stamp wide "The wide search against the islands on simd"
+  echo "150 rendered frames at 30 fps per scene, \`dualeye track --config\` with \`backend: simd\` and the GA keys"
+  echo "shown (the rest at their defaults), \`dualeye compare\` from the acquisition frame on. Each cell: GA seed 1,"
+  echo "2, 3. ms: the median frame_ms of the run (segmentation, search, refinement, adaptation)."
+  echo
+  echo "| configuration | scene | acquired (frame) | median position error (mm) | median rotation error (°) | ms per frame |"
+  echo "|---|---|---|---|---|---|"
+  local scene
+  for scene in pool wide-lens; do
+    wide_row "islands (defaults)" "$scene" ""
+    wide_row "wide 16384, auto (2), coarse_level 4 (defaults)" "$scene" \
+      "search: wide, population: 16384, generations_per_frame: auto"
+    wide_row "wide 16384, auto (2), coarse_level 1 (exact)" "$scene" \
+      "search: wide, population: 16384, generations_per_frame: auto, coarse_level: 1"
+    wide_row "wide 16384, 10, exact, no pivots (before issue 18)" "$scene" \
+      "search: wide, population: 16384, generations_per_frame: 10, coarse_level: 1, pivot_rate: 0"
+  done
+}
+
+usage="robustness|realism|accuracy|polish|acquisition|docking|loop_cost|led|led_dock|ga_study|turbidity|papers_control|repeated_docking|wide"
 [ $# -gt 0 ] || { echo "usage: scripts/results.sh $usage ..." >&2; exit 2; }
 for name in "$@"; do
   case $name in
     robustness | realism | accuracy | polish | acquisition | docking | loop_cost | led | led_dock | ga_study | turbidity | \
-      papers_control | repeated_docking)
+      papers_control | repeated_docking | wide)
       "$name" >"$work/$name.md" ;;
     *) echo "scripts/results.sh: unknown table '$name'" >&2; exit 2 ;;
   esac

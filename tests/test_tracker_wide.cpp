@@ -69,38 +69,54 @@ TrackerConfig wide_config(const std::string& backend, int population, int genera
   return config;
 }
 
-Truth pool_truth() {
-  const sim::RenderScenario& pool = sim::find_render_scenario("pool");
-  return [&pool](int f) { return pool.T_cam_marker(f / pool.fps); };
+Truth scenario_truth(const std::string& name) {
+  const sim::RenderScenario& scenario = sim::find_render_scenario(name);
+  return [&scenario](int f) { return scenario.T_cam_marker(f / scenario.fps); };
 }
+Truth pool_truth() { return scenario_truth("pool"); }
 
-void expect_acquires_and_holds(const TrackerConfig& config, int frames, int acquire_within) {
-  const sim::RenderScenario& pool = sim::find_render_scenario("pool");
-  const TrackRun run = track_rendered(pool.scene, pool_truth(), frames, config);
+struct Bounds {
+  int acquire_within;
+  double median_mm, median_deg;
+};
+
+void expect_acquires_and_holds(const TrackerConfig& config, int frames, const Bounds& bounds,
+                               const std::string& scene = "pool") {
+  const sim::RenderScenario& scenario = sim::find_render_scenario(scene);
+  const TrackRun run = track_rendered(scenario.scene, scenario_truth(scene), frames, config);
   const int acquired = acquired_at(run);
   ASSERT_GE(acquired, 0) << "never within 10 mm";
   const double median_mm = median_from(run.mm, acquired), median_deg = median_from(run.deg, acquired);
   const double worst_mm = *std::max_element(run.mm.begin() + acquired, run.mm.end());
-  std::printf("[ wide %s %d x %s ] acquired at frame %d, then median %.2f mm (worst %.2f), %.2f deg, %.1f ms/frame\n",
-              config.backend.c_str(), config.ga.population,
+  std::printf("[ %s: wide %s %d x %s, coarse %d ] acquired at frame %d, then median %.2f mm (worst %.2f), %.2f deg, "
+              "%.1f ms/frame\n",
+              scene.c_str(), config.backend.c_str(), config.ga.population,
               config.ga.generations_per_frame == 0 ? "auto" : std::to_string(config.ga.generations_per_frame).c_str(),
-              acquired, median_mm,
+              config.ga.coarse_level, acquired, median_mm,
               worst_mm, median_deg, run.ms_per_frame);
-  EXPECT_LE(acquired, acquire_within);
-  EXPECT_LE(median_mm, 3.0);
-  EXPECT_LE(median_deg, 2.0);
+  EXPECT_LE(acquired, bounds.acquire_within);
+  EXPECT_LE(median_mm, bounds.median_mm);
+  EXPECT_LE(median_deg, bounds.median_deg);
 }
 
-// 16384 genes x `auto` (10) generations with the default rates: seeds 1-3 on simd acquired at frames 3-4 and
-// held 1.6-1.8 mm, 1.4-1.5 deg median. 4096 genes is cheaper but settled on the fitness's false peak (7-8 mm,
-// 9-10 deg) for one seed in three, as one population without the islands' restarts can.
+// 16384 genes x `auto` (2 on the CPU twin) generations on the coarse level (4) with the pivots of the best, the
+// default rates: over 150 frames, seeds 1-3 acquired at frames 0-5 and held 0.09-0.10 mm, 0.10-0.11 deg median
+// (docs/tracking.md, "Wide search"; scripts/results.sh wide). Over these 20 frames of the test's own rendering
+// seed 1 acquired at frame 5 and held 0.17 mm, 1.1 deg: the first frames after acquisition are still climbing.
 TEST(TrackerWide, OnSimdAcquiresFromColdThenHoldsThreeMillimetres) {
-  expect_acquires_and_holds(wide_config("simd", 16384, 0), 20, 5);
+  expect_acquires_and_holds(wide_config("simd", 16384, 0), 20, {6, 3.0, 2.0});
+}
+
+// The wide-angle rig, marker sweeping towards the image edges: without the pivots one population settled on a
+// false rotation peak (47 deg median over 150 frames at 10 exact generations a frame). Seed 1 here: frame 2,
+// 0.27 mm, 0.24 deg.
+TEST(TrackerWide, OnSimdTracksTheWideLensScene) {
+  expect_acquires_and_holds(wide_config("simd", 16384, 0), 20, {8, 3.0, 2.0}, "wide-lens");
 }
 
 // Half the genes: lavapipe shares this machine's two cores (about 570 ms a frame at 16384).
 TEST(TrackerWide, OnVulkanAcquiresFromColdThenHoldsThreeMillimetres) {
-  expect_acquires_and_holds(wide_config("vulkan", 8192, 0), 15, 5);
+  expect_acquires_and_holds(wide_config("vulkan", 8192, 0), 15, {5, 3.0, 2.0});
 }
 
 // The marker holds still, then jumps 150 mm sideways between two frames.
