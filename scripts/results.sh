@@ -357,8 +357,9 @@ wide_row() {
     ms+=("$(awk -F, 'NR == 1 {for (i = 1; i <= NF; i++) if ($i == "frame_ms") c = i; next} {print $c}' \
       "$d/wide-$seed.csv" | sort -g | awk '{v[NR] = $1} END {printf "%.0f", (v[int((NR + 1) / 2)] + v[int(NR / 2) + 1]) / 2}')")
   done
-  local IFS=,
-  echo "| $label | $scene | ${acq[*]} | ${med[*]} | ${rot[*]} | ${ms[*]} |" | sed 's/,/, /g'
+  local joined=() cell
+  for cell in "${acq[*]}" "${med[*]}" "${rot[*]}" "${ms[*]}"; do joined+=("${cell// /, }"); done
+  echo "| $label | $scene | ${joined[0]} | ${joined[1]} | ${joined[2]} | ${joined[3]} |"
 }
 
 wide() {

@@ -80,7 +80,8 @@ Keys search_keys() {
       key<ga, &G::fine_genes>("ga.fine_genes", {.bounds = closed(1, kMaxPopulation)},
                                "wide with coarse_level > 1: best genes rescored on the full image per frame"),
       key<ga, &G::pivot_rate>("ga.pivot_rate", fraction,
-                              "share of children made by a pivot move (0: the papers' operators only)"),
+                              "share of children made by a pivot move (wide on a CPU: of the children's slots, "
+                              "pivots of the best per frame; 0: the papers' operators only)"),
       key<ga, &G::pivot_max_deg>("ga.pivot_max_deg", {.bounds = open_closed(0, 180)},
                                  "largest turn of a pivot move, degrees"),
   };
