@@ -15,16 +15,10 @@
 namespace dualeye {
 namespace {
 
+// Odd width: the last fine column is no whole coarse pixel.
 CameraIntrinsics distorted_camera() {
-  CameraIntrinsics c;
-  c.width_px = 641;  // odd: the last fine column is no whole coarse pixel
-  c.height_px = 480;
-  c.fx_px = 700;
-  c.fy_px = 690;
-  c.cx_px = 322.7;
-  c.cy_px = 236.1;
-  c.distortion = {-0.2, 0.05, 0.001, -0.002, 0.0};
-  return c;
+  return {.width_px = 641, .height_px = 480, .fx_px = 700, .fy_px = 690, .cx_px = 322.7, .cy_px = 236.1,
+          .distortion = {-0.2, 0.05, 0.001, -0.002, 0.0}};
 }
 
 TEST(CoarseLevel, ACoarsePixelCentreSeenThroughTheFineCameraLandsOnThatCoarsePixel) {

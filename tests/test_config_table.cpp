@@ -57,6 +57,8 @@ const std::vector<std::pair<std::string, std::string>> kEveryKey = {
     {"ga.leader_generations", "4"},
     {"ga.polish_rounds", "2"},
     {"ga.pivot_rate", "0.2"},
+    {"ga.coarse_level", "2"},
+    {"ga.fine_genes", "64"},
     {"ga.pivot_max_deg", "30"},
     {"fitness.detect_threshold", "0.7"},
     {"fitness.ring_scale", "1.8"},
@@ -251,6 +253,8 @@ TEST_F(ConfigTable, EveryKeyReadsIntoItsField) {
   EXPECT_EQ(t.ga.leader_generations, 4);
   EXPECT_EQ(t.ga.polish_rounds, 2);
   EXPECT_EQ(t.ga.pivot_rate, 0.2);
+  EXPECT_EQ(t.ga.coarse_level, 2);
+  EXPECT_EQ(t.ga.fine_genes, 64);
   EXPECT_EQ(t.ga.pivot_max_deg, 30);
   EXPECT_EQ(t.fitness.detect_threshold, 0.7);
   EXPECT_EQ(t.fitness.ring_scale, 1.8);
