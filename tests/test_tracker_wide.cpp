@@ -88,7 +88,7 @@ void expect_acquires_and_holds(const TrackerConfig& config, int frames, const Bo
   ASSERT_GE(acquired, 0) << "never within 10 mm";
   const double median_mm = median_from(run.mm, acquired), median_deg = median_from(run.deg, acquired);
   const double worst_mm = *std::max_element(run.mm.begin() + acquired, run.mm.end());
-  std::printf("[ %s: wide %s %d x %s, coarse %d ] acquired at frame %d, then median %.2f mm (worst %.2f), %.2f deg, "
+  std::printf("[ %s: wide %s %d x %s, coarse_level %d ] acquired at frame %d, then median %.2f mm (worst %.2f), %.2f deg, "
               "%.1f ms/frame\n",
               scene.c_str(), config.backend.c_str(), config.ga.population,
               config.ga.generations_per_frame == 0 ? "auto" : std::to_string(config.ga.generations_per_frame).c_str(),
@@ -170,7 +170,9 @@ TEST(TrackerWide, DeviceLossHandsTheFrameToTheCpuTwinWithOneNotice) {
   ASSERT_NE(fallback, nullptr) << "no Vulkan device (CI installs lavapipe): " << (notices.empty() ? "" : notices.back());
   const GeneCodec codec(SearchBox{}, 12);
   const WideCpuSetup cpu{scene.rig, scene.marker, fitness, 0};
-  WideSearch search(codec, wide_config("vulkan", 16384, 0).ga, *backend, &cpu);
+  // 10 generations on both sides of the loss (auto is 10 on the device, 2 on the CPU twin): the hand-over is what
+  // is tested here, and the raw gene, unrefined, needs the climb of 10 to be within 10 mm in 7 frames.
+  WideSearch search(codec, wide_config("vulkan", 16384, 10).ga, *backend, &cpu);
   ASSERT_TRUE(search.on_device());
   const sim::StereoRenderer renderer(scene);
   SegmentedImage images[2];
@@ -179,6 +181,7 @@ TEST(TrackerWide, DeviceLossHandsTheFrameToTheCpuTwinWithOneNotice) {
     segment_into(view_of(frame.left), scene.marker.classes, images[0]);
     segment_into(view_of(frame.right), scene.marker.classes, images[1]);
     backend->set_frame(images[0], images[1]);
+    search.set_frame(images[0], images[1]);  // the CPU twin's coarse level after the loss
     search.evolve_frame(*backend, fitness.detect_threshold);
     return (codec.decode(search.best()).translation_mm - truth(f).translation_mm).norm();
   };
@@ -191,7 +194,7 @@ TEST(TrackerWide, DeviceLossHandsTheFrameToTheCpuTwinWithOneNotice) {
   const long losses = std::count_if(notices.begin(), notices.end(),
                                     [](const std::string& n) { return n.find("lost") != std::string::npos; });
   EXPECT_EQ(losses, 1);
-  // Cold on the CPU twin, it acquires again as from a cold start (frame 3 or 4 of the simd test).
+  // Cold on the CPU twin, it acquires again as from a cold start.
   std::printf("after the loss, on simd from cold: %.1f mm on the first frame, %.1f mm on the last\n", after.front(),
               after.back());
   EXPECT_LT(after.back(), 10.0);
