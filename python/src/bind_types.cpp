@@ -100,7 +100,9 @@ void bind_config(py::module_& m) {
       .def_readwrite("pivot_max_deg", &GaParams::pivot_max_deg, "degrees")
       .def_readwrite("island_restart_frames", &GaParams::island_restart_frames)
       .def_readwrite("leader_generations", &GaParams::leader_generations)
-      .def_readwrite("polish_rounds", &GaParams::polish_rounds);
+      .def_readwrite("polish_rounds", &GaParams::polish_rounds)
+      .def_readwrite("coarse_level", &GaParams::coarse_level, "wide on a CPU: generations at 1/this resolution")
+      .def_readwrite("fine_genes", &GaParams::fine_genes, "wide, coarse_level > 1: best genes rescored in full");
   py::class_<FitnessParams>(m, "FitnessParams", "fitness.*")
       .def(py::init<>())
       .def_readwrite("detect_threshold", &FitnessParams::detect_threshold, "a frame is detected at this fitness, 0..1")
