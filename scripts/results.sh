@@ -375,6 +375,8 @@ wide() {
     wide_row "islands (defaults)" "$scene" ""
     wide_row "wide 16384, auto (2), coarse_level 4 (defaults)" "$scene" \
       "search: wide, population: 16384, generations_per_frame: auto"
+    wide_row "wide 16384, auto (2), coarse_level 8" "$scene" \
+      "search: wide, population: 16384, generations_per_frame: auto, coarse_level: 8"
     wide_row "wide 16384, auto (2), coarse_level 1 (exact)" "$scene" \
       "search: wide, population: 16384, generations_per_frame: auto, coarse_level: 1"
     wide_row "wide 16384, 10, exact, no pivots (before issue 18)" "$scene" \
