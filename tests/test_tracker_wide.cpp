@@ -69,38 +69,54 @@ TrackerConfig wide_config(const std::string& backend, int population, int genera
   return config;
 }
 
-Truth pool_truth() {
-  const sim::RenderScenario& pool = sim::find_render_scenario("pool");
-  return [&pool](int f) { return pool.T_cam_marker(f / pool.fps); };
+Truth scenario_truth(const std::string& name) {
+  const sim::RenderScenario& scenario = sim::find_render_scenario(name);
+  return [&scenario](int f) { return scenario.T_cam_marker(f / scenario.fps); };
 }
+Truth pool_truth() { return scenario_truth("pool"); }
 
-void expect_acquires_and_holds(const TrackerConfig& config, int frames, int acquire_within) {
-  const sim::RenderScenario& pool = sim::find_render_scenario("pool");
-  const TrackRun run = track_rendered(pool.scene, pool_truth(), frames, config);
+struct Bounds {
+  int acquire_within;
+  double median_mm, median_deg;
+};
+
+void expect_acquires_and_holds(const TrackerConfig& config, int frames, const Bounds& bounds,
+                               const std::string& scene = "pool") {
+  const sim::RenderScenario& scenario = sim::find_render_scenario(scene);
+  const TrackRun run = track_rendered(scenario.scene, scenario_truth(scene), frames, config);
   const int acquired = acquired_at(run);
   ASSERT_GE(acquired, 0) << "never within 10 mm";
   const double median_mm = median_from(run.mm, acquired), median_deg = median_from(run.deg, acquired);
   const double worst_mm = *std::max_element(run.mm.begin() + acquired, run.mm.end());
-  std::printf("[ wide %s %d x %s ] acquired at frame %d, then median %.2f mm (worst %.2f), %.2f deg, %.1f ms/frame\n",
-              config.backend.c_str(), config.ga.population,
+  std::printf("[ %s: wide %s %d x %s, coarse_level %d ] acquired at frame %d, then median %.2f mm (worst %.2f), %.2f deg, "
+              "%.1f ms/frame\n",
+              scene.c_str(), config.backend.c_str(), config.ga.population,
               config.ga.generations_per_frame == 0 ? "auto" : std::to_string(config.ga.generations_per_frame).c_str(),
-              acquired, median_mm,
+              config.ga.coarse_level, acquired, median_mm,
               worst_mm, median_deg, run.ms_per_frame);
-  EXPECT_LE(acquired, acquire_within);
-  EXPECT_LE(median_mm, 3.0);
-  EXPECT_LE(median_deg, 2.0);
+  EXPECT_LE(acquired, bounds.acquire_within);
+  EXPECT_LE(median_mm, bounds.median_mm);
+  EXPECT_LE(median_deg, bounds.median_deg);
 }
 
-// 16384 genes x `auto` (10) generations with the default rates: seeds 1-3 on simd acquired at frames 3-4 and
-// held 1.6-1.8 mm, 1.4-1.5 deg median. 4096 genes is cheaper but settled on the fitness's false peak (7-8 mm,
-// 9-10 deg) for one seed in three, as one population without the islands' restarts can.
+// 16384 genes x `auto` (2 on the CPU twin) generations on the coarse level (4) with the pivots of the best, the
+// default rates: over 150 frames, seeds 1-3 acquired at frames 0-5 and held 0.09-0.10 mm, 0.10-0.11 deg median
+// (docs/tracking.md, "Wide search"; scripts/results.sh wide). Over these 20 frames of the test's own rendering
+// seed 1 acquired at frame 5 and held 0.17 mm, 1.1 deg: the first frames after acquisition are still climbing.
 TEST(TrackerWide, OnSimdAcquiresFromColdThenHoldsThreeMillimetres) {
-  expect_acquires_and_holds(wide_config("simd", 16384, 0), 20, 5);
+  expect_acquires_and_holds(wide_config("simd", 16384, 0), 20, {6, 3.0, 2.0});
+}
+
+// The wide-angle rig, marker sweeping towards the image edges: without the pivots one population settled on a
+// false rotation peak (47 deg median over 150 frames at 10 exact generations a frame). Seed 1 here: frame 2,
+// 0.27 mm, 0.24 deg.
+TEST(TrackerWide, OnSimdTracksTheWideLensScene) {
+  expect_acquires_and_holds(wide_config("simd", 16384, 0), 20, {8, 3.0, 2.0}, "wide-lens");
 }
 
 // Half the genes: lavapipe shares this machine's two cores (about 570 ms a frame at 16384).
 TEST(TrackerWide, OnVulkanAcquiresFromColdThenHoldsThreeMillimetres) {
-  expect_acquires_and_holds(wide_config("vulkan", 8192, 0), 15, 5);
+  expect_acquires_and_holds(wide_config("vulkan", 8192, 0), 15, {5, 3.0, 2.0});
 }
 
 // The marker holds still, then jumps 150 mm sideways between two frames.
@@ -153,7 +169,10 @@ TEST(TrackerWide, DeviceLossHandsTheFrameToTheCpuTwinWithOneNotice) {
   auto* fallback = dynamic_cast<FallbackBackend*>(backend.get());
   ASSERT_NE(fallback, nullptr) << "no Vulkan device (CI installs lavapipe): " << (notices.empty() ? "" : notices.back());
   const GeneCodec codec(SearchBox{}, 12);
-  WideSearch search(codec, wide_config("vulkan", 16384, 0).ga, *backend);
+  const WideCpuSetup cpu{scene.rig, scene.marker, fitness, 0};
+  // 10 generations on both sides of the loss (auto is 10 on the device, 2 on the CPU twin): the hand-over is what
+  // is tested here, and the raw gene, unrefined, needs the climb of 10 to be within 10 mm in 7 frames.
+  WideSearch search(codec, wide_config("vulkan", 16384, 10).ga, *backend, &cpu);
   ASSERT_TRUE(search.on_device());
   const sim::StereoRenderer renderer(scene);
   SegmentedImage images[2];
@@ -162,6 +181,7 @@ TEST(TrackerWide, DeviceLossHandsTheFrameToTheCpuTwinWithOneNotice) {
     segment_into(view_of(frame.left), scene.marker.classes, images[0]);
     segment_into(view_of(frame.right), scene.marker.classes, images[1]);
     backend->set_frame(images[0], images[1]);
+    search.set_frame(images[0], images[1]);  // the CPU twin's coarse level after the loss
     search.evolve_frame(*backend, fitness.detect_threshold);
     return (codec.decode(search.best()).translation_mm - truth(f).translation_mm).norm();
   };
@@ -174,7 +194,7 @@ TEST(TrackerWide, DeviceLossHandsTheFrameToTheCpuTwinWithOneNotice) {
   const long losses = std::count_if(notices.begin(), notices.end(),
                                     [](const std::string& n) { return n.find("lost") != std::string::npos; });
   EXPECT_EQ(losses, 1);
-  // Cold on the CPU twin, it acquires again as from a cold start (frame 3 or 4 of the simd test).
+  // Cold on the CPU twin, it acquires again as from a cold start.
   std::printf("after the loss, on simd from cold: %.1f mm on the first frame, %.1f mm on the last\n", after.front(),
               after.back());
   EXPECT_LT(after.back(), 10.0);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -119,6 +120,34 @@ WideFrameStats WideRmGa::evolve_frame(const GeneFitness& score, int generations,
   best_ = static_cast<std::uint32_t>(std::max_element(fitness_.begin(), fitness_.end()) - fitness_.begin());
   ++frame_;
   return stats;
+}
+
+long WideRmGa::rescore_best(const GeneFitness& exact, std::uint32_t count) {
+  if (count == 0) throw std::invalid_argument("rescore_best: count must be >= 1");
+  const std::vector<std::uint32_t> chosen =
+      wide::select_elites(fitness_, std::min(count, layout_.population));
+  std::vector<Gene> genes(chosen.size());
+  std::vector<float> values(chosen.size());
+  for (std::size_t i = 0; i < chosen.size(); ++i) genes[i] = genes_[chosen[i]];
+  exact(genes, values);
+  // chosen is in index order, so the first maximum is the lowest index among equals.
+  const std::size_t top = static_cast<std::size_t>(std::max_element(values.begin(), values.end()) - values.begin());
+  for (std::size_t i = 0; i < chosen.size(); ++i) fitness_[chosen[i]] = values[i];
+  best_ = chosen[top];
+  return static_cast<long>(chosen.size());
+}
+
+void WideRmGa::replace_tail(std::span<const Gene> genes) {
+  const std::uint32_t n = layout_.population;
+  if (cold_ || genes.size() >= n - layout_.elites)
+    throw std::invalid_argument("replace_tail: " + std::to_string(genes.size()) + " genes for a tail of " +
+                                std::to_string(cold_ ? 0 : n - layout_.elites - 1));
+  std::uint32_t slot = n;
+  for (const Gene& g : genes) {
+    if (--slot == best_) --slot;
+    genes_[slot] = g;
+    fitness_[slot] = std::numeric_limits<float>::quiet_NaN();
+  }
 }
 
 void WideRmGa::select_and_breed(std::uint32_t generation) {

@@ -55,7 +55,7 @@ Keys search_keys() {
       key<ga, &G::generations_per_frame>(
           "ga.generations_per_frame",
           {.bounds = closed(0, kMaxGenerations), .zero_word = "auto", .contract = true},
-          "auto (0): islands as many as fit frame_budget_ms, wide 10"),
+          "auto (0): islands as many as fit frame_budget_ms, wide 10 (device) or 2 (CPU)"),
       key<ga, &G::selection_rate>("ga.selection_rate", {.bounds = open(0, 1), .contract = true},
                                   "top share kept unchanged (elites), the parents"),
       key<ga, &G::mutation_rate>("ga.mutation_rate", {.bounds = closed(0, 1), .contract = true},
@@ -75,8 +75,13 @@ Keys search_keys() {
                                       "extra generations per frame for the island that gives the pose"),
       key<ga, &G::polish_rounds>("ga.polish_rounds", {.bounds = closed(0, kMaxExtraRounds)},
                                  "pattern-search rounds on the leader's best gene per frame"),
+      key<ga, &G::coarse_level>("ga.coarse_level", {.bounds = closed(1, kMaxCoarseLevel)},
+                                 "wide on a CPU backend: generations scored at 1/this resolution (1: full)"),
+      key<ga, &G::fine_genes>("ga.fine_genes", {.bounds = closed(1, kMaxPopulation)},
+                               "wide with coarse_level > 1: best genes rescored on the full image per frame"),
       key<ga, &G::pivot_rate>("ga.pivot_rate", fraction,
-                              "share of children made by a pivot move (0: the papers' operators only)"),
+                              "share of children made by a pivot move (wide on a CPU: of the children's slots, "
+                              "pivots of the best per frame; 0: the papers' operators only)"),
       key<ga, &G::pivot_max_deg>("ga.pivot_max_deg", {.bounds = open_closed(0, 180)},
                                  "largest turn of a pivot move, degrees"),
   };
