@@ -72,7 +72,7 @@ def wide_search(args, sequence, backend, population):
     name = f"wide-{backend}-{population}"
     config = os.path.join(args.out, name + ".yml")
     with open(config, "w") as f:
-        f.write(f"ga: {{search: wide, population: {population}}}\n")
+        f.write(f"ga: {{search: wide, population: {population}, generations_per_frame: auto}}\n")
         if args.device:
             f.write(f"device: {json.dumps(args.device)}\n")
     poses = os.path.join(args.out, name + ".csv")
