@@ -5,19 +5,6 @@
 #include <string>
 
 namespace dualeye::simd {
-namespace {
-
-// One row's step of the column and 2-D sums. The tables never overlap: restrict lets the compiler vectorise.
-void accumulate_row(const std::uint16_t* __restrict row, const std::uint16_t* __restrict column_above,
-                    const std::uint16_t* __restrict square_above, std::uint16_t* __restrict column_below,
-                    std::uint16_t* __restrict square_below, std::size_t width) {
-  for (std::size_t c = 0; c < width; ++c) {
-    column_below[c] = static_cast<std::uint16_t>(column_above[c] + (row[c + 1] - row[c]));
-  }
-  for (std::size_t c = 0; c <= width; ++c) square_below[c] = static_cast<std::uint16_t>(square_above[c] + row[c]);
-}
-
-}  // namespace
 
 void check_table_width(const SegmentedImage& image) {
   if (image.width() > 65535) {
@@ -28,25 +15,13 @@ void check_table_width(const SegmentedImage& image) {
 
 void attach_tables(const SegmentedImage& image, std::vector<std::uint16_t>& tables, KernelCamera& camera) {
   check_table_width(image);
-  const std::size_t w = image.width(), h = image.height(), classes = image.num_classes();
-  const std::size_t rows_size = classes * h * (w + 1), columns_size = classes * (h + 1) * w;
-  const std::size_t guard = kTableGuardRows * (w + 1);
-  tables.assign(guard + rows_size + columns_size + classes * (h + 1) * (w + 1) + guard, 0);
-  std::uint16_t* rows = tables.data() + guard;
-  camera.table = rows;
-  camera.columns_offset = static_cast<std::uint32_t>(rows_size);
-  camera.squares_offset = static_cast<std::uint32_t>(rows_size + columns_size);
-  // The classes' rows are one contiguous array; a prefix never exceeds the width, so 16 bits hold it.
-  const std::int32_t* in = image.prefix_row(0, 0);
-  for (std::size_t i = 0; i < rows_size; ++i) rows[i] = static_cast<std::uint16_t>(in[i]);
-  for (std::size_t k = 0; k < classes; ++k) {
-    std::uint16_t* columns = rows + camera.columns_offset + k * (h + 1) * w;
-    std::uint16_t* squares = rows + camera.squares_offset + k * (h + 1) * (w + 1);
-    for (std::size_t r = 0; r < h; ++r) {
-      const std::uint16_t* row = rows + (k * h + r) * (w + 1);
-      accumulate_row(row, columns + r * w, squares + r * (w + 1), columns + (r + 1) * w, squares + (r + 1) * (w + 1), w);
-    }
-  }
+  const ClassTablesLayout layout = class_tables_layout(image.width(), image.height(), image.num_classes());
+  const std::size_t guard = kTableGuardRows * (image.width() + 1);
+  tables.assign(guard + layout.size + guard, 0);
+  camera.table = tables.data() + guard;
+  camera.columns_offset = static_cast<std::uint32_t>(layout.columns_offset);
+  camera.squares_offset = static_cast<std::uint32_t>(layout.squares_offset);
+  write_class_tables(image, image.num_classes(), tables.data() + guard);
 }
 
 }  // namespace dualeye::simd

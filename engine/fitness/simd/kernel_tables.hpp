@@ -1,20 +1,13 @@
-// A frame's class tables as the simd kernels read them, all 16-bit (half the cache footprint of the int32
-// prefix sums; the lookups dominate the fitness), in one array per camera:
-//   rows:    the SegmentedImage's row prefix sums narrowed, [class][row][col], width + 1 entries a row;
-//   columns: column prefix sums, [class][row][col] with height + 1 rows of width entries: entry (r, c) is the
-//            class pixels of column c in rows [0, r);
-//   squares: 2-D prefix sums modulo 2^16, [class][row][col], height + 1 rows of width + 1 entries: entry (r, c)
-//            is the class pixels of rows [0, r) and columns [0, c). A rectangle's count is exact from four of
-//            them while its area is under 2^16.
-// The disk kernel counts caps of rows on the first, lenses of columns on the second and a core rectangle on the
-// third (disk_parts-inl.h). A guard of kTableGuardRows rows of zeros before and after the tables keeps the lookups
-// of its lines past the image (which cancel) inside the allocation.
+// The frame's class tables (engine/fitness/class_tables.hpp) as the simd kernels read them: a guard of
+// kTableGuardRows rows of zeros before and after the tables keeps the lookups of the disk kernel's lines past the
+// image (which cancel, disk_parts-inl.h) inside the allocation.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
+#include "engine/fitness/class_tables.hpp"
 #include "engine/fitness/simd/simd_kernels.hpp"
 #include "engine/segmentation/segmented_image.hpp"
 
