@@ -31,12 +31,29 @@ layout(constant_id = 10) const int kTableClasses = 1;
 
 ivec2 image_size(int cam) { return cam == 0 ? ivec2(kLeftWidth, kLeftHeight) : ivec2(kRightWidth, kRightHeight); }
 
-// The first table entry of a camera's class: the left camera's tables, then the right's, each class after class
-// and row after row, width + 1 entries a row.
+// A camera's class tables (engine/fitness/class_tables.hpp): the row prefix sums, class after class and row after
+// row, width + 1 entries a row; then the column sums, height + 1 rows of width entries a class; then the 2-D sums
+// modulo 2^16, height + 1 rows of width + 1 entries a class. The left camera's tables, then the right's.
+uint rows_size(ivec2 size) { return uint(kTableClasses * size.y) * uint(size.x + 1); }
+uint columns_size(ivec2 size) { return uint(kTableClasses * (size.y + 1)) * uint(size.x); }
+uint camera_base(int cam) {
+  const ivec2 left = image_size(0);
+  return cam == 0 ? 0u : rows_size(left) + columns_size(left) + uint(kTableClasses * (left.y + 1)) * uint(left.x + 1);
+}
+
+// The first row-table entry of a camera's class.
 uint class_table(int cam, int class_index) {
   const ivec2 size = image_size(cam);
-  const uint camera_base = cam == 0 ? 0u : uint(kTableClasses * kLeftHeight * (kLeftWidth + 1));
-  return camera_base + uint(class_index * size.y) * uint(size.x + 1);
+  return camera_base(cam) + uint(class_index * size.y) * uint(size.x + 1);
+}
+// The first column-table and 2-D-table entries of a camera's class.
+uint class_columns(int cam, int class_index) {
+  const ivec2 size = image_size(cam);
+  return camera_base(cam) + rows_size(size) + uint(class_index * (size.y + 1)) * uint(size.x);
+}
+uint class_squares(int cam, int class_index) {
+  const ivec2 size = image_size(cam);
+  return camera_base(cam) + rows_size(size) + columns_size(size) + uint(class_index * (size.y + 1)) * uint(size.x + 1);
 }
 
 struct SphereParams {
@@ -51,9 +68,9 @@ layout(std430, binding = 0) readonly buffer Params {
   SphereParams spheres[];
 };
 
-// Per camera, class, row: width + 1 prefix counts as 16-bit texels (a count never exceeds the width, which the
-// host keeps below 2^16): half the memory of the int32 tables, and a texel fetch, which lavapipe gathers as a
-// vector where it would load a storage buffer lane by lane.
+// The class tables as 16-bit texels (a row's count never exceeds the width, which the host keeps below 2^16): half
+// the memory of int32 tables, and a texel fetch, which lavapipe gathers as a vector where it would load a storage
+// buffer lane by lane.
 layout(binding = 1) uniform usamplerBuffer tables;
 
 uint prefix_at(uint entry) { return texelFetch(tables, int(entry)).r; }
@@ -158,7 +175,58 @@ void count_row(ivec2 size, uint class_base, vec4 g, int row, bool with_disk, ino
   }
 }
 
-// disk_counts.cpp count_disk (+ bounds_signature with kTrace): the rows the ring can touch.
+// The parts are used from this radius up (below it the core rectangle may hold no lattice point) to an outer reach
+// of kMaxPartsReach (the core's area stays under 2^16, so its count is exact from the 16-bit 2-D sums), as
+// engine/fitness/simd/disk_parts-inl.h.
+const float kMinPartsRadius = 2;
+const float kMaxPartsReach = 180;
+
+// The class pixels of one disk (squared radius R2, reach its radius) counted in five parts, as the simd backend's
+// disk_parts-inl.h: a core rectangle inside the disk (four lookups in the 2-D sums), the caps of rows above and
+// below it (row sums, each row's full span) and the lenses of columns left and right of it (column sums, each
+// column's span, row_span with x and y swapped, cut to the core's rows). The parts partition the plane, so each
+// pixel is decided by one predicate, and the lines taken are about 1.2 radii where the row walk takes 2. The
+// caller keeps the disk inside the image. with_area: add the disk's lattice points to area.
+int count_parts(ivec2 size, uvec3 bases, float cx, float cy, float R2, float reach, bool with_area, inout int area) {
+  // A lattice point within a of the centre on both axes is inside the disk by at least 2.8e-3 reach in R2, far
+  // beyond the float predicate's rounding (at 180 px and a centre 2000 px out, 0.05).
+  const float a = reach * 0.70710678 - 1e-3;
+  const int r0 = int(ceil(cy - a)), r1 = int(floor(cy + a)), c0 = int(ceil(cx - a)), c1 = int(floor(cx + a));
+  // A line further than reach (1 + 1e-5) from the centre is empty: fl(d * d) exceeds R2 there by far more than
+  // the float rounding of d, d * d and R2 (a few 2^-24 relative).
+  const float bound = reach * (1 + 1e-5);
+  const int steps = max(max(r0 - int(ceil(cy - bound)), int(floor(cy + bound)) - r1),
+                        max(c0 - int(ceil(cx - bound)), int(floor(cx + bound)) - c1));
+  const uint row_stride = uint(size.x + 1), column_stride = uint(size.x);
+  int inside = 0, lattice = 0;
+  for (int i = 0; i < steps; ++i) {
+    // Lines past a part's last are further out, beyond the disk: their spans are empty and their lookups cancel.
+    const int row_a = r0 - 1 - i, row_b = r1 + 1 + i, col_a = c0 - 1 - i, col_b = c1 + 1 + i;
+    const float ya = float(row_a) - cy, yb = float(row_b) - cy, xa = float(col_a) - cx, xb = float(col_b) - cx;
+    const ivec2 cap_a = row_span(cx, ya * ya, R2), cap_b = row_span(cx, yb * yb, R2);
+    const ivec2 lens_a = row_span(cy, xa * xa, R2), lens_b = row_span(cy, xb * xb, R2);
+    // A cap [lo, hi] is [lo, end) with end >= lo: a row between two columns settles to hi < lo - 1.
+    const int ea_cap = max(cap_a.y + 1, cap_a.x), eb_cap = max(cap_b.y + 1, cap_b.x);
+    const uint cap_a_row = bases.x + uint(row_a) * row_stride, cap_b_row = bases.x + uint(row_b) * row_stride;
+    inside += int(prefix_at(cap_a_row + uint(ea_cap))) - int(prefix_at(cap_a_row + uint(cap_a.x)));
+    inside += int(prefix_at(cap_b_row + uint(eb_cap))) - int(prefix_at(cap_b_row + uint(cap_b.x)));
+    const int la = clamp(lens_a.x, r0, r1 + 1), ea = clamp(lens_a.y + 1, la, r1 + 1);
+    const int lb = clamp(lens_b.x, r0, r1 + 1), eb = clamp(lens_b.y + 1, lb, r1 + 1);
+    inside += int(prefix_at(bases.y + uint(ea) * column_stride + uint(col_a))) -
+              int(prefix_at(bases.y + uint(la) * column_stride + uint(col_a)));
+    inside += int(prefix_at(bases.y + uint(eb) * column_stride + uint(col_b))) -
+              int(prefix_at(bases.y + uint(lb) * column_stride + uint(col_b)));
+    lattice += ea_cap - cap_a.x + eb_cap - cap_b.x + ea - la + eb - lb;
+  }
+  const uint top = bases.z + uint(r0) * row_stride, bottom = bases.z + uint(r1 + 1) * row_stride;
+  const uint core = prefix_at(bottom + uint(c1 + 1)) - prefix_at(top + uint(c1 + 1)) - prefix_at(bottom + uint(c0)) +
+                    prefix_at(top + uint(c0));
+  if (with_area) area += lattice + (r1 + 1 - r0) * (c1 + 1 - c0);
+  return inside + int(core & 0xffffu);
+}
+
+// disk_counts.cpp count_disk (+ bounds_signature with kTrace): the rows the ring can touch, or without kTrace the
+// disks' parts where they lie inside the image.
 Counts count_disk(int cam, int class_index, vec3 circle) {
   Counts c = Counts(0, 0, 0u, 0u, kFnvOffset);
   const float cx = circle.x, cy = circle.y, r = circle.z;
@@ -174,6 +242,17 @@ Counts count_disk(int cam, int class_index, vec3 circle) {
   const uint class_base = class_table(cam, class_index);
   if (kTrace) {  // the signature hashes the rows in order
     for (int row = first; row <= last; ++row) count_row(size, class_base, g, row, true, c);
+    return c;
+  }
+  // Inside the image with a line of slack (as the simd backend's PartsLanes), so no line needs clipping.
+  const bool parts = first >= 0 && last < size.y && cx - reach >= 1 && cx + reach + 2 <= size.x &&
+                     r >= kMinPartsRadius && reach <= kMaxPartsReach;
+  if (parts) {
+    const uvec3 bases = uvec3(class_base, class_columns(cam, class_index), class_squares(cam, class_index));
+    int area = 0;
+    c.inside_class = count_parts(size, bases, cx, cy, r2, r, true, area);
+    c.area_lo = uint(area);
+    if (has_ring) c.ring_class = count_parts(size, bases, cx, cy, r_outer2, reach, false, area) - c.inside_class;
     return c;
   }
   // Rows further than r + 1 from cy have empty disk spans (dy2 > r2 by far more than float rounding): the

@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/fitness/agreement.hpp"
 #include "engine/fitness/reference_backend.hpp"
 #include "engine/tracker/fallback_backend.hpp"
 #include "engine/tracker/make_backend.hpp"
@@ -203,6 +204,71 @@ TEST_F(VulkanAgainstReference, FullLensModel) {
   print("full lens model, uniform", uniform);
   Agreement total = near;
   expect_agreement(total += uniform);
+}
+
+// The evaluation pipeline counts a disk inside the image in parts (core rectangle, caps, lenses) and every other
+// disk (at an edge, r < 2, outer reach over 180 px) row by row; the trace pipeline always walks rows. Poses that
+// put circles on each path: the fast pipeline's fitness must agree with the reference on all of them (compare:
+// within 1e-5 where every sphere's row spans match, and within the agreement tolerance bench uses everywhere).
+TEST_F(VulkanAgainstReference, FastPipelineOnBothDiskPaths) {
+  std::vector<Transform> poses = perf::population_near(truth_, 500, 11);
+  const std::vector<Transform> anywhere = perf::population_anywhere(3000, 12);
+  poses.insert(poses.end(), anywhere.begin(), anywhere.end());
+  // On the truth's line of sight in any attitude: from 1/30 to 1/3 of its distance (huge circles) and from 5 to 50
+  // times it (tiny ones).
+  for (std::size_t i = 0; i < 600; ++i) {
+    Transform T = anywhere[i];
+    const double decade = std::pow(10.0, static_cast<double>(i % 300) / 299.0);
+    T.translation_mm = truth_.translation_mm * (i < 300 ? decade / 30.0 : 5.0 * decade);
+    poses.push_back(T);
+  }
+  // Which path each visible circle takes, by the shader's test in double (a circle within rounding of a bound
+  // may go either way on the device; the counts only show that every path is exercised).
+  ReferenceBackend reference(scene_.rig, scene_.marker, FitnessParams{});
+  reference.set_frame(left_, right_);
+  const double ring = FitnessParams{}.ring_scale;
+  long parts = 0, edge = 0, tiny = 0, huge = 0;
+  std::vector<double> expected(poses.size());
+  for (std::size_t p = 0; p < poses.size(); ++p) {
+    const PoseFitness ref = reference.evaluate_detail(poses[p]);
+    expected[p] = ref.fitness;
+    for (int cam = 0; cam < 2; ++cam) {
+      const int w = cam == 0 ? scene_.rig.left.width_px : scene_.rig.right.width_px;
+      const int h = cam == 0 ? scene_.rig.left.height_px : scene_.rig.right.height_px;
+      for (const SphereSilhouette& rs : ref.silhouettes[cam]) {
+        if (!rs.visible) continue;
+        const double cx = rs.circle.cx_px, cy = rs.circle.cy_px, r = rs.circle.r_px, reach = std::max(1.0, ring) * r;
+        const bool inside = std::floor(cy - reach) - 1 >= 0 && std::ceil(cy + reach) + 1 < h && cx - reach >= 1 &&
+                            cx + reach + 2 <= w;
+        if (r < 2) {
+          ++tiny;
+        } else if (reach > 180) {
+          ++huge;
+        } else if (!inside) {
+          ++edge;
+        } else {
+          ++parts;
+        }
+      }
+    }
+  }
+  std::printf("circles: %ld in parts, %ld at an edge, %ld under 2 px, %ld over 180 px\n", parts, edge, tiny, huge);
+  EXPECT_GT(parts, 1000);
+  EXPECT_GT(edge, 100);
+  EXPECT_GT(tiny, 100);
+  EXPECT_GT(huge, 50);
+  const Agreement a = compare(scene_.rig, poses);
+  print("both disk paths", a);
+  expect_agreement(a);
+
+  std::unique_ptr<VulkanBackend> vulkan = make_vulkan(scene_.rig, scene_.marker, "");
+  ASSERT_NE(vulkan, nullptr);
+  vulkan->set_frame(left_, right_);
+  std::vector<double> fitness(poses.size());
+  vulkan->evaluate(poses, fitness);
+  for (std::size_t p = 0; p < poses.size(); ++p) {
+    EXPECT_LE(std::abs(fitness[p] - expected[p]), agreement_tolerance("vulkan")) << "pose " << p;
+  }
 }
 
 // The staging path (what a discrete GPU without host-visible device-local memory takes), forced on this device:

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/fitness/class_tables.hpp"
 #include "engine/geometry/camera_model.hpp"
 #include "shaders/fitness.spv.h"
 
@@ -56,8 +57,9 @@ int table_classes(const Marker& marker) {
   return classes;
 }
 
+// A camera's class tables: rows, columns and squares (class_tables.hpp).
 std::size_t camera_entries(const CameraIntrinsics& in, int classes) {
-  return static_cast<std::size_t>(classes) * in.height_px * (in.width_px + 1);
+  return class_tables_layout(in.width_px, in.height_px, classes).size;
 }
 
 VkDeviceSize table_bytes(const VulkanContext& context, const StereoRig& rig, const Marker& marker) {
@@ -181,14 +183,7 @@ void FitnessKernel::set_frame(const SegmentedImage& left, const SegmentedImage& 
                                   std::to_string(width_[cam]) + "x" + std::to_string(height_[cam]) + " with " +
                                   std::to_string(table_classes_));
     }
-    std::uint16_t* out = entries + table_offset_[cam];
-    for (int k = 0; k < table_classes_; ++k) {
-      for (int row = 0; row < image.height(); ++row) {
-        const std::int32_t* prefix = image.prefix_row(k, row);
-        out = std::transform(prefix, prefix + image.width() + 1, out,
-                             [](std::int32_t v) { return static_cast<std::uint16_t>(v); });
-      }
-    }
+    write_class_tables(image, table_classes_, entries + table_offset_[cam]);
   }
   upload_pending_ = staging_.has_value();
   has_frame_ = true;
