@@ -34,7 +34,8 @@ void write_class_tables(const SegmentedImage& image, int classes, std::uint16_t*
     for (std::size_t c = 0; c <= w; ++c) squares[c] = 0;
     for (std::size_t r = 0; r < h; ++r) {
       const std::uint16_t* row = out + (k * h + r) * (w + 1);
-      accumulate_row(row, columns + r * w, squares + r * (w + 1), columns + (r + 1) * w, squares + (r + 1) * (w + 1), w);
+      accumulate_row(row, columns + r * w, squares + r * (w + 1), columns + (r + 1) * w,
+                     squares + (r + 1) * (w + 1), w);
     }
   }
 }
