@@ -201,6 +201,8 @@ int count_parts(ivec2 size, uvec3 bases, float cx, float cy, float R2, float rea
   int inside = 0, lattice = 0;
   for (int i = 0; i < steps; ++i) {
     // Lines past a part's last are further out, beyond the disk: their spans are empty and their lookups cancel.
+    // The four parts' steps differ by at most one (each is bound - a rounded), so such a line stays in the line
+    // of slack the caller leaves around the image.
     const int row_a = r0 - 1 - i, row_b = r1 + 1 + i, col_a = c0 - 1 - i, col_b = c1 + 1 + i;
     const float ya = float(row_a) - cy, yb = float(row_b) - cy, xa = float(col_a) - cx, xb = float(col_b) - cx;
     const ivec2 cap_a = row_span(cx, ya * ya, R2), cap_b = row_span(cx, yb * yb, R2);
