@@ -257,7 +257,12 @@ TEST_F(ServoCli, JsonLinesOnStdout) {
     for (const char* key : {"\"frame\":", "\"x_mm\":", "\"fitness\":", "\"state\":", "\"volts\":", "\"latency_ms\":"})
       EXPECT_NE(line.find(key), std::string::npos) << key << " in " << line;
   }
-  EXPECT_EQ(count, static_cast<int>(read_run_rows(tmp_ / "json/run.csv").size()) - 1);
+  // One line per pair: run.csv's fresh rows. Its other rows are the stop's and, on a loaded machine where a pair
+  // comes late, the watchdog's; neither has a pose (a CI run had 19 lines against 20 rows less the stop's).
+  int pairs = 0;
+  for (const auto& row : read_run_rows(tmp_ / "json/run.csv")) pairs += std::stod(row.at("fresh")) != 0;
+  EXPECT_EQ(count, pairs);
+  EXPECT_GT(pairs, 0);
   EXPECT_NE(r.err.find("servo: "), std::string::npos) << "the summary line moves to stderr";
 }
 
