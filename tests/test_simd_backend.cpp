@@ -50,7 +50,9 @@ SegmentedImage random_classes(int width, int height, int classes, unsigned seed)
   for (int k = 0; k < image.num_classes(); ++k) {
     for (int row = 0; row < image.height(); ++row) {
       std::int32_t* prefix = image.prefix_row(k, row);
-      for (int col = 0; col < image.width(); ++col) prefix[col + 1] = prefix[col] + static_cast<std::int32_t>(rng() % 2);
+      for (int col = 0; col < image.width(); ++col) {
+        prefix[col + 1] = prefix[col] + static_cast<std::int32_t>(rng() % 2);
+      }
     }
   }
   return image;
@@ -284,16 +286,18 @@ void check_disk_sizes() {
   std::uniform_real_distribution<double> unit(0, 1);
   int checked = 0;
   for (double ring_scale : {1.5, 1.0, 2.0}) {
-    for (double r : {1.99, 2.0, 2.01, 3.7, 11.2, 21.8, 44.4, 89.99, 90.0, 90.01, 119.99, 120.0, 120.01, 179.99, 180.01}) {
+    for (double r :
+         {1.99, 2.0, 2.01, 3.7, 11.2, 21.8, 44.4, 89.99, 90.0, 90.01, 119.99, 120.0, 120.01, 179.99, 180.01}) {
       for (int trial = 0; trial < 12; ++trial) {
         const double reach = std::max(r, ring_scale * r) + 2;
-        const double cx = reach + (image.width() - 2 * reach) * unit(rng), cy = reach + (image.height() - 2 * reach) * unit(rng);
+        const double cx = reach + (image.width() - 2 * reach) * unit(rng);
+        const double cy = reach + (image.height() - 2 * reach) * unit(rng);
         const Circle circle{cx, cy, r};
         char where[160];
         std::snprintf(where, sizeof where, "circle %.17g %.17g %.17g ring %g", cx, cy, r, ring_scale);
         for (int c = 0; c < image.num_classes(); ++c) {
-          expect_same_counts(simd::count_circle(camera, c, circle, ring_scale), count_disk(image, c, circle, ring_scale),
-                             where);
+          expect_same_counts(simd::count_circle(camera, c, circle, ring_scale),
+                             count_disk(image, c, circle, ring_scale), where);
           ++checked;
         }
       }

@@ -161,7 +161,8 @@ class LanePartWalk {
     const double line_stride = kColumns ? 1.0 : cam.width + 1.0;
     const V base = hn::Set(d, static_cast<double>(table_base) - hn::GetLane(hn::BitCast(DU(), hn::Set(DF(), 0x1p23f))));
     const auto to_index = [&](V line) {
-      return hn::BitCast(DU(), hn::DemoteTo(hn::Rebind<std::int32_t, D>(), hn::Add(base, hn::Mul(line, hn::Set(d, line_stride)))));
+      const V index = hn::Add(base, hn::Mul(line, hn::Set(d, line_stride)));
+      return hn::BitCast(DU(), hn::DemoteTo(hn::Rebind<std::int32_t, D>(), index));
     };
     base_a_ = to_index(start_a_), base_b_ = to_index(start_b_);
     line_stride_ = static_cast<std::uint32_t>(line_stride);
@@ -303,8 +304,8 @@ inline void CountByParts(const KernelCamera& cam, int class_index, V cx, V cy, V
   hn::Store(area, df, areas);
   for (std::size_t j = 0; j < N; ++j) {
     const auto core = [&](int which) {
-      const auto r0 = static_cast<std::uint32_t>(bounds[which][0][j]), r1 = static_cast<std::uint32_t>(bounds[which][1][j]);
-      const auto c0 = static_cast<std::uint32_t>(bounds[which][2][j]), c1 = static_cast<std::uint32_t>(bounds[which][3][j]);
+      const auto bound = [&](int k) { return static_cast<std::uint32_t>(bounds[which][k][j]); };
+      const std::uint32_t r0 = bound(0), r1 = bound(1), c0 = bound(2), c1 = bound(3);
       const auto at = [&](std::uint32_t row, std::uint32_t col) { return squares[row * (w + 1) + col]; };
       return static_cast<std::uint16_t>(at(r1, c1) - at(r0, c1) - at(r1, c0) + at(r0, c0));
     };
