@@ -87,7 +87,8 @@ HWY_INLINE SpanPair SpansOfRows(const KernelCamera& cam, const CircleGeometry& g
   const DF df;
   SpanPair ends;
   if (HWY_LIKELY(CertifiedPair(hn::Sub(hn::Set(d, g.r2), dy2), hn::Sub(hn::Set(d, g.R2_outer), dy2),
-                               static_cast<float>(g.cx), static_cast<float>(g.tol), ends))) {
+                               hn::Set(df, static_cast<float>(g.cx)), hn::Set(df, static_cast<float>(g.tol)),
+                               ends))) {
     area.certified = hn::Add(area.certified, hn::Sub(ends.first_end, ends.first_lo));
     return ends;
   }

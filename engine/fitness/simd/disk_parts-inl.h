@@ -167,6 +167,7 @@ class LanePartWalk {
     base_a_ = to_index(start_a_), base_b_ = to_index(start_b_);
     line_stride_ = static_cast<std::uint32_t>(line_stride);
     width_ = static_cast<float>(cam.width);
+    along_ = hn::DemoteTo(DF(), centres_.along);
     core_lo_ = hn::DemoteTo(DF(), disks.core_row0);
     core_end_ = hn::DemoteTo(DF(), hn::Add(disks.core_row1, one));
   }
@@ -182,7 +183,7 @@ class LanePartWalk {
     const V da = hn::Sub(line_a, across_), db = hn::Sub(line_b, across_);
     const V d2a = hn::Mul(da, da), d2b = hn::Mul(db, db);
     SpanPair s;
-    if (HWY_UNLIKELY(!CertifiedLanes(hn::Sub(disks_.R2, d2a), hn::Sub(disks_.R2, d2b), s))) {
+    if (HWY_UNLIKELY(!CertifiedPair(hn::Sub(disks_.R2, d2a), hn::Sub(disks_.R2, d2b), along_, disks_.tol, s))) {
       ProveLanes(centres_, disks_.R2, d2a, d2b, s);
     }
     if constexpr (kColumns) {
@@ -202,32 +203,12 @@ class LanePartWalk {
   }
 
  private:
-  // CertifiedPair's lanes with each lane's own centre and margin.
-  HWY_INLINE bool CertifiedLanes(V w2_first, V w2_second, SpanPair& ends) const {
-    const DF df;
-    const VF w2_a = hn::DemoteTo(df, w2_first), w2_b = hn::DemoteTo(df, w2_second);
-    const VF along = hn::DemoteTo(df, centres_.along), tol = disks_.tol, one = hn::Set(df, 1.0f);
-#if HWY_TARGET == HWY_SCALAR
-    return CertifiedSpans(df, w2_a, along, tol, hn::Sub(one, tol), ends.first_lo, ends.first_end) &&
-           CertifiedSpans(df, w2_b, along, tol, hn::Sub(one, tol), ends.second_lo, ends.second_end);
-#else
-    const hn::Twice<DF> df2;
-    const auto tol2 = hn::Combine(df2, tol, tol);
-    hn::Vec<decltype(df2)> lo, end;
-    const bool certified = CertifiedSpans(df2, hn::Combine(df2, w2_b, w2_a), hn::Combine(df2, along, along), tol2,
-                                          hn::Sub(hn::Set(df2, 1.0f), tol2), lo, end);
-    ends.first_lo = hn::LowerHalf(df, lo), ends.second_lo = hn::UpperHalf(df, lo);
-    ends.first_end = hn::LowerHalf(df, end), ends.second_end = hn::UpperHalf(df, end);
-    return certified;
-#endif
-  }
-
   const LaneDisks& disks_;
   V across_;
   LaneCentres centres_;
   V start_a_, start_b_;
   VU base_a_, base_b_;
-  VF core_lo_, core_end_;
+  VF along_, core_lo_, core_end_;
   std::int64_t steps_;
   std::uint32_t line_stride_;
   float width_;

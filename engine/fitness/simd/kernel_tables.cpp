@@ -14,12 +14,15 @@ void check_table_width(const SegmentedImage& image) {
   }
 }
 
+// The entries of the guard before the tables.
+std::size_t guard_entries(const SegmentedImage& image) { return kTableGuardRows * (image.width() + 1); }
+
 }  // namespace
 
 void attach_row_tables(const SegmentedImage& image, std::vector<std::uint16_t>& tables, KernelCamera& camera) {
   check_table_width(image);
   const ClassTablesLayout layout = class_tables_layout(image.width(), image.height(), image.num_classes());
-  const std::size_t guard = kTableGuardRows * (image.width() + 1);
+  const std::size_t guard = guard_entries(image);
   // Room for the parts' tables too, so that attach_parts_tables does not move these. The guards' contents do not
   // matter: a line past the image looks up one entry twice.
   tables.resize(guard + layout.size + guard);
@@ -28,17 +31,17 @@ void attach_row_tables(const SegmentedImage& image, std::vector<std::uint16_t>& 
   write_row_tables(image, image.num_classes(), tables.data() + guard);
 }
 
-void attach_parts_tables(const SegmentedImage& image, KernelCamera& camera) {
+void attach_parts_tables(const SegmentedImage& image, std::vector<std::uint16_t>& tables, KernelCamera& camera) {
   const ClassTablesLayout layout = class_tables_layout(image.width(), image.height(), image.num_classes());
-  // camera.table is the tables' own (attach_row_tables): writable.
-  write_parts_tables(image.width(), image.height(), image.num_classes(), const_cast<std::uint16_t*>(camera.table));
+  write_parts_tables(image.width(), image.height(), image.num_classes(),
+                     tables.data() + guard_entries(image));
   camera.columns_offset = static_cast<std::uint32_t>(layout.columns_offset);
   camera.squares_offset = static_cast<std::uint32_t>(layout.squares_offset);
 }
 
 void attach_tables(const SegmentedImage& image, std::vector<std::uint16_t>& tables, KernelCamera& camera) {
   attach_row_tables(image, tables, camera);
-  attach_parts_tables(image, camera);
+  attach_parts_tables(image, tables, camera);
 }
 
 }  // namespace dualeye::simd

@@ -20,8 +20,9 @@ inline constexpr std::size_t kTableGuardRows = 64;
 // that use) and columns_offset 0: no parts' tables, so every circle takes the row walk. Throws
 // std::invalid_argument for a frame wider than 65535 pixels, whose row sums 16 bits cannot hold.
 void attach_row_tables(const SegmentedImage& image, std::vector<std::uint16_t>& tables, KernelCamera& camera);
-// The column and 2-D sums of the same image after attach_row_tables, and their offsets in the camera.
-void attach_parts_tables(const SegmentedImage& image, KernelCamera& camera);
+// The column and 2-D sums of the same image into the same tables after attach_row_tables, and their offsets in the
+// camera.
+void attach_parts_tables(const SegmentedImage& image, std::vector<std::uint16_t>& tables, KernelCamera& camera);
 // Both.
 void attach_tables(const SegmentedImage& image, std::vector<std::uint16_t>& tables, KernelCamera& camera);
 

@@ -105,25 +105,27 @@ HWY_INLINE bool CertifiedSpans(DFloat df, VFloat w2, VFloat cxf, VFloat tol, VFl
   return hn::AllTrue(df, certified);
 }
 
-// The spans of two vectors of N lines on the same centre `along` (the disk's and the outer span of N rows, or N
-// lines of each of two parts of one disk), from their w2 = R2 - d2 in doubles: both in one vector of twice the
-// lanes, so the float work is done once, except on the scalar target, whose one lane cannot be doubled.
+// The spans of two vectors of N lines on the same centres `along` (lane j's centre and margin `tol` shared by lane
+// j of both: the disk's and the outer span of N rows, or N lines of each of two parts of N disks), from their
+// w2 = R2 - d2 in doubles: both in one vector of twice the lanes, so the float work is done once, except on the
+// scalar target, whose one lane cannot be doubled.
 struct SpanPair {
   VF first_lo, first_end, second_lo, second_end;
 };
 
-HWY_INLINE bool CertifiedPair(V w2_first, V w2_second, float along, float tol, SpanPair& ends) {
+HWY_INLINE bool CertifiedPair(V w2_first, V w2_second, VF along, VF tol, SpanPair& ends) {
   const DF df;
   const VF w2_a = hn::DemoteTo(df, w2_first), w2_b = hn::DemoteTo(df, w2_second);
 #if HWY_TARGET == HWY_SCALAR
-  const VF centre = hn::Set(df, along), tol_f = hn::Set(df, tol), one_minus_tol_f = hn::Set(df, 1 - tol);
-  return CertifiedSpans(df, w2_a, centre, tol_f, one_minus_tol_f, ends.first_lo, ends.first_end) &&
-         CertifiedSpans(df, w2_b, centre, tol_f, one_minus_tol_f, ends.second_lo, ends.second_end);
+  const VF one_minus_tol = hn::Sub(hn::Set(df, 1.0f), tol);
+  return CertifiedSpans(df, w2_a, along, tol, one_minus_tol, ends.first_lo, ends.first_end) &&
+         CertifiedSpans(df, w2_b, along, tol, one_minus_tol, ends.second_lo, ends.second_end);
 #else
   const hn::Twice<DF> df2;
+  const auto tol2 = hn::Combine(df2, tol, tol);
   hn::Vec<decltype(df2)> lo, end;
-  const bool certified = CertifiedSpans(df2, hn::Combine(df2, w2_b, w2_a), hn::Set(df2, along), hn::Set(df2, tol),
-                                        hn::Set(df2, 1 - tol), lo, end);
+  const bool certified = CertifiedSpans(df2, hn::Combine(df2, w2_b, w2_a), hn::Combine(df2, along, along), tol2,
+                                        hn::Sub(hn::Set(df2, 1.0f), tol2), lo, end);
   ends.first_lo = hn::LowerHalf(df, lo), ends.second_lo = hn::UpperHalf(df, lo);
   ends.first_end = hn::LowerHalf(df, end), ends.second_end = hn::UpperHalf(df, end);
   return certified;

@@ -61,7 +61,7 @@ struct SimdBackend::Impl {
     // are written on two threads where there are two.
     frame_poses += n;
     if (frame_poses >= kPartsTablesAfterPoses && model.cameras[0].columns_offset == 0) {
-      pool.run(2, [&](std::size_t cam) { simd::attach_parts_tables(*images[cam], model.cameras[cam]); });
+      pool.run(2, [&](std::size_t cam) { simd::attach_parts_tables(*images[cam], tables[cam], model.cameras[cam]); });
     }
     if (n < kParallelMinPoses || pool.size() == 1) {
       simd::evaluate_poses(model, poses.data(), n, fitness, traces);
