@@ -1,8 +1,8 @@
 # The engine: pure computation, Eigen its only public dependency. One static library per layer; each links
 # only the layers below it, so this file is the engine's dependency graph:
 #
-#   dualeye_core     geometry, segmentation, model, stats, fitness (FitnessBackend, the scalar reference), ga (the CPU
-#                    GAs behind PoseSearch), refine, adaptation, filter
+#   dualeye_core     geometry, segmentation, model, stats, parallel (the worker pool), fitness (FitnessBackend, the
+#                    scalar reference), ga (the CPU GAs behind PoseSearch), refine, adaptation, filter
 #   dualeye_simd     fitness/simd: the Highway backend                                     -> core
 #   dualeye_vulkan   vulkan + shaders/: the GPU backend and the device-resident evolution  -> core
 #   dualeye_tracker  tracker: the per-frame pipeline and the choices made when it is built (make_backend with
@@ -27,7 +27,7 @@ function(dualeye_engine_layer target)
 endfunction()
 
 # Sources are picked up per folder, so a new file lands in the layer its folder belongs to.
-set(DUALEYE_CORE_FOLDERS geometry segmentation model stats fitness ga refine adaptation filter)
+set(DUALEYE_CORE_FOLDERS geometry segmentation model stats parallel fitness ga refine adaptation filter)
 set(DUALEYE_CORE_GLOBS)
 foreach(folder IN LISTS DUALEYE_CORE_FOLDERS)
   list(APPEND DUALEYE_CORE_GLOBS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
@@ -35,7 +35,7 @@ endforeach()
 file(GLOB DUALEYE_CORE_SOURCES CONFIGURE_DEPENDS ${DUALEYE_CORE_GLOBS})
 dualeye_engine_layer(dualeye_core ${DUALEYE_CORE_SOURCES})
 # Highway: segmentation classifies a row of pixels with run-time dispatched kernels (classify_row.cpp).
-target_link_libraries(dualeye_core PUBLIC Eigen3::Eigen PRIVATE hwy::hwy)
+target_link_libraries(dualeye_core PUBLIC Eigen3::Eigen PRIVATE hwy::hwy Threads::Threads)
 
 file(GLOB DUALEYE_SIMD_SOURCES CONFIGURE_DEPENDS fitness/simd/*.cpp)
 dualeye_engine_layer(dualeye_simd ${DUALEYE_SIMD_SOURCES})

@@ -150,8 +150,9 @@ Keys machine_keys() {
                                    "fitness backend (docs/performance.md)"),
       key<&TrackerConfig::device>("device", {},
                                   "Vulkan device: an index or part of its name; \"\": first discrete GPU, else first"),
-      key<&TrackerConfig::cpu_threads>("cpu_threads", {.bounds = closed(0, kMaxCpuThreads)},
-                                       "simd worker threads for large populations; 0: one per hardware thread"),
+      key<&TrackerConfig::cpu_threads>(
+          "cpu_threads", {.bounds = closed(0, kMaxCpuThreads)},
+          "threads for simd's large populations and the frame's stages; 0: one per hardware thread"),
   };
 }
 

@@ -136,19 +136,28 @@ SearchPoint pattern_search(const SmoothFitness& fitness, const Transform& base, 
 RefineResult refine_pose(const StereoModel& stereo, const Marker& marker, const SegmentedImage& left,
                          const SegmentedImage& right, double ring_scale, const Transform& start_T_cam_marker,
                          const RefineParams& params, const Transform* previous_T_cam_marker,
-                         const std::array<ImageViewBGR, 2>* images) {
+                         const std::array<ImageViewBGR, 2>* images, WorkerPool* pool) {
   const bool unmixed = params.unmix_edges && images;  // else every sphere is scored by its class
   EdgeCoverages edges;
   if (unmixed) {
     const MarkerSilhouettes silhouettes = project_marker(stereo, marker, start_T_cam_marker);
     const SegmentedImage* segmented[2] = {&left, &right};
-    for (int cam = 0; cam < 2; ++cam)
-      for (std::size_t i = 0; i < marker.spheres.size(); ++i) {
-        const SphereSilhouette& s = silhouettes[cam][i];
-        edges[cam].push_back(s.visible ? EdgeCoverage((*images)[cam], *segmented[cam], marker.spheres[i].class_index,
-                                                      s.circle, kEdgeReach * ring_scale)
-                                       : EdgeCoverage());
-      }
+    const std::size_t n = marker.spheres.size();
+    for (auto& camera_edges : edges) camera_edges.resize(n);
+    // Most of a refinement's time: each sphere's patch is a few thousand pixels' angles and unmixing solves.
+    const auto unmix = [&](std::size_t part) {
+      const int cam = static_cast<int>(part / n);
+      const std::size_t i = part % n;
+      const SphereSilhouette& s = silhouettes[cam][i];
+      if (s.visible)
+        edges[cam][i] = EdgeCoverage((*images)[cam], *segmented[cam], marker.spheres[i].class_index, s.circle,
+                                     kEdgeReach * ring_scale);
+    };
+    if (pool) {
+      pool->run(2 * n, unmix);
+    } else {
+      for (std::size_t part = 0; part < 2 * n; ++part) unmix(part);
+    }
   }
   const SmoothFitness fitness(stereo, marker, left, right, ring_scale, unmixed ? &edges : nullptr);
   RefineResult result;

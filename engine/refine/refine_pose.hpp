@@ -10,6 +10,7 @@
 #include "dualeye/marker.hpp"
 #include "dualeye/pose.hpp"
 #include "engine/geometry/sphere_projection.hpp"
+#include "engine/parallel/worker_pool.hpp"
 #include "engine/refine/smooth_fitness.hpp"
 #include "engine/segmentation/segmented_image.hpp"
 
@@ -30,10 +31,11 @@ struct RefineResult {
 // (hidden_count == 0), or null. With params.enabled false the start pose comes back, scored and classified.
 // images: the frames, for params.unmix_edges (edge_coverage.hpp), which unmixes each sphere's edge around the
 // start pose. When held, the search starts from the held pose, so smooth_fitness may be under the GA pose's: the
-// hidden sphere's score there is noise by definition.
+// hidden sphere's score there is noise by definition. pool: the spheres' edges are unmixed on its threads (the
+// result is the same without it).
 RefineResult refine_pose(const StereoModel& stereo, const Marker& marker, const SegmentedImage& left,
                          const SegmentedImage& right, double ring_scale, const Transform& start_T_cam_marker,
                          const RefineParams& params, const Transform* previous_T_cam_marker,
-                         const std::array<ImageViewBGR, 2>* images = nullptr);
+                         const std::array<ImageViewBGR, 2>* images = nullptr, WorkerPool* pool = nullptr);
 
 }  // namespace dualeye

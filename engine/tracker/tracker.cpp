@@ -15,6 +15,7 @@
 #include "engine/fitness/backend.hpp"
 #include "engine/ga/elite_count.hpp"
 #include "engine/geometry/sphere_projection.hpp"
+#include "engine/parallel/worker_pool.hpp"
 #include "engine/refine/refine_pose.hpp"
 #include "engine/segmentation/segmented_image.hpp"
 #include "engine/tracker/make_backend.hpp"
@@ -67,7 +68,8 @@ struct Tracker::Impl {
         ga(make_pose_search(codec, config.ga, sphere_centres(marker), *backend,
                             WideCpuSetup{rig, marker, config.fitness, config.cpu_threads})),
         adaptation(marker, config.adaptation, config.fitness.ring_scale),
-        filter(config.filter) {}
+        filter(config.filter),
+        stages(config.cpu_threads) {}
 
   StereoRig rig;
   Marker marker;
@@ -81,6 +83,9 @@ struct Tracker::Impl {
   PoseFilter filter;
   std::optional<double> last_time_s;
   std::optional<Transform> last_fully_seen;  // the last refined pose with every sphere in view, for the hold
+  // The frame's stages that split without changing their result: the two images' segmentation, the spheres'
+  // edge unmixing. Its own threads, since the backend's pool is busy only while the GA scores.
+  WorkerPool stages;
 
   // Seconds since the last frame; a time that does not advance restarts the filter rather than dividing by it.
   double frame_interval(std::optional<double> time_s) {
@@ -101,7 +106,7 @@ struct Tracker::Impl {
     gene.rotation = canonical(gene.rotation);
     const RefineResult refined = refine_pose(stereo, marker, segmented[0], segmented[1], config.fitness.ring_scale,
                                              gene, config.refine, last_fully_seen ? &*last_fully_seen : nullptr,
-                                             &frames);
+                                             &frames, &stages);
     result.T_cam_marker_gene = gene;
     result.T_cam_marker = refined.T_cam_marker;  // canonical: the gene itself, or refine_pose's canonical moves of it
     result.hidden_sphere = refined.hidden_sphere;
@@ -145,8 +150,8 @@ TrackResult Tracker::track(const ImageViewBGR& left, const ImageViewBGR& right, 
 
   // Step 1: segment both images into per-class row prefix sums.
   result.hue_classes = {s.adaptation.classes(0), s.adaptation.classes(1)};
-  segment_into(left, result.hue_classes[0], s.segmented[0]);
-  segment_into(right, result.hue_classes[1], s.segmented[1]);
+  const ImageViewBGR* frames[2] = {&left, &right};
+  s.stages.run(2, [&](std::size_t cam) { segment_into(*frames[cam], result.hue_classes[cam], s.segmented[cam]); });
   const auto t1 = Clock::now();
 
   // Step 2: evolve the surviving population on this frame (ga.search picks the GA).

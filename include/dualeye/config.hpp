@@ -105,7 +105,7 @@ struct TrackerConfig {
   std::string backend = "auto";  // auto | cpu | reference | simd | vulkan (docs/performance.md)
   // Vulkan device: an index ("1") or part of its name ("h100"); empty: the first discrete GPU, else the first.
   std::string device;
-  int cpu_threads = 0;  // simd worker threads for large populations; 0: one per hardware thread
+  int cpu_threads = 0;  // threads for simd's large populations and the frame's stages; 0: one per hardware thread
 };
 
 // Throws std::invalid_argument naming the key when a value is out of range

@@ -135,7 +135,8 @@ place: config.ga.population = 40. Tracker() checks them (ValueError naming the k
       .def_readwrite("filter", &TrackerConfig::filter)
       .def_readwrite("backend", &TrackerConfig::backend, "auto | cpu | reference | simd | vulkan")
       .def_readwrite("device", &TrackerConfig::device, "Vulkan device index or part of its name; empty: the first GPU")
-      .def_readwrite("cpu_threads", &TrackerConfig::cpu_threads, "simd worker threads; 0: one per hardware thread")
+      .def_readwrite("cpu_threads", &TrackerConfig::cpu_threads,
+                     "threads for simd's large populations and the frame's stages; 0: one per hardware thread")
       .def("validate", [](const TrackerConfig& config) { validate(config); }, "ValueError naming a key out of range");
 }
 

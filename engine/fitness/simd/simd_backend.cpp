@@ -6,7 +6,7 @@
 #include "engine/fitness/reference_backend.hpp"
 #include "engine/fitness/simd/kernel_tables.hpp"
 #include "engine/fitness/simd/simd_kernels.hpp"
-#include "engine/fitness/simd/worker_pool.hpp"
+#include "engine/parallel/worker_pool.hpp"
 #include "engine/geometry/camera_model.hpp"
 
 namespace dualeye {
@@ -82,7 +82,7 @@ struct SimdBackend::Impl {
   std::vector<std::uint16_t> tables[2];
   const SegmentedImage* images[2] = {nullptr, nullptr};  // the frame's, for the parts' tables
   std::size_t frame_poses = 0;
-  simd::WorkerPool pool;
+  WorkerPool pool;
   bool has_frame = false;
 };
 

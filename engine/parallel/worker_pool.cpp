@@ -1,8 +1,9 @@
-#include "engine/fitness/simd/worker_pool.hpp"
+#include "engine/parallel/worker_pool.hpp"
 
 #include <algorithm>
+#include <utility>
 
-namespace dualeye::simd {
+namespace dualeye {
 
 WorkerPool::WorkerPool(int threads) {
   const int total = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -25,8 +26,14 @@ void WorkerPool::take_parts() {
     const std::size_t i = next_++;
     const auto* job = job_;
     lock.unlock();
-    (*job)(i);
+    std::exception_ptr failure;
+    try {
+      (*job)(i);
+    } catch (...) {
+      failure = std::current_exception();
+    }
     lock.lock();
+    if (failure && !failure_) failure_ = failure;
     if (++finished_ == parts_) done_.notify_all();
   }
 }
@@ -54,12 +61,14 @@ void WorkerPool::run(std::size_t parts, const std::function<void(std::size_t)>& 
     job_ = &part;
     parts_ = parts;
     next_ = finished_ = 0;
+    failure_ = nullptr;
     ++generation_;
   }
   wake_.notify_all();
   take_parts();
   std::unique_lock lock(mutex_);
   done_.wait(lock, [&] { return finished_ == parts_; });
+  if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
 }
 
-}  // namespace dualeye::simd
+}  // namespace dualeye

@@ -1,5 +1,9 @@
-// A small persistent thread pool: the calling thread and size() - 1 workers share the parts of one job.
+// A small persistent thread pool: the calling thread and size() - 1 workers share the parts of one job. The
+// simd backend splits a population over it; the tracker segments its two images and unmixes its spheres' edges
+// on one of its own.
 #pragma once
+
+#include <exception>
 
 #include <condition_variable>
 #include <cstddef>
@@ -8,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-namespace dualeye::simd {
+namespace dualeye {
 
 class WorkerPool {
  public:
@@ -19,7 +23,8 @@ class WorkerPool {
   WorkerPool& operator=(const WorkerPool&) = delete;
   int size() const { return static_cast<int>(workers_.size()) + 1; }
   // Calls part(i) once for every i in [0, parts), spread over the threads; returns when all have returned.
-  // part must not throw. Not reentrant: one job at a time.
+  // A part's exception is rethrown here, the first one once the parts already running have returned. Not
+  // reentrant: one job at a time.
   void run(std::size_t parts, const std::function<void(std::size_t)>& part);
 
  private:
@@ -32,7 +37,8 @@ class WorkerPool {
   const std::function<void(std::size_t)>* job_ = nullptr;
   std::size_t parts_ = 0, next_ = 0, finished_ = 0;
   std::size_t generation_ = 0;
+  std::exception_ptr failure_;  // the job's first exception
   bool stop_ = false;
 };
 
-}  // namespace dualeye::simd
+}  // namespace dualeye
