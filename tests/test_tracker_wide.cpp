@@ -31,7 +31,9 @@ using Truth = std::function<Transform(int frame)>;
 
 struct TrackRun {
   std::vector<double> mm, deg;  // per frame, against the renderer's truth
-  double ms_per_frame = 0;      // Tracker::track, mean
+  std::vector<int> generations;
+  std::vector<bool> detected;
+  double ms_per_frame = 0;  // Tracker::track, mean
 };
 
 TrackRun track_rendered(const sim::Scene& scene, const Truth& truth, int frames, const TrackerConfig& config) {
@@ -45,6 +47,8 @@ TrackRun track_rendered(const sim::Scene& scene, const Truth& truth, int frames,
     run.ms_per_frame += r.times.frame_ms / frames;
     run.mm.push_back((r.T_cam_marker.translation_mm - t.translation_mm).norm());
     run.deg.push_back(rotation_angle_deg(r.T_cam_marker.rotation, t.rotation));
+    run.generations.push_back(r.generations);
+    run.detected.push_back(r.detected);
   }
   return run;
 }
@@ -80,12 +84,13 @@ struct Bounds {
   double median_mm, median_deg;
 };
 
-void expect_acquires_and_holds(const TrackerConfig& config, int frames, const Bounds& bounds,
-                               const std::string& scene = "pool") {
+TrackRun expect_acquires_and_holds(const TrackerConfig& config, int frames, const Bounds& bounds,
+                                   const std::string& scene = "pool") {
   const sim::RenderScenario& scenario = sim::find_render_scenario(scene);
   const TrackRun run = track_rendered(scenario.scene, scenario_truth(scene), frames, config);
   const int acquired = acquired_at(run);
-  ASSERT_GE(acquired, 0) << "never within 10 mm";
+  EXPECT_GE(acquired, 0) << "never within 10 mm";
+  if (acquired < 0) return run;
   const double median_mm = median_from(run.mm, acquired), median_deg = median_from(run.deg, acquired);
   const double worst_mm = *std::max_element(run.mm.begin() + acquired, run.mm.end());
   std::printf("[ %s: wide %s %d x %s, coarse_level %d ] acquired at frame %d, then median %.2f mm (worst %.2f), %.2f deg, "
@@ -97,21 +102,40 @@ void expect_acquires_and_holds(const TrackerConfig& config, int frames, const Bo
   EXPECT_LE(acquired, bounds.acquire_within);
   EXPECT_LE(median_mm, bounds.median_mm);
   EXPECT_LE(median_deg, bounds.median_deg);
+  return run;
 }
 
-// 16384 genes x `auto` (2 on the CPU twin) generations on the coarse level (4) with the pivots of the best, the
-// default rates: over 150 frames, seeds 1-3 acquired at frames 0-5 and held 0.09-0.10 mm, 0.10-0.11 deg median
-// (docs/tracking.md, "Wide search"; scripts/results.sh wide). Over these 20 frames of the test's own rendering
-// seed 1 acquired at frame 5 and held 0.17 mm, 1.1 deg: the first frames after acquisition are still climbing.
+// `auto` on the CPU twin: the device's 10 generations on a frame that starts lost (the first, or after a best
+// under detect_threshold), 2 on one that starts from a detected marker.
+void expect_lost_frames_climb_longer(const TrackRun& run) {
+  for (std::size_t f = 0; f < run.generations.size(); ++f) {
+    const bool lost = f == 0 || !run.detected[f - 1];
+    EXPECT_EQ(run.generations[f], lost ? kWideAutoGenerations : kWideCpuAutoGenerations) << "frame " << f;
+  }
+}
+
+// The first frame detected (fitness over detect_threshold); the run's length if none.
+int detected_at(const TrackRun& run) {
+  const auto it = std::find(run.detected.begin(), run.detected.end(), true);
+  return static_cast<int>(it - run.detected.begin());
+}
+
+// 16384 genes x `auto` (on the CPU twin 2 generations, 10 while lost) on the coarse level (4) with the pivots of
+// the best, the default rates: over 150 frames, seeds 1-3 acquired at frame 0 and were detected from frame 1
+// (docs/tracking.md, "Wide search"; scripts/results.sh wide). With 2 generations on lost frames too they were
+// detected from frames 10-14.
 TEST(TrackerWide, OnSimdAcquiresFromColdThenHoldsThreeMillimetres) {
-  expect_acquires_and_holds(wide_config("simd", 16384, 0), 20, {6, 3.0, 2.0});
+  const TrackRun run = expect_acquires_and_holds(wide_config("simd", 16384, 0), 20, {2, 3.0, 2.0});
+  expect_lost_frames_climb_longer(run);
+  EXPECT_LE(detected_at(run), 2);
 }
 
 // The wide-angle rig, marker sweeping towards the image edges: without the pivots one population settled on a
-// false rotation peak (47 deg median over 150 frames at 10 exact generations a frame). Seed 1 here: frame 2,
-// 0.27 mm, 0.24 deg.
+// false rotation peak (47 deg median over 150 frames at 10 exact generations a frame). Seed 1 here: frame 1,
+// 0.12 mm, 0.22 deg (frame 2 with 2 generations on the lost frames too).
 TEST(TrackerWide, OnSimdTracksTheWideLensScene) {
-  expect_acquires_and_holds(wide_config("simd", 16384, 0), 20, {8, 3.0, 2.0}, "wide-lens");
+  const TrackRun run = expect_acquires_and_holds(wide_config("simd", 16384, 0), 20, {4, 3.0, 2.0}, "wide-lens");
+  expect_lost_frames_climb_longer(run);
 }
 
 // Half the genes: lavapipe shares this machine's two cores (about 570 ms a frame at 16384).
@@ -198,6 +222,47 @@ TEST(TrackerWide, DeviceLossHandsTheFrameToTheCpuTwinWithOneNotice) {
   std::printf("after the loss, on simd from cold: %.1f mm on the first frame, %.1f mm on the last\n", after.front(),
               after.back());
   EXPECT_LT(after.back(), 10.0);
+}
+
+// A loss in a call the search does not make (Tracker::evaluate scores through the same backend): the fall-back
+// hands over at once and destroys the Vulkan backend, so the search's device-resident population must go first,
+// and the next frame runs cold on the CPU twin (before, the search kept objects of the destroyed device).
+TEST(TrackerWide, DeviceLostInTheBackendsOwnCallDropsTheDevicePopulationFirst) {
+  const sim::Scene scene = sim::default_scene();
+  const FitnessParams fitness;
+  std::vector<std::string> notices;
+  BackendOptions options;
+  options.notice = [&](const std::string& line) { notices.push_back(line); };
+  std::unique_ptr<FitnessBackend> backend = make_backend("vulkan", scene.rig, scene.marker, fitness, options);
+  auto* fallback = dynamic_cast<FallbackBackend*>(backend.get());
+  ASSERT_NE(fallback, nullptr) << "no Vulkan device (CI installs lavapipe): " << (notices.empty() ? "" : notices.back());
+  const GeneCodec codec(SearchBox{}, 12);
+  const WideCpuSetup cpu{scene.rig, scene.marker, fitness, 0};
+  WideSearch search(codec, wide_config("vulkan", 1024, 2).ga, *backend, &cpu);
+  ASSERT_TRUE(search.on_device());
+  const sim::StereoRenderer renderer(scene);
+  SegmentedImage images[2];
+  const auto frame = [&](int f) {
+    const sim::StereoFrame rendered = renderer.render(pool_truth()(f), 3000 + f);
+    segment_into(view_of(rendered.left), scene.marker.classes, images[0]);
+    segment_into(view_of(rendered.right), scene.marker.classes, images[1]);
+    backend->set_frame(images[0], images[1]);
+    search.set_frame(images[0], images[1]);
+    return search.evolve_frame(*backend, fitness.detect_threshold);
+  };
+  frame(0);
+  dynamic_cast<VulkanBackend&>(fallback->active()).simulate_device_loss();
+  const std::vector<Transform> poses(4, pool_truth()(1));
+  std::vector<double> values(poses.size());
+  backend->evaluate(poses, values);  // lost on the device, scored on simd
+  EXPECT_TRUE(fallback->fell_back());
+  EXPECT_FALSE(search.on_device()) << "the search still holds the destroyed device's population";
+  EXPECT_GT(values[0], fitness.detect_threshold);
+  // Cold on the CPU twin: lost, so `auto` would run 10; this config's 2 run, over every gene of a fresh draw.
+  const EvolveStats after = frame(1);
+  EXPECT_TRUE(after.reseeded);
+  const GaParams ga = wide_config("vulkan", 1024, 2).ga;
+  EXPECT_EQ(after.evaluations, 1024 + 2 * (1024 - wide::layout(ga).elites) + ga.fine_genes);
 }
 
 TEST(TrackerWide, ValidationNamesTheKey) {

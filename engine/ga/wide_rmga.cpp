@@ -103,8 +103,7 @@ WideFrameStats WideRmGa::evolve_frame(const GeneFitness& score, int generations,
     next_genes_.resize(n);
     next_fitness_.resize(n);
   }
-  const std::uint32_t redraw_from =
-      cold_ ? 0 : (static_cast<double>(fitness_[best_]) < detect_threshold ? n - layout_.reseed : n);
+  const std::uint32_t redraw_from = cold_ ? 0 : lost(detect_threshold) ? n - layout_.reseed : n;
   stats.reseeded = redraw_from < n;
   const std::uint32_t key = wide::stream_key(layout_.seed, frame_, 0);
   for (std::uint32_t i = redraw_from; i < n; ++i) genes_[i] = wide::uniform_gene(layout_, key, i);

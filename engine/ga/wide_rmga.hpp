@@ -87,6 +87,11 @@ class WideRmGa {
 
   WideFrameStats evolve_frame(const GeneFitness& fitness, int generations, double detect_threshold);
   void reset();  // the next frame is a cold start
+  // Whether the next frame starts lost: a cold start, or the last frame's best under detect_threshold (compared
+  // in double), the frames on which step 1 redraws genes.
+  bool lost(double detect_threshold) const {
+    return cold_ || static_cast<double>(fitness_[best_]) < detect_threshold;
+  }
   // After evolve_frame: the min(count, N) genes that select_elites would keep get `exact`'s fitness in place,
   // and best() becomes the best of them (so the next frame's detect_threshold test reads an exact value too).
   // Returns the evaluations spent.

@@ -55,7 +55,7 @@ Keys search_keys() {
       key<ga, &G::generations_per_frame>(
           "ga.generations_per_frame",
           {.bounds = closed(0, kMaxGenerations), .zero_word = "auto", .contract = true},
-          "auto (0): islands as many as fit frame_budget_ms, wide 10 (device) or 2 (CPU)"),
+          "auto (0): islands as many as fit frame_budget_ms; wide 10 on the device, on a CPU 2 (10 while lost)"),
       key<ga, &G::selection_rate>("ga.selection_rate", {.bounds = open(0, 1), .contract = true},
                                   "top share kept unchanged (elites), the parents"),
       key<ga, &G::mutation_rate>("ga.mutation_rate", {.bounds = closed(0, 1), .contract = true},

@@ -1,5 +1,7 @@
 #include "engine/tracker/fallback_backend.hpp"
 
+#include <utility>
+
 #include "engine/vulkan/vulkan_backend.hpp"
 
 namespace dualeye {
@@ -16,6 +18,8 @@ void FallbackBackend::guarded(Call&& call) {
     } catch (const VulkanDeviceLost& e) {
       fallback_ = make_fallback_();
       notice_(std::string(primary_->name()) + ": " + e.what() + "; continuing on " + fallback_->name());
+      // Taken out first: the hook may set a new one (or none) while it runs.
+      if (const std::function<void()> hook = std::exchange(before_handover_, {})) hook();
       primary_.reset();
       // The new backend has not seen this frame yet.
       if (frame_[0] != nullptr) fallback_->set_frame(*frame_[0], *frame_[1]);

@@ -19,6 +19,10 @@ class FallbackBackend final : public FitnessBackend {
   void set_frame(const SegmentedImage& left, const SegmentedImage& right) override;
   void evaluate(std::span<const Transform> T_cam_marker, std::span<double> fitness) override;
   bool fell_back() const { return fallback_ != nullptr; }
+  // Called on the hand-over just before the primary goes, so that what was built on its device (the wide
+  // search's device-resident population) can go first, while the device it was made on still exists. One hook;
+  // an empty function removes it.
+  void set_before_handover(std::function<void()> hook) { before_handover_ = std::move(hook); }
   FitnessBackend& active() const { return fallback_ ? *fallback_ : *primary_; }
 
  private:
@@ -29,6 +33,7 @@ class FallbackBackend final : public FitnessBackend {
   std::unique_ptr<FitnessBackend> primary_, fallback_;
   Factory make_fallback_;
   Notice notice_;
+  std::function<void()> before_handover_;
   const SegmentedImage* frame_[2] = {nullptr, nullptr};
 };
 

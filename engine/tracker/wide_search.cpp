@@ -16,7 +16,8 @@ namespace {
 
 // The Vulkan backend doing the scoring, bare or behind the fall-back make_backend puts around it; else null.
 VulkanBackend* scoring_vulkan(FitnessBackend& backend) {
-  if (auto* fallback = dynamic_cast<FallbackBackend*>(&backend)) return dynamic_cast<VulkanBackend*>(&fallback->active());
+  if (auto* fallback = dynamic_cast<FallbackBackend*>(&backend))
+    return dynamic_cast<VulkanBackend*>(&fallback->active());
   return dynamic_cast<VulkanBackend*>(&backend);
 }
 
@@ -65,25 +66,39 @@ WideSearch::WideSearch(const GeneCodec& codec, const GaParams& params, FitnessBa
     pivot_max_deg_ = params.pivot_max_deg;
     pivot_rng_.seed(params.seed);
   }
-  if (VulkanBackend* vulkan = scoring_vulkan(backend)) device_ = std::make_unique<Device>(*vulkan, codec, params);
+  if (VulkanBackend* vulkan = scoring_vulkan(backend)) {
+    device_ = std::make_unique<Device>(*vulkan, codec, params);
+    handover_ = dynamic_cast<FallbackBackend*>(&backend);
+    if (handover_) handover_->set_before_handover([this] { drop_device(); });
+  }
 }
 
-WideSearch::~WideSearch() = default;
+WideSearch::~WideSearch() {
+  if (handover_) handover_->set_before_handover({});
+}
+
+// The population died with the device: the twin starts cold, before the backend (and so the context these
+// objects use) goes.
+void WideSearch::drop_device() {
+  device_.reset();
+  cpu_.reset();
+  if (handover_) handover_->set_before_handover({});
+  handover_ = nullptr;
+}
 
 EvolveStats WideSearch::evolve_frame(FitnessBackend& backend, double detect_threshold) {
   if (device_) {
     try {
       vk::DeviceFrameResult r;
-      device_->backend.run_on_device([&] { r = device_->evolution.evolve_frame(wide_generations(per_frame_, true), detect_threshold); });
+      const int generations = wide_generations(per_frame_, true, false);
+      device_->backend.run_on_device([&] { r = device_->evolution.evolve_frame(generations, detect_threshold); });
       best_ = r.best;
       best_fitness_ = r.best_fitness;
       return as_evolve_stats(r.stats);
     } catch (const VulkanDeviceLost&) {
       // The backend now counts as lost, so its next call hands over to the CPU backend and says so (one
-      // notice line). The population died with the device: the twin starts cold, before the backend (and so
-      // the context these objects use) goes.
-      device_.reset();
-      cpu_.reset();
+      // notice line).
+      drop_device();
     }
   }
   const WideFrameStats stats = evolve_on_cpu(backend, detect_threshold);
@@ -94,7 +109,7 @@ EvolveStats WideSearch::evolve_frame(FitnessBackend& backend, double detect_thre
 }
 
 WideFrameStats WideSearch::evolve_on_cpu(FitnessBackend& backend, double detect_threshold) {
-  const int generations = wide_generations(per_frame_, false);
+  const int generations = wide_generations(per_frame_, false, cpu_.lost(detect_threshold));
   if (!coarse_) return cpu_.evolve_frame(backend_fitness(backend, codec_), generations, detect_threshold);
   if (frame_[0] == nullptr) throw std::logic_error("WideSearch: ga.coarse_level needs set_frame before evolve_frame");
   Coarse& c = *coarse_;

@@ -28,12 +28,16 @@ namespace dualeye {
 
 // generations_per_frame `auto` for the wide search. On the device: enough that a population of thousands climbs
 // from a cold draw to the peak in a few frames (docs/tracking.md), few enough to stay in a frame on lavapipe. On
-// the CPU twin: what keeps 16384 genes in a 33 ms frame on two cores at the default coarse level (each frame
-// scores all of them once, then each generation its children; the population carries the climb across frames).
+// the CPU twin while tracking: what keeps 16384 genes in a 33 ms frame on two cores at the default coarse level
+// (each frame scores all of them once, then each generation its children; the population carries the climb
+// across frames). On the CPU twin while lost (WideRmGa::lost): the device's number. With 2 there the pool scene's
+// population took 10-14 frames to climb over the detection threshold, the islands 0-1; with 10 it takes 1, at
+// 70-100 ms for each lost frame.
 inline constexpr int kWideAutoGenerations = 10;
 inline constexpr int kWideCpuAutoGenerations = 2;
-inline int wide_generations(int per_frame, bool on_device) {
-  return per_frame != 0 ? per_frame : on_device ? kWideAutoGenerations : kWideCpuAutoGenerations;
+inline int wide_generations(int per_frame, bool on_device, bool lost) {
+  if (per_frame != 0) return per_frame;
+  return on_device || lost ? kWideAutoGenerations : kWideCpuAutoGenerations;
 }
 
 // What the CPU twin's additions are made from: the coarse level's backend (make_backend's fall-back keeps
@@ -46,10 +50,14 @@ struct WideCpuSetup {
   int threads = 0;  // BackendOptions::threads
 };
 
+class FallbackBackend;
+
 class WideSearch final : public PoseSearch {
  public:
   // Throws std::invalid_argument as wide::layout does, or for a coarse_level over 1 without `cpu` or with an
-  // image smaller than one coarse pixel. The backend must outlive the search. No `cpu`: no pivots either.
+  // image smaller than one coarse pixel. The backend must outlive the search. No `cpu`: no pivots either. On a
+  // Vulkan backend behind make_backend's fall-back, a device lost in any of the backend's calls drops the
+  // population there before the device goes, and the next frame starts cold on the CPU twin.
   WideSearch(const GeneCodec& codec, const GaParams& params, FitnessBackend& backend,
              const WideCpuSetup* cpu = nullptr);
   ~WideSearch() override;
@@ -71,11 +79,13 @@ class WideSearch final : public PoseSearch {
   // The CPU twin's frame: on the coarse level and then rescored, or on the backend alone.
   WideFrameStats evolve_on_cpu(FitnessBackend& backend, double detect_threshold);
   void pivot_the_best();
+  void drop_device();
 
   GeneCodec codec_;
   int per_frame_;  // generations_per_frame, 0: auto
   WideRmGa cpu_;
   std::unique_ptr<Device> device_;  // null: the CPU twin runs
+  FallbackBackend* handover_ = nullptr;  // the fall-back whose hand-over drops device_, while it is on the device
   std::unique_ptr<Coarse> coarse_;  // null: ga.coarse_level 1
   std::array<const SegmentedImage*, 2> frame_{};
   std::vector<Eigen::Vector3d> pivots_marker_mm_;  // empty: no pivots

@@ -13,7 +13,8 @@ struct GaParams {
   // kept on the Vulkan device when the backend scores there (docs/tracking.md, "Wide search").
   std::string search = "islands";
   int population = 60;
-  // 0 means `auto`: islands run as many as fit frame_budget_ms, wide a fixed 10 on the device, 2 on a CPU.
+  // 0 means `auto`: islands run as many as fit frame_budget_ms; wide a fixed 10 on the device, on a CPU 2 (10 on
+  // a frame that starts lost).
   int generations_per_frame = 9;
   double selection_rate = 0.6;    // top fraction kept unchanged (elites) and used as parents
   double mutation_rate = 0.01;    // per bit, for the offspring
