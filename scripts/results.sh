@@ -344,7 +344,7 @@ repeated_docking() {
 # GA seeds 1-3 per cell, on simd; ms is the median frame_ms of the run's CSV (segmentation, search, refinement,
 # adaptation), timed on this machine while whatever else runs on it runs too.
 wide_row() {
-  local label=$1 scene=$2 ga_keys=$3 d="$work/accuracy/$2" acq=() med=() rot=() ms=() seed cells
+  local label=$1 scene=$2 ga_keys=$3 d="$work/accuracy/$2" acq=() det=() med=() rot=() ms=() seed cells
   [ -f "$d/truth.csv" ] || "$bin" render --scenario "$scene" --frames 150 --out "$d" 2>/dev/null
   for seed in 1 2 3; do
     echo "{backend: simd, ga: {seed: $seed${ga_keys:+, $ga_keys}}}" >"$d/wide.yml"
@@ -354,30 +354,35 @@ wide_row() {
       /^acquired: frame/ {acq = $3} /^acquired: never/ {acq = "never"}
       /^position error/ {med = $5} /^rotation error/ {rmed = $5} END {print acq, med, rmed}')"
     acq+=("${cells[0]}") med+=("${cells[1]}") rot+=("${cells[2]}")
+    det+=("$(awk -F, 'NR == 1 {for (i = 1; i <= NF; i++) if ($i == "detected") c = i; next}
+      $c == 1 {print NR - 2; found = 1; exit} END {if (!found) print "never"}' "$d/wide-$seed.csv")")
     ms+=("$(awk -F, 'NR == 1 {for (i = 1; i <= NF; i++) if ($i == "frame_ms") c = i; next} {print $c}' \
       "$d/wide-$seed.csv" | sort -g | awk '{v[NR] = $1} END {printf "%.0f", (v[int((NR + 1) / 2)] + v[int(NR / 2) + 1]) / 2}')")
   done
   local joined=() cell
-  for cell in "${acq[*]}" "${med[*]}" "${rot[*]}" "${ms[*]}"; do joined+=("${cell// /, }"); done
-  echo "| $label | $scene | ${joined[0]} | ${joined[1]} | ${joined[2]} | ${joined[3]} |"
+  for cell in "${acq[*]}" "${det[*]}" "${med[*]}" "${rot[*]}" "${ms[*]}"; do joined+=("${cell// /, }"); done
+  echo "| $label | $scene | ${joined[0]} | ${joined[1]} | ${joined[2]} | ${joined[3]} | ${joined[4]} |"
 }
 
 wide() {
   stamp wide "The wide search against the islands on simd"
   echo "150 rendered frames at 30 fps per scene, \`dualeye track --config\` with \`backend: simd\` and the GA keys"
   echo "shown (the rest at their defaults), \`dualeye compare\` from the acquisition frame on. Each cell: GA seed 1,"
-  echo "2, 3. ms: the median frame_ms of the run (segmentation, search, refinement, adaptation)."
+  echo "2, 3. detected from: the first frame whose fitness is over the detection threshold. ms: the median"
+  echo "frame_ms of the run (segmentation, search, refinement, adaptation)."
   echo
-  echo "| configuration | scene | acquired (frame) | median position error (mm) | median rotation error (°) | ms per frame |"
-  echo "|---|---|---|---|---|---|"
+  echo "| configuration | scene | acquired (frame) | detected from (frame) | median position error (mm) | median rotation error (°) | ms per frame |"
+  echo "|---|---|---|---|---|---|---|"
   local scene
   for scene in pool wide-lens; do
     wide_row "islands (defaults)" "$scene" ""
-    wide_row "wide 16384, auto (2), coarse_level 4 (defaults)" "$scene" \
+    wide_row "wide 16384, auto (2; 10 lost), coarse_level 4 (defaults)" "$scene" \
       "search: wide, population: 16384, generations_per_frame: auto"
-    wide_row "wide 16384, auto (2), coarse_level 8" "$scene" \
+    wide_row "wide 16384, 2 (lost too), coarse_level 4" "$scene" \
+      "search: wide, population: 16384, generations_per_frame: 2"
+    wide_row "wide 16384, auto (2; 10 lost), coarse_level 8" "$scene" \
       "search: wide, population: 16384, generations_per_frame: auto, coarse_level: 8"
-    wide_row "wide 16384, auto (2), coarse_level 1 (exact)" "$scene" \
+    wide_row "wide 16384, auto (2; 10 lost), coarse_level 1 (exact)" "$scene" \
       "search: wide, population: 16384, generations_per_frame: auto, coarse_level: 1"
     wide_row "wide 16384, 10, exact, no pivots (before issue 18)" "$scene" \
       "search: wide, population: 16384, generations_per_frame: 10, coarse_level: 1, pivot_rate: 0"
