@@ -257,6 +257,27 @@ TEST(WideRmGa, SameSeedSameRunOtherSeedOtherRun) {
   EXPECT_NE(run(4), run(5));
 }
 
+// Breeding and decoding split over a pool of threads change nothing: the same population and the same scores as
+// on the calling thread, frame after frame (the device twin is held to the serial one in test_device_evolution).
+TEST(WideRmGa, APoolOfThreadsBreedsAndScoresTheSamePopulation) {
+  const perf::BenchFrame& f = perf::bench_frame();
+  ReferenceBackend backend(f.scene.rig, f.scene.marker, FitnessParams{});
+  backend.set_frame(f.left, f.right);
+  const GeneCodec codec(SearchBox{}, 12);
+  WorkerPool pool(3);
+  auto run = [&](WorkerPool* with) {
+    WideRmGa ga(params_for(3000));
+    ga.set_pool(with);
+    const GeneFitness fitness = backend_fitness(backend, codec, with);
+    for (int frame = 0; frame < 2; ++frame) ga.evolve_frame(fitness, 2, FitnessParams{}.detect_threshold);
+    return std::pair(std::vector<Gene>(ga.population().begin(), ga.population().end()),
+                     std::vector<float>(ga.fitness().begin(), ga.fitness().end()));
+  };
+  const auto serial = run(nullptr), split = run(&pool);
+  EXPECT_EQ(serial.first, split.first);
+  EXPECT_EQ(serial.second, split.second);
+}
+
 TEST(WideRmGa, RejectsUnusableParameters) {
   EXPECT_THROW(WideRmGa(params_for(3)), std::invalid_argument);
   GaParams p = params_for(100);

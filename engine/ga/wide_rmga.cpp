@@ -12,6 +12,14 @@
 #include "engine/model/shown.hpp"
 
 namespace dualeye {
+namespace {
+
+// Below this many genes breeding or decoding stays on the calling thread. A child takes about 0.2 us to breed
+// (bench_evolution's analytic twin frame), so from a thousand the work is well above the workers' wake-up.
+constexpr std::size_t kParallelMinGenes = 1024;
+
+}  // namespace
+
 namespace wide {
 
 Layout layout(const GaParams& params) {
@@ -157,8 +165,18 @@ void WideRmGa::select_and_breed(std::uint32_t generation) {
   }
   const std::span<const Gene> elites(next_genes_.data(), chosen.size());
   const std::uint32_t key = wide::stream_key(layout_.seed, frame_, generation);
-  for (std::uint32_t j = layout_.elites; j < layout_.population; ++j)
-    next_genes_[j] = wide::breed(layout_, key, j, elites);
+  const auto breed_range = [&](std::size_t begin, std::size_t end) {
+    for (std::size_t j = begin; j < end; ++j) {
+      const auto slot = static_cast<std::uint32_t>(layout_.elites + j);
+      next_genes_[slot] = wide::breed(layout_, key, slot, elites);
+    }
+  };
+  const std::size_t children = layout_.population - layout_.elites;
+  if (pool_) {
+    pool_->run_ranges(children, kParallelMinGenes, 1, breed_range);
+  } else {
+    breed_range(0, children);
+  }
   genes_.swap(next_genes_);
   fitness_.swap(next_fitness_);
 }
@@ -173,12 +191,19 @@ GeneFitness analytic_fitness(const Gene& target) {
   };
 }
 
-GeneFitness backend_fitness(FitnessBackend& backend, const GeneCodec& codec) {
-  return [&backend, codec, poses = std::vector<Transform>(), values = std::vector<double>()](
+GeneFitness backend_fitness(FitnessBackend& backend, const GeneCodec& codec, WorkerPool* pool) {
+  return [&backend, codec, pool, poses = std::vector<Transform>(), values = std::vector<double>()](
              std::span<const Gene> genes, std::span<float> fitness) mutable {
     poses.resize(genes.size());
     values.resize(genes.size());
-    std::transform(genes.begin(), genes.end(), poses.begin(), [&](const Gene& g) { return codec.decode(g); });
+    const auto decode_range = [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) poses[i] = codec.decode(genes[i]);
+    };
+    if (pool) {
+      pool->run_ranges(genes.size(), kParallelMinGenes, 1, decode_range);
+    } else {
+      decode_range(0, genes.size());
+    }
     backend.evaluate(poses, values);
     std::transform(values.begin(), values.end(), fitness.begin(), [](double v) { return static_cast<float>(v); });
   };

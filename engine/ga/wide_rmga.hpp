@@ -45,6 +45,7 @@
 #include "dualeye/config.hpp"
 #include "dualeye/gene.hpp"
 #include "engine/fitness/backend.hpp"
+#include "engine/parallel/worker_pool.hpp"
 
 namespace dualeye {
 
@@ -87,6 +88,9 @@ class WideRmGa {
 
   WideFrameStats evolve_frame(const GeneFitness& fitness, int generations, double detect_threshold);
   void reset();  // the next frame is a cold start
+  // Breeding splits over `pool` (each child depends only on its slot and the elites, so the population is the
+  // same); null: on the calling thread. The pool must outlive its use here.
+  void set_pool(WorkerPool* pool) { pool_ = pool; }
   // Whether the next frame starts lost: a cold start, or the last frame's best under detect_threshold (compared
   // in double), the frames on which step 1 redraws genes.
   bool lost(double detect_threshold) const {
@@ -112,6 +116,7 @@ class WideRmGa {
   void select_and_breed(std::uint32_t generation);
 
   wide::Layout layout_;
+  WorkerPool* pool_ = nullptr;
   std::uint32_t frame_ = 0;
   bool cold_ = true;
   std::uint32_t best_ = 0;
@@ -124,8 +129,8 @@ class WideRmGa {
 // selection sees the slope all the way to the target. shaders/fitness_analytic.comp computes the same.
 GeneFitness analytic_fitness(const Gene& target);
 
-// Scores genes through a FitnessBackend: decoded by the codec, evaluated in double, rounded to float. The
-// backend must outlive the returned callable.
-GeneFitness backend_fitness(FitnessBackend& backend, const GeneCodec& codec);
+// Scores genes through a FitnessBackend: decoded by the codec (split over `pool` when there is one), evaluated
+// in double, rounded to float. The backend and the pool must outlive the returned callable.
+GeneFitness backend_fitness(FitnessBackend& backend, const GeneCodec& codec, WorkerPool* pool = nullptr);
 
 }  // namespace dualeye

@@ -71,4 +71,19 @@ void WorkerPool::run(std::size_t parts, const std::function<void(std::size_t)>& 
   if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
 }
 
+void WorkerPool::run_ranges(std::size_t n, std::size_t min_parallel, std::size_t granularity,
+                            const std::function<void(std::size_t, std::size_t)>& range) {
+  if (n < min_parallel || workers_.empty()) {
+    if (n > 0) range(0, n);
+    return;
+  }
+  const std::size_t parts = static_cast<std::size_t>(size()) * kRangesPerThread;
+  const std::size_t step = std::max<std::size_t>(granularity, 1);
+  const std::size_t chunk = ((n + parts - 1) / parts + step - 1) / step * step;
+  run((n + chunk - 1) / chunk, [&](std::size_t part) {
+    const std::size_t begin = part * chunk;
+    range(begin, std::min(n, begin + chunk));
+  });
+}
+
 }  // namespace dualeye

@@ -26,6 +26,13 @@ class WorkerPool {
   // A part's exception is rethrown here, the first one once the parts already running have returned. Not
   // reentrant: one job at a time.
   void run(std::size_t parts, const std::function<void(std::size_t)>& part);
+  // Calls range(begin, end) over [0, n) in consecutive ranges, kRangesPerThread a thread, each a multiple of
+  // `granularity` long but the last; one call range(0, n) on the calling thread when n < min_parallel (waking
+  // the workers would cost more than it saves) or the pool has no workers.
+  void run_ranges(std::size_t n, std::size_t min_parallel, std::size_t granularity,
+                  const std::function<void(std::size_t begin, std::size_t end)>& range);
+  // So that a thread slowed by the other tenants of the machine does not hold up the job.
+  static constexpr std::size_t kRangesPerThread = 4;
 
  private:
   void worker_loop();

@@ -63,19 +63,23 @@ struct Tracker::Impl {
         config((validate(config_in), config_in)),
         codec(config.search, config.ga.bits),
         stereo{CameraModel(rig.left), CameraModel(rig.right), rig.T_right_left},
+        stages(config.cpu_threads),
         backend(make_backend(config.backend, rig, marker, config.fitness,
                              BackendOptions{config.device, config.cpu_threads, {}})),
         ga(make_pose_search(codec, config.ga, sphere_centres(marker), *backend,
-                            WideCpuSetup{rig, marker, config.fitness, config.cpu_threads})),
+                            WideCpuSetup{rig, marker, config.fitness, config.cpu_threads, &stages})),
         adaptation(marker, config.adaptation, config.fitness.ring_scale),
-        filter(config.filter),
-        stages(config.cpu_threads) {}
+        filter(config.filter) {}
 
   StereoRig rig;
   Marker marker;
   TrackerConfig config;
   GeneCodec codec;
   StereoModel stereo;
+  // The frame's stages that split without changing their result: the two images' segmentation, the spheres'
+  // edge unmixing, the wide search's breeding and decoding. Its own threads, since the backend's pool is busy
+  // only while the GA scores; before the search, which holds it.
+  WorkerPool stages;
   std::unique_ptr<FitnessBackend> backend;
   std::unique_ptr<PoseSearch> ga;  // after the backend: a device search must go before the device it runs on
   SegmentedImage segmented[2];
@@ -83,9 +87,6 @@ struct Tracker::Impl {
   PoseFilter filter;
   std::optional<double> last_time_s;
   std::optional<Transform> last_fully_seen;  // the last refined pose with every sphere in view, for the hold
-  // The frame's stages that split without changing their result: the two images' segmentation, the spheres'
-  // edge unmixing. Its own threads, since the backend's pool is busy only while the GA scores.
-  WorkerPool stages;
 
   // Seconds since the last frame; a time that does not advance restarts the filter rather than dividing by it.
   double frame_interval(std::optional<double> time_s) {

@@ -51,6 +51,10 @@ WideSearch::WideSearch(const GeneCodec& codec, const GaParams& params, FitnessBa
     : codec_(codec),
       per_frame_(params.generations_per_frame),
       cpu_(params) {
+  if (cpu != nullptr) {
+    pool_ = cpu->pool;
+    cpu_.set_pool(pool_);
+  }
   if (params.coarse_level > 1) {
     if (cpu == nullptr) throw std::invalid_argument("ga.coarse_level: the wide search was given no CPU setup");
     WideCpuSetup setup = *cpu;
@@ -110,16 +114,21 @@ EvolveStats WideSearch::evolve_frame(FitnessBackend& backend, double detect_thre
 
 WideFrameStats WideSearch::evolve_on_cpu(FitnessBackend& backend, double detect_threshold) {
   const int generations = wide_generations(per_frame_, false, cpu_.lost(detect_threshold));
-  if (!coarse_) return cpu_.evolve_frame(backend_fitness(backend, codec_), generations, detect_threshold);
+  if (!coarse_) return cpu_.evolve_frame(backend_fitness(backend, codec_, pool_), generations, detect_threshold);
   if (frame_[0] == nullptr) throw std::logic_error("WideSearch: ga.coarse_level needs set_frame before evolve_frame");
   Coarse& c = *coarse_;
   if (!c.backend) c.backend = make_backend(backend.name(), c.setup.rig, c.setup.marker, c.setup.fitness,
                                            BackendOptions{{}, c.setup.threads, {}});
-  downsample_into(*frame_[0], c.factor, c.images[0]);
-  downsample_into(*frame_[1], c.factor, c.images[1]);
+  const auto downsample = [&](std::size_t cam) { downsample_into(*frame_[cam], c.factor, c.images[cam]); };
+  if (pool_) {
+    pool_->run(2, downsample);
+  } else {
+    downsample(0), downsample(1);
+  }
   c.backend->set_frame(c.images[0], c.images[1]);
-  WideFrameStats stats = cpu_.evolve_frame(backend_fitness(*c.backend, codec_), generations, detect_threshold);
-  stats.evaluations += cpu_.rescore_best(backend_fitness(backend, codec_), c.fine_genes);
+  WideFrameStats stats =
+      cpu_.evolve_frame(backend_fitness(*c.backend, codec_, pool_), generations, detect_threshold);
+  stats.evaluations += cpu_.rescore_best(backend_fitness(backend, codec_, pool_), c.fine_genes);
   return stats;
 }
 

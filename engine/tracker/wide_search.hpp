@@ -48,6 +48,9 @@ struct WideCpuSetup {
   Marker marker;
   FitnessParams fitness;
   int threads = 0;  // BackendOptions::threads
+  // The twin's breeding, its genes' decoding and the coarse level's downsampling split over it (the same
+  // population either way); null: on the calling thread. It must outlive the search.
+  WorkerPool* pool = nullptr;
 };
 
 class FallbackBackend;
@@ -87,6 +90,7 @@ class WideSearch final : public PoseSearch {
   std::unique_ptr<Device> device_;  // null: the CPU twin runs
   FallbackBackend* handover_ = nullptr;  // the fall-back whose hand-over drops device_, while it is on the device
   std::unique_ptr<Coarse> coarse_;  // null: ga.coarse_level 1
+  WorkerPool* pool_ = nullptr;       // WideCpuSetup::pool
   std::array<const SegmentedImage*, 2> frame_{};
   std::vector<Eigen::Vector3d> pivots_marker_mm_;  // empty: no pivots
   std::size_t pivot_genes_ = 0;

@@ -14,8 +14,6 @@ namespace {
 
 // Below this many poses a population stays on the calling thread: waking the workers costs more than it saves.
 constexpr std::size_t kParallelMinPoses = 256;
-// Parts per thread, so a thread slowed by the other tenants of the machine does not hold up the job.
-constexpr std::size_t kPartsPerThread = 4;
 constexpr std::size_t kPartGranularity = 64;
 // See Impl::run.
 constexpr std::size_t kPartsTablesAfterPoses = 4096;
@@ -63,16 +61,9 @@ struct SimdBackend::Impl {
     if (frame_poses >= kPartsTablesAfterPoses && model.cameras[0].columns_offset == 0) {
       pool.run(2, [&](std::size_t cam) { simd::attach_parts_tables(*images[cam], tables[cam], model.cameras[cam]); });
     }
-    if (n < kParallelMinPoses || pool.size() == 1) {
-      simd::evaluate_poses(model, poses.data(), n, fitness, traces);
-      return;
-    }
-    const std::size_t parts = static_cast<std::size_t>(pool.size()) * kPartsPerThread;
-    const std::size_t chunk = ((n + parts - 1) / parts + kPartGranularity - 1) / kPartGranularity * kPartGranularity;
     const std::size_t spheres = model.spheres.size();
-    pool.run((n + chunk - 1) / chunk, [&](std::size_t part) {
-      const std::size_t begin = part * chunk, count = std::min(chunk, n - begin);
-      simd::evaluate_poses(model, poses.data() + begin, count, fitness + begin,
+    pool.run_ranges(n, kParallelMinPoses, kPartGranularity, [&](std::size_t begin, std::size_t end) {
+      simd::evaluate_poses(model, poses.data() + begin, end - begin, fitness + begin,
                            traces ? traces + begin * 2 * spheres : nullptr);
     });
   }
