@@ -165,18 +165,13 @@ void WideRmGa::select_and_breed(std::uint32_t generation) {
   }
   const std::span<const Gene> elites(next_genes_.data(), chosen.size());
   const std::uint32_t key = wide::stream_key(layout_.seed, frame_, generation);
-  const auto breed_range = [&](std::size_t begin, std::size_t end) {
+  const std::size_t children = layout_.population - layout_.elites;
+  run_ranges(pool_, children, kParallelMinGenes, 1, [&](std::size_t begin, std::size_t end) {
     for (std::size_t j = begin; j < end; ++j) {
       const auto slot = static_cast<std::uint32_t>(layout_.elites + j);
       next_genes_[slot] = wide::breed(layout_, key, slot, elites);
     }
-  };
-  const std::size_t children = layout_.population - layout_.elites;
-  if (pool_) {
-    pool_->run_ranges(children, kParallelMinGenes, 1, breed_range);
-  } else {
-    breed_range(0, children);
-  }
+  });
   genes_.swap(next_genes_);
   fitness_.swap(next_fitness_);
 }
@@ -196,14 +191,9 @@ GeneFitness backend_fitness(FitnessBackend& backend, const GeneCodec& codec, Wor
              std::span<const Gene> genes, std::span<float> fitness) mutable {
     poses.resize(genes.size());
     values.resize(genes.size());
-    const auto decode_range = [&](std::size_t begin, std::size_t end) {
+    run_ranges(pool, genes.size(), kParallelMinGenes, 1, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i) poses[i] = codec.decode(genes[i]);
-    };
-    if (pool) {
-      pool->run_ranges(genes.size(), kParallelMinGenes, 1, decode_range);
-    } else {
-      decode_range(0, genes.size());
-    }
+    });
     backend.evaluate(poses, values);
     std::transform(values.begin(), values.end(), fitness.begin(), [](double v) { return static_cast<float>(v); });
   };

@@ -86,4 +86,15 @@ void WorkerPool::run_ranges(std::size_t n, std::size_t min_parallel, std::size_t
   });
 }
 
+void run_parts(WorkerPool* pool, std::size_t parts, const std::function<void(std::size_t)>& part) {
+  if (pool) return pool->run(parts, part);
+  for (std::size_t i = 0; i < parts; ++i) part(i);
+}
+
+void run_ranges(WorkerPool* pool, std::size_t n, std::size_t min_parallel, std::size_t granularity,
+                const std::function<void(std::size_t, std::size_t)>& range) {
+  if (pool) return pool->run_ranges(n, min_parallel, granularity, range);
+  if (n > 0) range(0, n);
+}
+
 }  // namespace dualeye

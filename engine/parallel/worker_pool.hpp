@@ -48,4 +48,9 @@ class WorkerPool {
   bool stop_ = false;
 };
 
+// WorkerPool::run and run_ranges where the pool is optional: null runs the same calls on the calling thread.
+void run_parts(WorkerPool* pool, std::size_t parts, const std::function<void(std::size_t)>& part);
+void run_ranges(WorkerPool* pool, std::size_t n, std::size_t min_parallel, std::size_t granularity,
+                const std::function<void(std::size_t begin, std::size_t end)>& range);
+
 }  // namespace dualeye

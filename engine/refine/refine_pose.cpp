@@ -153,11 +153,7 @@ RefineResult refine_pose(const StereoModel& stereo, const Marker& marker, const 
         edges[cam][i] = EdgeCoverage((*images)[cam], *segmented[cam], marker.spheres[i].class_index, s.circle,
                                      kEdgeReach * ring_scale);
     };
-    if (pool) {
-      pool->run(2 * n, unmix);
-    } else {
-      for (std::size_t part = 0; part < 2 * n; ++part) unmix(part);
-    }
+    run_parts(pool, 2 * n, unmix);
   }
   const SmoothFitness fitness(stereo, marker, left, right, ring_scale, unmixed ? &edges : nullptr);
   RefineResult result;

@@ -119,12 +119,7 @@ WideFrameStats WideSearch::evolve_on_cpu(FitnessBackend& backend, double detect_
   Coarse& c = *coarse_;
   if (!c.backend) c.backend = make_backend(backend.name(), c.setup.rig, c.setup.marker, c.setup.fitness,
                                            BackendOptions{{}, c.setup.threads, {}});
-  const auto downsample = [&](std::size_t cam) { downsample_into(*frame_[cam], c.factor, c.images[cam]); };
-  if (pool_) {
-    pool_->run(2, downsample);
-  } else {
-    downsample(0), downsample(1);
-  }
+  run_parts(pool_, 2, [&](std::size_t cam) { downsample_into(*frame_[cam], c.factor, c.images[cam]); });
   c.backend->set_frame(c.images[0], c.images[1]);
   WideFrameStats stats =
       cpu_.evolve_frame(backend_fitness(*c.backend, codec_, pool_), generations, detect_threshold);
