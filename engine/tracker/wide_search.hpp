@@ -32,7 +32,7 @@ namespace dualeye {
 // (each frame scores all of them once, then each generation its children; the population carries the climb
 // across frames). On the CPU twin while lost (WideRmGa::lost): the device's number. With 2 there the pool scene's
 // population took 10-14 frames to climb over the detection threshold, the islands 0-1; with 10 it takes 1, at
-// 70-100 ms for each lost frame.
+// 50-80 ms for each lost frame.
 inline constexpr int kWideAutoGenerations = 10;
 inline constexpr int kWideCpuAutoGenerations = 2;
 inline int wide_generations(int per_frame, bool on_device, bool lost) {
