@@ -1,12 +1,11 @@
 // A small persistent thread pool: the calling thread and size() - 1 workers share the parts of one job. The
-// simd backend splits a population over it; the tracker segments its two images and unmixes its spheres' edges
-// on one of its own.
+// simd backend splits a population over it; the tracker, on one of its own, segments its two images, unmixes
+// its spheres' edges and (wide search) breeds and decodes its genes.
 #pragma once
-
-#include <exception>
 
 #include <condition_variable>
 #include <cstddef>
+#include <exception>
 #include <functional>
 #include <mutex>
 #include <thread>
