@@ -181,41 +181,60 @@ TEST(TrackerWide, SameSeedGivesTheSameTrackOnTheCpuTwin) {
   EXPECT_EQ(a.deg, b.deg);
 }
 
-TEST(TrackerWide, DeviceLossHandsTheFrameToTheCpuTwinWithOneNotice) {
+// A wide search on the Vulkan device behind make_backend's fall-back, fed rendered frames of the default scene.
+struct OnDevice {
   const sim::Scene scene = sim::default_scene();
-  const Truth truth = pool_truth();
-  std::vector<std::string> notices;
-  BackendOptions options;
-  options.notice = [&](const std::string& line) { notices.push_back(line); };
   // make_backend's fall-back factory keeps references to its arguments: they must outlive the backend.
   const FitnessParams fitness;
-  std::unique_ptr<FitnessBackend> backend = make_backend("vulkan", scene.rig, scene.marker, fitness, options);
-  auto* fallback = dynamic_cast<FallbackBackend*>(backend.get());
-  ASSERT_NE(fallback, nullptr) << "no Vulkan device (CI installs lavapipe): " << (notices.empty() ? "" : notices.back());
-  const GeneCodec codec(SearchBox{}, 12);
+  std::vector<std::string> notices;
+  std::unique_ptr<FitnessBackend> backend;
+  FallbackBackend* fallback = nullptr;  // null: no Vulkan device
+  const GeneCodec codec{SearchBox{}, 12};
   const WideCpuSetup cpu{scene.rig, scene.marker, fitness, 0};
+  const sim::StereoRenderer renderer{scene};
+  SegmentedImage images[2];
+
+  OnDevice() {
+    BackendOptions options;
+    options.notice = [this](const std::string& line) { notices.push_back(line); };
+    backend = make_backend("vulkan", scene.rig, scene.marker, fitness, options);
+    fallback = dynamic_cast<FallbackBackend*>(backend.get());
+  }
+  std::string why_not() const {
+    return "no Vulkan device (CI installs lavapipe): " + (notices.empty() ? "" : notices.back());
+  }
+  void lose_the_device() { dynamic_cast<VulkanBackend&>(fallback->active()).simulate_device_loss(); }
+  // One frame as the tracker runs it: both images to the backend and to the search (the CPU twin's coarse level
+  // after a loss), then the search's frame.
+  EvolveStats frame(WideSearch& search, const Transform& truth, std::uint64_t noise_seed) {
+    const sim::StereoFrame rendered = renderer.render(truth, noise_seed);
+    segment_into(view_of(rendered.left), scene.marker.classes, images[0]);
+    segment_into(view_of(rendered.right), scene.marker.classes, images[1]);
+    backend->set_frame(images[0], images[1]);
+    search.set_frame(images[0], images[1]);
+    return search.evolve_frame(*backend, fitness.detect_threshold);
+  }
+};
+
+TEST(TrackerWide, DeviceLossHandsTheFrameToTheCpuTwinWithOneNotice) {
+  OnDevice d;
+  ASSERT_NE(d.fallback, nullptr) << d.why_not();
+  const Truth truth = pool_truth();
   // 10 generations on both sides of the loss (auto is 10 on the device, 2 on the CPU twin): the hand-over is what
   // is tested here, and the raw gene, unrefined, needs the climb of 10 to be within 10 mm in 7 frames.
-  WideSearch search(codec, wide_config("vulkan", 16384, 10).ga, *backend, &cpu);
+  WideSearch search(d.codec, wide_config("vulkan", 16384, 10).ga, *d.backend, &d.cpu);
   ASSERT_TRUE(search.on_device());
-  const sim::StereoRenderer renderer(scene);
-  SegmentedImage images[2];
   const auto error_mm_of_frame = [&](int f) {
-    const sim::StereoFrame frame = renderer.render(truth(f), 2000 + f);
-    segment_into(view_of(frame.left), scene.marker.classes, images[0]);
-    segment_into(view_of(frame.right), scene.marker.classes, images[1]);
-    backend->set_frame(images[0], images[1]);
-    search.set_frame(images[0], images[1]);  // the CPU twin's coarse level after the loss
-    search.evolve_frame(*backend, fitness.detect_threshold);
-    return (codec.decode(search.best()).translation_mm - truth(f).translation_mm).norm();
+    d.frame(search, truth(f), 2000 + f);
+    return (d.codec.decode(search.best()).translation_mm - truth(f).translation_mm).norm();
   };
   for (int f = 0; f < 3; ++f) error_mm_of_frame(f);
-  dynamic_cast<VulkanBackend&>(fallback->active()).simulate_device_loss();
+  d.lose_the_device();
   std::vector<double> after;
   for (int f = 3; f < 10; ++f) after.push_back(error_mm_of_frame(f));
   EXPECT_FALSE(search.on_device());
-  EXPECT_STREQ(backend->name(), "simd");
-  const long losses = std::count_if(notices.begin(), notices.end(),
+  EXPECT_STREQ(d.backend->name(), "simd");
+  const long losses = std::count_if(d.notices.begin(), d.notices.end(),
                                     [](const std::string& n) { return n.find("lost") != std::string::npos; });
   EXPECT_EQ(losses, 1);
   // Cold on the CPU twin, it acquires again as from a cold start.
@@ -228,40 +247,22 @@ TEST(TrackerWide, DeviceLossHandsTheFrameToTheCpuTwinWithOneNotice) {
 // hands over at once and destroys the Vulkan backend, so the search's device-resident population must go first,
 // and the next frame runs cold on the CPU twin (before, the search kept objects of the destroyed device).
 TEST(TrackerWide, DeviceLostInTheBackendsOwnCallDropsTheDevicePopulationFirst) {
-  const sim::Scene scene = sim::default_scene();
-  const FitnessParams fitness;
-  std::vector<std::string> notices;
-  BackendOptions options;
-  options.notice = [&](const std::string& line) { notices.push_back(line); };
-  std::unique_ptr<FitnessBackend> backend = make_backend("vulkan", scene.rig, scene.marker, fitness, options);
-  auto* fallback = dynamic_cast<FallbackBackend*>(backend.get());
-  ASSERT_NE(fallback, nullptr) << "no Vulkan device (CI installs lavapipe): " << (notices.empty() ? "" : notices.back());
-  const GeneCodec codec(SearchBox{}, 12);
-  const WideCpuSetup cpu{scene.rig, scene.marker, fitness, 0};
-  WideSearch search(codec, wide_config("vulkan", 1024, 2).ga, *backend, &cpu);
+  OnDevice d;
+  ASSERT_NE(d.fallback, nullptr) << d.why_not();
+  const GaParams ga = wide_config("vulkan", 1024, 2).ga;
+  WideSearch search(d.codec, ga, *d.backend, &d.cpu);
   ASSERT_TRUE(search.on_device());
-  const sim::StereoRenderer renderer(scene);
-  SegmentedImage images[2];
-  const auto frame = [&](int f) {
-    const sim::StereoFrame rendered = renderer.render(pool_truth()(f), 3000 + f);
-    segment_into(view_of(rendered.left), scene.marker.classes, images[0]);
-    segment_into(view_of(rendered.right), scene.marker.classes, images[1]);
-    backend->set_frame(images[0], images[1]);
-    search.set_frame(images[0], images[1]);
-    return search.evolve_frame(*backend, fitness.detect_threshold);
-  };
-  frame(0);
-  dynamic_cast<VulkanBackend&>(fallback->active()).simulate_device_loss();
+  d.frame(search, pool_truth()(0), 3000);
+  d.lose_the_device();
   const std::vector<Transform> poses(4, pool_truth()(1));
   std::vector<double> values(poses.size());
-  backend->evaluate(poses, values);  // lost on the device, scored on simd
-  EXPECT_TRUE(fallback->fell_back());
+  d.backend->evaluate(poses, values);  // lost on the device, scored on simd
+  EXPECT_TRUE(d.fallback->fell_back());
   EXPECT_FALSE(search.on_device()) << "the search still holds the destroyed device's population";
-  EXPECT_GT(values[0], fitness.detect_threshold);
+  EXPECT_GT(values[0], d.fitness.detect_threshold);
   // Cold on the CPU twin: lost, so `auto` would run 10; this config's 2 run, over every gene of a fresh draw.
-  const EvolveStats after = frame(1);
+  const EvolveStats after = d.frame(search, pool_truth()(1), 3001);
   EXPECT_TRUE(after.reseeded);
-  const GaParams ga = wide_config("vulkan", 1024, 2).ga;
   EXPECT_EQ(after.evaluations, 1024 + 2 * (1024 - wide::layout(ga).elites) + ga.fine_genes);
 }
 
