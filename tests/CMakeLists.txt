@@ -6,10 +6,17 @@ math(EXPR DUALEYE_TEST_TIMEOUT "600 * ${DUALEYE_TEST_TIMEOUT_FACTOR}")
 math(EXPR DUALEYE_DISCOVERY_TIMEOUT "60 * ${DUALEYE_TEST_TIMEOUT_FACTOR}")
 set(DUALEYE_DISCOVERED_TEST_LISTS "")
 
+# What every test stands on (support/test_support.hpp: scratch directories, running the CLI), compiled once: as a
+# source of each of the 84 executables it took 326 s of a clean build's 1,833 s of compiling (.ninja_log).
+add_library(dualeye_test_support STATIC support/test_support.cpp)
+target_include_directories(dualeye_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dualeye_test_support PUBLIC GTest::gtest)
+target_compile_definitions(dualeye_test_support PRIVATE DUALEYE_BINARY="$<TARGET_FILE:dualeye>")
+
 # Programs run beside a test (support/background_process.hpp), compiled once for every test that wants one; it
-# stands on test_support.cpp's ScratchDir, which each test executable carries.
+# stands on test_support's ScratchDir.
 add_library(dualeye_test_process STATIC support/background_process.cpp)
-target_include_directories(dualeye_test_process PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dualeye_test_process PUBLIC dualeye_test_support)
 
 # One executable per test file, so a failing area is visible by name in ctest's summary.
 set(DUALEYE_SHARED_FIXTURE_TESTS test_adaptation test_cli_bad_inputs test_cli_fullsearch test_cli_gasweep test_cli_servo
@@ -20,8 +27,8 @@ set(DUALEYE_REAL_TIME_TESTS test_cli_servo_hil)
 file(GLOB DUALEYE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source IN LISTS DUALEYE_TEST_SOURCES)
   get_filename_component(name ${source} NAME_WE)
-  add_executable(${name} ${source} support/test_support.cpp)
-  target_link_libraries(${name} PRIVATE dualeye_host dualeye_test_process GTest::gtest_main)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE dualeye_host dualeye_test_process dualeye_test_support GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # Tests that run the CLI (test_cli_*) find the binary here.
   target_compile_definitions(${name} PRIVATE DUALEYE_BINARY="$<TARGET_FILE:dualeye>")
