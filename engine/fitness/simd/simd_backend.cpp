@@ -84,11 +84,12 @@ SimdBackend::~SimdBackend() = default;
 
 void SimdBackend::set_frame(const SegmentedImage& left, const SegmentedImage& right) {
   impl_->checks.set_frame(left, right);
-  const SegmentedImage* images[2] = {&left, &right};
-  for (int cam = 0; cam < 2; ++cam) {
-    simd::attach_row_tables(*images[cam], impl_->tables[cam], impl_->model.cameras[cam]);
-    impl_->images[cam] = images[cam];
-  }
+  impl_->images[0] = &left, impl_->images[1] = &right;
+  // Writing a camera's tables is bound by memory bandwidth, so the two cameras are written on two threads where
+  // there are two.
+  impl_->pool.run(2, [&](std::size_t cam) {
+    simd::attach_row_tables(*impl_->images[cam], impl_->tables[cam], impl_->model.cameras[cam]);
+  });
   impl_->frame_poses = 0;
   impl_->has_frame = true;
 }
