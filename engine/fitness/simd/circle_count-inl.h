@@ -86,8 +86,9 @@ HWY_INLINE SpanPair SpansOfRows(const KernelCamera& cam, const CircleGeometry& g
   const D d;
   const DF df;
   SpanPair ends;
-  if (HWY_LIKELY(CertifiedPair(hn::Sub(hn::Set(d, g.r2), dy2), hn::Sub(hn::Set(d, g.R2_outer), dy2),
-                               hn::Set(df, static_cast<float>(g.cx)), hn::Set(df, static_cast<float>(g.tol)),
+  const PairCentres centres =
+      PairCentresOf(hn::Set(df, static_cast<float>(g.cx)), hn::Set(df, static_cast<float>(g.tol)));
+  if (HWY_LIKELY(CertifiedPair(hn::Sub(hn::Set(d, g.r2), dy2), hn::Sub(hn::Set(d, g.R2_outer), dy2), centres,
                                ends))) {
     area.certified = hn::Add(area.certified, hn::Sub(ends.first_end, ends.first_lo));
     return ends;

@@ -86,20 +86,22 @@ HWY_INLINE LaneDisks DisksOf(V cx, V cy, V R2, V reach) {
 }
 
 // The lookups of one disk of N circles, queued as index vectors (lane j holds circle j's; 32-bit two's complement)
-// and summed per lane in one tight loop.
+// and summed per lane in one tight loop. A vector's slot is fixed by its step and part, not by a running count: a
+// count kept here would be reloaded after every vector store, which may alias it.
 class LaneLookups {
  public:
-  HWY_INLINE void Queue(VU lo, VU end) {
+  HWY_INLINE void Queue(std::size_t slot, VU lo, VU end) {
     const DU du;
-    hn::Store(lo, du, lo_ + queued_);
-    hn::Store(end, du, end_ + queued_);
-    queued_ += hn::Lanes(du);
+    const std::size_t at = slot * hn::Lanes(du);
+    hn::Store(lo, du, lo_ + at);
+    hn::Store(end, du, end_ + at);
   }
 
-  void Sum(const std::uint16_t* table, std::uint32_t* sums) const {
+  // The lookups of slots [0, slots), all queued.
+  void Sum(const std::uint16_t* table, std::size_t slots, std::uint32_t* sums) const {
     const std::size_t N = hn::Lanes(DU());
     for (std::size_t j = 0; j < N; ++j) sums[j] = 0;
-    for (std::size_t e = 0; e < queued_; e += N) {
+    for (std::size_t e = 0; e < slots * N; e += N) {
 #pragma GCC unroll 8
       for (std::size_t j = 0; j < N; ++j) {
         // Signed: a line past the image's first row or column indexes the guard before the tables.
@@ -110,21 +112,24 @@ class LaneLookups {
 
  private:
   alignas(64) std::uint32_t lo_[4 * kMaxPartSteps * kMaxLanes], end_[4 * kMaxPartSteps * kMaxLanes];
-  std::size_t queued_ = 0;
 };
 
-// The spans of the lanes that CertifiedPair left unsettled, proven one lane at a time as count_disk's row_span
-// settles them.
-HWY_NOINLINE inline void ProveLanes(const LaneCentres& centres, V R2, V d2a, V d2b, SpanPair& s) {
+// The spans of the lanes that CertifiedPair left unsettled (settled[part * N + j] zero), proven one lane at a
+// time as count_disk's row_span settles them; the others keep their certified ends. ends: first_lo, first_end,
+// second_lo, second_end, N lanes each, read and rewritten (in memory, so that the certified path keeps its
+// vectors in registers).
+HWY_NOINLINE inline void ProveLanes(const LaneCentres& centres, V R2, V d2a, V d2b, const float* settled,
+                                    float* ends) {
   const D d;
-  const DF df;
   const std::size_t N = hn::Lanes(d);
   alignas(64) double along[kMaxLanes], near[kMaxLanes], dmin[kMaxLanes], r2[kMaxLanes], d2[2][kMaxLanes];
-  alignas(64) float lo[2][kMaxLanes], end[2][kMaxLanes];
   hn::Store(centres.along, d, along), hn::Store(centres.near, d, near), hn::Store(centres.dmin, d, dmin);
   hn::Store(R2, d, r2), hn::Store(d2a, d, d2[0]), hn::Store(d2b, d, d2[1]);
-  for (int part = 0; part < 2; ++part) {
+  for (std::size_t part = 0; part < 2; ++part) {
+    float* lo = ends + 2 * part * N;
+    float* end = lo + N;
     for (std::size_t j = 0; j < N; ++j) {
+      if (settled[part * N + j] != 0) continue;
       const RowPredicate p{along[j], d2[part][j], r2[j]};
       double l = near[j], h = near[j] - 1;
       if (dmin[j] + d2[part][j] <= r2[j]) {  // as RowSpans: nonempty exactly when the nearer column is inside
@@ -132,11 +137,9 @@ HWY_NOINLINE inline void ProveLanes(const LaneCentres& centres, V R2, V d2a, V d
         l = std::ceil(along[j] - w), h = std::floor(along[j] + w);
         SettleSpan(p, near[j], l, h);
       }
-      lo[part][j] = static_cast<float>(l), end[part][j] = static_cast<float>(h + 1);
+      lo[j] = static_cast<float>(l), end[j] = static_cast<float>(h + 1);
     }
   }
-  s.first_lo = hn::Load(df, lo[0]), s.first_end = hn::Load(df, end[0]);
-  s.second_lo = hn::Load(df, lo[1]), s.second_end = hn::Load(df, end[1]);
 }
 
 // Two parts of one kind (the caps, or the lenses) of one disk of N circles, walked outwards from the core one line
@@ -167,14 +170,15 @@ class LanePartWalk {
     base_a_ = to_index(start_a_), base_b_ = to_index(start_b_);
     line_stride_ = static_cast<std::uint32_t>(line_stride);
     width_ = static_cast<float>(cam.width);
-    along_ = hn::DemoteTo(DF(), centres_.along);
+    pair_centres_ = PairCentresOf(hn::DemoteTo(DF(), centres_.along), disks.tol);
     core_lo_ = hn::DemoteTo(DF(), disks.core_row0);
     core_end_ = hn::DemoteTo(DF(), hn::Add(disks.core_row1, one));
   }
 
   std::int64_t steps() const { return steps_; }
 
-  HWY_INLINE void Step(std::int64_t i, VF& area, LaneLookups& lookups) const {
+  // Line i of both parts, queued in lookups' slots `slot` and slot + 1.
+  HWY_INLINE void Step(std::int64_t i, VF& area, LaneLookups& lookups, std::size_t slot) const {
     const D d;
     const DF df;
     const DU du;
@@ -183,8 +187,16 @@ class LanePartWalk {
     const V da = hn::Sub(line_a, across_), db = hn::Sub(line_b, across_);
     const V d2a = hn::Mul(da, da), d2b = hn::Mul(db, db);
     SpanPair s;
-    if (HWY_UNLIKELY(!CertifiedPair(hn::Sub(disks_.R2, d2a), hn::Sub(disks_.R2, d2b), along_, disks_.tol, s))) {
-      ProveLanes(centres_, disks_.R2, d2a, d2b, s);
+    alignas(64) float settled[2 * kMaxLanes];
+    if (HWY_UNLIKELY(
+            !CertifiedPair(hn::Sub(disks_.R2, d2a), hn::Sub(disks_.R2, d2b), pair_centres_, s, settled))) {
+      const std::size_t N = hn::Lanes(df);
+      alignas(64) float ends[4 * kMaxLanes];
+      hn::Store(s.first_lo, df, ends), hn::Store(s.first_end, df, ends + N);
+      hn::Store(s.second_lo, df, ends + 2 * N), hn::Store(s.second_end, df, ends + 3 * N);
+      ProveLanes(centres_, disks_.R2, d2a, d2b, settled, ends);
+      s.first_lo = hn::Load(df, ends), s.first_end = hn::Load(df, ends + N);
+      s.second_lo = hn::Load(df, ends + 2 * N), s.second_end = hn::Load(df, ends + 3 * N);
     }
     if constexpr (kColumns) {
       s.first_lo = hn::Max(s.first_lo, core_lo_), s.second_lo = hn::Max(s.second_lo, core_lo_);
@@ -198,8 +210,8 @@ class LanePartWalk {
     };
     const VU offset = hn::Set(du, static_cast<std::uint32_t>(i) * line_stride_);
     const VU base_a = hn::Sub(base_a_, offset), base_b = hn::Add(base_b_, offset);
-    lookups.Queue(index(base_a, s.first_lo), index(base_a, s.first_end));
-    lookups.Queue(index(base_b, s.second_lo), index(base_b, s.second_end));
+    lookups.Queue(slot, index(base_a, s.first_lo), index(base_a, s.first_end));
+    lookups.Queue(slot + 1, index(base_b, s.second_lo), index(base_b, s.second_end));
   }
 
  private:
@@ -208,7 +220,8 @@ class LanePartWalk {
   LaneCentres centres_;
   V start_a_, start_b_;
   VU base_a_, base_b_;
-  VF along_, core_lo_, core_end_;
+  PairCentres pair_centres_;
+  VF core_lo_, core_end_;
   std::int64_t steps_;
   std::uint32_t line_stride_;
   float width_;
@@ -257,19 +270,21 @@ inline void CountByParts(const KernelCamera& cam, int class_index, V cx, V cy, V
   LaneLookups disk_lookups, outer_lookups;
   const std::int64_t disk_steps = std::max(disk_caps.steps(), disk_lenses.steps());
   const std::int64_t outer_steps = any_ring ? std::max(outer_caps.steps(), outer_lenses.steps()) : 0;
+  // Four slots a step: the caps' two lines, then the lenses'.
   for (std::int64_t i = 0; i < std::max(disk_steps, outer_steps); ++i) {
+    const auto slot = static_cast<std::size_t>(4 * i);
     if (i < disk_steps) {
-      disk_caps.Step(i, area, disk_lookups);
-      disk_lenses.Step(i, area, disk_lookups);
+      disk_caps.Step(i, area, disk_lookups, slot);
+      disk_lenses.Step(i, area, disk_lookups, slot + 2);
     }
     if (i < outer_steps) {
-      outer_caps.Step(i, unused_area, outer_lookups);
-      outer_lenses.Step(i, unused_area, outer_lookups);
+      outer_caps.Step(i, unused_area, outer_lookups, slot);
+      outer_lenses.Step(i, unused_area, outer_lookups, slot + 2);
     }
   }
   std::uint32_t disk_sums[kMaxLanes], outer_sums[kMaxLanes];
-  disk_lookups.Sum(cam.table, disk_sums);
-  if (any_ring) outer_lookups.Sum(cam.table, outer_sums);
+  disk_lookups.Sum(cam.table, static_cast<std::size_t>(4 * disk_steps), disk_sums);
+  if (any_ring) outer_lookups.Sum(cam.table, static_cast<std::size_t>(4 * outer_steps), outer_sums);
   // The core rectangles, from the 2-D sums modulo 2^16: exact below kMaxPartsReach.
   const std::uint16_t* squares = cam.table + cam.squares_offset + k * (h + 1) * (w + 1);
   alignas(64) double bounds[2][4][kMaxLanes], ring[kMaxLanes];

@@ -90,19 +90,17 @@ HWY_INLINE void RowSpans(const CircleColumns& cc, V dy2, double R2, V& lo, V& hi
 // (|cx| + 2 reach) * 2^-23 of the real ones, so when both lie further than `tol` (which covers both margins, see
 // CircleGeometry) from an integer, ceil/floor of e are the reference's ends. A row with R2 < dy2 (exact in the
 // sign of the double difference) gets W = 0: empty, as the predicate is, once cx itself is certified off the
-// lattice. Returns false when some lane is not certified; lo, end (= hi + 1) are then unspecified. w2: R2 - dy2,
-// demoted.
+// lattice. Returns the lanes certified; the others' lo, end (= hi + 1) are unspecified. w2: R2 - dy2, demoted.
 template <class DFloat, class VFloat = hn::Vec<DFloat>>
-HWY_INLINE bool CertifiedSpans(DFloat df, VFloat w2, VFloat cxf, VFloat tol, VFloat one_minus_tol, VFloat& lo,
-                               VFloat& end) {
+HWY_INLINE hn::Mask<DFloat> CertifiedSpans(DFloat df, VFloat w2, VFloat cxf, VFloat tol, VFloat one_minus_tol,
+                                           VFloat& lo, VFloat& end) {
   const VFloat w = hn::Sqrt(hn::Max(w2, hn::Zero(df)));
   const VFloat e_lo = hn::Sub(cxf, w), e_hi = hn::Add(cxf, w);
   const VFloat h = hn::Floor(e_hi);
   lo = hn::Ceil(e_lo);
   const VFloat f_lo = hn::Sub(lo, e_lo), f_hi = hn::Sub(e_hi, h);
-  const auto certified = hn::And(hn::Gt(hn::Min(f_lo, f_hi), tol), hn::Lt(hn::Max(f_lo, f_hi), one_minus_tol));
   end = hn::Add(h, hn::Set(df, 1.0f));
-  return hn::AllTrue(df, certified);
+  return hn::And(hn::Gt(hn::Min(f_lo, f_hi), tol), hn::Lt(hn::Max(f_lo, f_hi), one_minus_tol));
 }
 
 // The spans of two vectors of N lines on the same centres `along` (lane j's centre and margin `tol` shared by lane
@@ -113,22 +111,51 @@ struct SpanPair {
   VF first_lo, first_end, second_lo, second_end;
 };
 
-HWY_INLINE bool CertifiedPair(V w2_first, V w2_second, VF along, VF tol, SpanPair& ends) {
+// The centres and margins of a pair's lines as CertifiedPair takes them: on targets with more than one lane, both
+// vectors' in one of twice the lanes, built once for all the lines of a walk.
+#if HWY_TARGET == HWY_SCALAR
+struct PairCentres {
+  VF along, tol, one_minus_tol;
+};
+
+HWY_INLINE PairCentres PairCentresOf(VF along, VF tol) { return {along, tol, hn::Sub(hn::Set(DF(), 1.0f), tol)}; }
+#else
+struct PairCentres {
+  hn::Vec<hn::Twice<DF>> along, tol, one_minus_tol;
+};
+
+HWY_INLINE PairCentres PairCentresOf(VF along, VF tol) {
+  const hn::Twice<DF> df2;
+  const auto tol2 = hn::Combine(df2, tol, tol);
+  return {hn::Combine(df2, along, along), tol2, hn::Sub(hn::Set(df2, 1.0f), tol2)};
+}
+#endif
+
+// Whether every lane of both vectors is certified. Where one is not and `settled` is given, settled[j] (first)
+// and settled[N + j] (second) are nonzero for the lanes that are, so that only the others need the proof.
+HWY_INLINE bool CertifiedPair(V w2_first, V w2_second, const PairCentres& c, SpanPair& ends,
+                              float* settled = nullptr) {
   const DF df;
   const VF w2_a = hn::DemoteTo(df, w2_first), w2_b = hn::DemoteTo(df, w2_second);
 #if HWY_TARGET == HWY_SCALAR
-  const VF one_minus_tol = hn::Sub(hn::Set(df, 1.0f), tol);
-  return CertifiedSpans(df, w2_a, along, tol, one_minus_tol, ends.first_lo, ends.first_end) &&
-         CertifiedSpans(df, w2_b, along, tol, one_minus_tol, ends.second_lo, ends.second_end);
+  const auto first = CertifiedSpans(df, w2_a, c.along, c.tol, c.one_minus_tol, ends.first_lo, ends.first_end);
+  const auto second = CertifiedSpans(df, w2_b, c.along, c.tol, c.one_minus_tol, ends.second_lo, ends.second_end);
+  if (HWY_LIKELY(hn::AllTrue(df, hn::And(first, second)))) return true;
+  if (settled) {
+    hn::Store(hn::VecFromMask(df, first), df, settled);
+    hn::Store(hn::VecFromMask(df, second), df, settled + 1);
+  }
+  return false;
 #else
   const hn::Twice<DF> df2;
-  const auto tol2 = hn::Combine(df2, tol, tol);
   hn::Vec<decltype(df2)> lo, end;
-  const bool certified = CertifiedSpans(df2, hn::Combine(df2, w2_b, w2_a), hn::Combine(df2, along, along), tol2,
-                                        hn::Sub(hn::Set(df2, 1.0f), tol2), lo, end);
+  const auto certified =
+      CertifiedSpans(df2, hn::Combine(df2, w2_b, w2_a), c.along, c.tol, c.one_minus_tol, lo, end);
   ends.first_lo = hn::LowerHalf(df, lo), ends.second_lo = hn::UpperHalf(df, lo);
   ends.first_end = hn::LowerHalf(df, end), ends.second_end = hn::UpperHalf(df, end);
-  return certified;
+  if (HWY_LIKELY(hn::AllTrue(df2, certified))) return true;
+  if (settled) hn::StoreU(hn::VecFromMask(df2, certified), df2, settled);
+  return false;
 #endif
 }
 
