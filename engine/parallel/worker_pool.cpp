@@ -1,9 +1,38 @@
 #include "engine/parallel/worker_pool.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <utility>
 
 namespace dualeye {
+namespace {
+
+// How long a thread that has run out of work polls for the next job (a worker) or for the last parts to finish
+// (the caller) before it sleeps on the condition variable. Waking a sleeping thread takes tens of microseconds
+// on a virtual machine, about a tenth of a 1,024-gene evaluation on two threads, and the population's calls and
+// a frame's stages come back to back; past this the thread stops taking a core from other work.
+constexpr auto kSpin = std::chrono::microseconds(50);
+
+void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#elif defined(__aarch64__)
+  asm volatile("yield");
+#endif
+}
+
+// Whether ready() held within kSpin.
+template <class Ready>
+bool spin_until(Ready ready) {
+  const auto until = std::chrono::steady_clock::now() + kSpin;
+  while (!ready()) {
+    for (int i = 0; i < 64; ++i) cpu_relax();
+    if (std::chrono::steady_clock::now() > until) return false;
+  }
+  return true;
+}
+
+}  // namespace
 
 WorkerPool::WorkerPool(int threads) {
   const int total = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -41,6 +70,7 @@ void WorkerPool::take_parts() {
 void WorkerPool::worker_loop() {
   std::size_t seen = 0;
   for (;;) {
+    spin_until([&] { return generation_.load(std::memory_order_acquire) != seen; });
     {
       std::unique_lock lock(mutex_);
       wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
@@ -60,12 +90,14 @@ void WorkerPool::run(std::size_t parts, const std::function<void(std::size_t)>& 
     std::lock_guard lock(mutex_);
     job_ = &part;
     parts_ = parts;
-    next_ = finished_ = 0;
+    next_ = 0;
+    finished_ = 0;
     failure_ = nullptr;
     ++generation_;
   }
   wake_.notify_all();
   take_parts();
+  spin_until([&] { return finished_.load(std::memory_order_acquire) == parts_; });
   std::unique_lock lock(mutex_);
   done_.wait(lock, [&] { return finished_ == parts_; });
   if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));

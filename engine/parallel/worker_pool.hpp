@@ -3,6 +3,7 @@
 // its spheres' edges and (wide search) breeds and decodes its genes.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <exception>
@@ -41,8 +42,9 @@ class WorkerPool {
   std::mutex mutex_;
   std::condition_variable wake_, done_;
   const std::function<void(std::size_t)>* job_ = nullptr;
-  std::size_t parts_ = 0, next_ = 0, finished_ = 0;
-  std::size_t generation_ = 0;
+  std::size_t parts_ = 0, next_ = 0;
+  // Written under the lock, and also read without it by a thread polling before it sleeps (worker_pool.cpp).
+  std::atomic<std::size_t> finished_ = 0, generation_ = 0;
   std::exception_ptr failure_;  // the job's first exception
   bool stop_ = false;
 };
