@@ -34,6 +34,20 @@ foreach(source IN LISTS DUALEYE_TEST_SOURCES)
   target_compile_definitions(${name} PRIVATE DUALEYE_BINARY="$<TARGET_FILE:dualeye>")
   # The POV-Ray corpus' image cache (host/sim/povray.hpp): in the build tree, so a rerun of the suite renders nothing.
   target_compile_definitions(${name} PRIVATE DUALEYE_POVRAY_CACHE="${PROJECT_BINARY_DIR}/povray-cache")
+  # A test file's own code is assertions and set-up; what it measures is compiled with the build's flags in the
+  # libraries. -O1 in place of Release's -O3 takes about a quarter off a test file's compiling.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
+  # GoogleTest, Eigen and OpenCV's core, parsed once for all the test files instead of once for each (about 2.5 s
+  # of a file's compiling). The first test's executable compiles them, since every test must be compiled as they
+  # were: a library's would be built with -fPIC, which GCC silently ignores in an executable's -fPIE compile
+  # (-Winvalid-pch says so). Only these three: a test's own includes still say what it uses.
+  if(NOT DEFINED DUALEYE_TEST_PCH_OWNER)
+    set(DUALEYE_TEST_PCH_OWNER ${name})
+    target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <Eigen/Geometry> <opencv2/core.hpp>)
+  else()
+    target_precompile_headers(${name} REUSE_FROM ${DUALEYE_TEST_PCH_OWNER})
+  endif()
+  target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Winvalid-pch>)
   if(name MATCHES "^test_cli_")
     add_dependencies(${name} dualeye)
   endif()
