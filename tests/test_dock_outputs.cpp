@@ -36,7 +36,7 @@ TEST(DockSummary, StatisticsOfSeededRunsByHand) {
 
 TEST(DockSummary, OneRunHasTheIssuesKeysAndNullForNoDock) {
   test::ScratchDir dir("dock-summary");
-  write_summary_json(dir / "one.json", {"pool-docking", "papers-rov", "pid", 7, {outcome(7, false, 0, 80)}});
+  write_summary_json(dir / "one.json", {"pool-docking", "papers-rov", "pid", 7, {outcome(7, false, 0, 80)}, "stereo"});
   const std::string json = test::read_text(dir / "one.json");
   for (const char* key : {"\"scenario\": \"pool-docking\"", "\"seed\": 7", "\"docked\": false",
                           "\"time_to_dock_s\": null", "\"final_error_mm\": 80.00"})
@@ -46,8 +46,8 @@ TEST(DockSummary, OneRunHasTheIssuesKeysAndNullForNoDock) {
 
 TEST(DockSummary, SeveralRunsAddTheSuccessRateAndEachResult) {
   test::ScratchDir dir("dock-summary");
-  write_summary_json(dir / "many.json",
-                     {"disturbance", "papers-rov", "pid", 1, {outcome(1, true, 30, 3), outcome(2, false, 0, 90)}});
+  write_summary_json(dir / "many.json", {"disturbance", "papers-rov", "pid", 1,
+                                         {outcome(1, true, 30, 3), outcome(2, false, 0, 90)}, "stereo"});
   const std::string json = test::read_text(dir / "many.json");
   for (const char* key : {"\"runs\": 2", "\"success_rate\": 0.5000", "\"median_time_to_dock_s\": 30.000",
                           "\"docked\": false", "\"results\": ["})
@@ -56,7 +56,7 @@ TEST(DockSummary, SeveralRunsAddTheSuccessRateAndEachResult) {
 }
 
 TEST(DockSummary, UnwritablePathIsAnInputErrorNamingIt) {
-  const DockSummary summary{"pool-docking", "papers-rov", "pid", 1, {outcome(1, true, 8, 4)}};
+  const DockSummary summary{"pool-docking", "papers-rov", "pid", 1, {outcome(1, true, 8, 4)}, "stereo"};
   try {
     write_summary_json("/nonexistent-dir/summary.json", summary);
     ADD_FAILURE() << "no InputError";

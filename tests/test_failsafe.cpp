@@ -178,7 +178,9 @@ class RecordingDriver final : public ThrusterDriver {
     const std::span<const double> volts = command.volts;
     const double time_s = command.time_s;
     const bool neutral = std::all_of(volts.begin(), volts.end(), [](double v) { return v == kNeutralVolts; });
-    if (command.neutral) EXPECT_TRUE(neutral) << "a neutral command with other volts at " << time_s << " s";
+    if (command.neutral) {
+      EXPECT_TRUE(neutral) << "a neutral command with other volts at " << time_s << " s";
+    }
     const bool refuse = time_s >= fail_from_s_ - 1e-9 && (refuse_neutral_ || !neutral);
     log_->push_back({time_s, {volts.begin(), volts.end()}, !refuse});
     if (refuse) throw std::runtime_error("recording driver: bus down");

@@ -41,7 +41,9 @@ void expect_done(const baseline::VersusBaseline& c, const std::string& name, Exp
     EXPECT_GE(ours.detected(), 0.9) << name;
     EXPECT_LE(error, baseline) << name;
   }
-  if (expect.bias) EXPECT_LE(std::abs(bias), 0.5) << name;
+  if (expect.bias) {
+    EXPECT_LE(std::abs(bias), 0.5) << name;
+  }
 }
 
 // host/sim's pool sway with `knobs`, resting at depth_mm; 60 frames at 30 fps, scored from 1 s.

@@ -216,7 +216,9 @@ TEST(WideRmGa, ReplaceTailKeepsTheElitesAndTheBest) {
   EXPECT_EQ(ga.best_index(), best);
   std::uint32_t slot = 100;
   for (std::uint32_t i = 0; i < 100; ++i) {
-    if (i < elites || i == best) ASSERT_EQ(ga.population()[i], before[i]) << i;
+    if (i < elites || i == best) {
+      ASSERT_EQ(ga.population()[i], before[i]) << i;
+    }
   }
   for (const Gene& g : injected) {
     if (--slot == best) --slot;

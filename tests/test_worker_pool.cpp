@@ -31,8 +31,12 @@ TEST(WorkerPool, EveryPartRunsOnceAcrossTheThreads) {
         ids.insert(std::this_thread::get_id());
       });
       for (std::size_t i = 0; i < parts; ++i) EXPECT_EQ(calls[i].load(), 1) << threads << " threads, part " << i;
-      if (threads > 1 && parts >= 1000) EXPECT_GT(ids.size(), 1u) << threads << " threads";
-      if (threads == 1 && parts > 0) EXPECT_EQ(ids, std::set<std::thread::id>{std::this_thread::get_id()});
+      if (threads > 1 && parts >= 1000) {
+        EXPECT_GT(ids.size(), 1u) << threads << " threads";
+      }
+      if (threads == 1 && parts > 0) {
+        EXPECT_EQ(ids, std::set<std::thread::id>{std::this_thread::get_id()});
+      }
     }
   }
 }
