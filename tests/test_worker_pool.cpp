@@ -1,5 +1,6 @@
 // The worker pool behind the simd backend's parts and the tracker's per-frame stages: every part runs exactly
-// once, on more than one thread when it has workers, and a part's exception reaches the caller.
+// once, on more than one thread when it has workers, whether the workers were still polling for the job or had
+// gone to sleep, and a part's exception reaches the caller.
 #include <atomic>
 #include <chrono>
 #include <mutex>
@@ -37,6 +38,28 @@ TEST(WorkerPool, EveryPartRunsOnceAcrossTheThreads) {
       if (threads == 1 && parts > 0) {
         EXPECT_EQ(ids, std::set<std::thread::id>{std::this_thread::get_id()});
       }
+    }
+  }
+}
+
+// A worker polls for 50 us after a job, then sleeps: a job given at once and one given long after both reach it.
+TEST(WorkerPool, AJobReachesWorkersThatPollAndWorkersThatSleep) {
+  WorkerPool pool(2);
+  for (const auto pause : {std::chrono::microseconds(0), std::chrono::microseconds(20'000)}) {
+    for (int job = 0; job < 5; ++job) {
+      std::this_thread::sleep_for(pause);
+      std::mutex mutex;
+      std::set<std::thread::id> ids;
+      std::atomic<int> calls{0};
+      // 51 ms of parts: time for a sleeping worker to be woken even on a loaded machine.
+      pool.run(256, [&](std::size_t) {
+        ++calls;
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+        std::lock_guard lock(mutex);
+        ids.insert(std::this_thread::get_id());
+      });
+      EXPECT_EQ(calls.load(), 256) << pause.count() << " us pause";
+      EXPECT_EQ(ids.size(), 2u) << pause.count() << " us pause, job " << job;
     }
   }
 }

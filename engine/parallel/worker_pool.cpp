@@ -21,15 +21,13 @@ void cpu_relax() {
 #endif
 }
 
-// Whether ready() held within kSpin.
+// Polls ready() until it holds or kSpin has passed; the caller then takes the lock and checks again.
 template <class Ready>
-bool spin_until(Ready ready) {
+void spin_until(Ready ready) {
   const auto until = std::chrono::steady_clock::now() + kSpin;
-  while (!ready()) {
+  while (!ready() && std::chrono::steady_clock::now() <= until) {
     for (int i = 0; i < 64; ++i) cpu_relax();
-    if (std::chrono::steady_clock::now() > until) return false;
   }
-  return true;
 }
 
 }  // namespace
