@@ -21,12 +21,15 @@ void cpu_relax() {
 #endif
 }
 
-// Polls ready() until it holds or kSpin has passed; the caller then takes the lock and checks again.
+// Polls ready() until it holds or kSpin has passed; the caller then takes the lock and checks again. Each round
+// yields the core, so that where more threads than cores are runnable (`dualeye dock --threads N`) the poll
+// does not hold one from them.
 template <class Ready>
 void spin_until(Ready ready) {
   const auto until = std::chrono::steady_clock::now() + kSpin;
   while (!ready() && std::chrono::steady_clock::now() <= until) {
     for (int i = 0; i < 64; ++i) cpu_relax();
+    std::this_thread::yield();
   }
 }
 
