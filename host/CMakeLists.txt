@@ -54,5 +54,6 @@ add_executable(dualeye ${DUALEYE_CLI_SOURCES})
 target_link_libraries(dualeye PRIVATE dualeye_io dualeye_led dualeye_sim dualeye_dock dualeye_hil dualeye_perf
                                       dualeye_analysis dualeye_servo CLI11::CLI11)
 set_target_properties(dualeye PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-# Every command's file includes CLI11 (commands.hpp), a header-only library of about 6 s to compile: parsed once.
+# Every command's file includes CLI11 (commands.hpp), a header-only library of about 6 s to compile, and most reach
+# Eigen through the public headers: both parsed once for the 15 files.
 target_precompile_headers(dualeye PRIVATE <CLI/CLI.hpp> <Eigen/Geometry>)
