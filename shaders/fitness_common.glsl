@@ -175,6 +175,20 @@ void count_row(ivec2 size, uint class_base, vec4 g, int row, bool with_disk, ino
   }
 }
 
+// A line of the parts walk (a row, or a column with x and y swapped): the columns [first, end) where the float
+// predicate (col - along)^2 + d2 <= R2 holds, end <= first when none does. One predicate per end where row_span
+// takes two: with reach <= kMaxPartsReach and |along| < 2^16 the predicate's threshold on |col - along| lies within
+// 0.13 of w (R2 < 2^15: the sum's rounding, 2^-9, and the sqrt's, taken at the tangent, where they weigh most), so
+// ceil(along - 0.5 - w) is the first column or the one before it, and floor(along + 0.5 + w) the last or the one
+// after: each end is settled by testing that column. A line beyond R2 has w = 0 and fails both tests: empty.
+// a: along, along - 0.5, along + 0.5.
+ivec2 parts_span(vec3 a, float d2, float R2) {
+  const float w = sqrt(max(R2 - d2, 0.0));
+  const int lo = int(ceil(a.y - w)), hi = int(floor(a.z + w));
+  const float dlo = float(lo) - a.x, dhi = float(hi) - a.x;
+  return ivec2(dlo * dlo + d2 <= R2 ? lo : lo + 1, dhi * dhi + d2 <= R2 ? hi + 1 : hi);
+}
+
 // The parts are used from this radius up (below it the core rectangle may hold no lattice point) to an outer reach
 // of kMaxPartsReach (the core's area stays under 2^16, so its count is exact from the 16-bit 2-D sums), as
 // engine/fitness/simd/disk_parts-inl.h.
@@ -199,21 +213,22 @@ int count_parts(ivec2 size, uvec3 bases, float cx, float cy, float R2, float rea
                         max(c0 - int(ceil(cx - bound)), int(floor(cx + bound)) - c1));
   const uint row_stride = uint(size.x + 1), column_stride = uint(size.x);
   int inside = 0, lattice = 0;
+  const vec3 along_x = vec3(cx, cx - 0.5, cx + 0.5), along_y = vec3(cy, cy - 0.5, cy + 0.5);
   for (int i = 0; i < steps; ++i) {
     // Lines past a part's last are further out, beyond the disk: their spans are empty and their lookups cancel.
     // The four parts' steps differ by at most one (each is bound - a rounded), so such a line stays in the line
     // of slack the caller leaves around the image.
     const int row_a = r0 - 1 - i, row_b = r1 + 1 + i, col_a = c0 - 1 - i, col_b = c1 + 1 + i;
     const float ya = float(row_a) - cy, yb = float(row_b) - cy, xa = float(col_a) - cx, xb = float(col_b) - cx;
-    const ivec2 cap_a = row_span(cx, ya * ya, R2), cap_b = row_span(cx, yb * yb, R2);
-    const ivec2 lens_a = row_span(cy, xa * xa, R2), lens_b = row_span(cy, xb * xb, R2);
-    // A cap [lo, hi] is [lo, end) with end >= lo: a row between two columns settles to hi < lo - 1.
-    const int ea_cap = max(cap_a.y + 1, cap_a.x), eb_cap = max(cap_b.y + 1, cap_b.x);
+    const ivec2 cap_a = parts_span(along_x, ya * ya, R2), cap_b = parts_span(along_x, yb * yb, R2);
+    const ivec2 lens_a = parts_span(along_y, xa * xa, R2), lens_b = parts_span(along_y, xb * xb, R2);
+    // An empty cap has end <= first.
+    const int ea_cap = max(cap_a.y, cap_a.x), eb_cap = max(cap_b.y, cap_b.x);
     const uint cap_a_row = bases.x + uint(row_a) * row_stride, cap_b_row = bases.x + uint(row_b) * row_stride;
     inside += int(prefix_at(cap_a_row + uint(ea_cap))) - int(prefix_at(cap_a_row + uint(cap_a.x)));
     inside += int(prefix_at(cap_b_row + uint(eb_cap))) - int(prefix_at(cap_b_row + uint(cap_b.x)));
-    const int la = clamp(lens_a.x, r0, r1 + 1), ea = clamp(lens_a.y + 1, la, r1 + 1);
-    const int lb = clamp(lens_b.x, r0, r1 + 1), eb = clamp(lens_b.y + 1, lb, r1 + 1);
+    const int la = clamp(lens_a.x, r0, r1 + 1), ea = clamp(lens_a.y, la, r1 + 1);
+    const int lb = clamp(lens_b.x, r0, r1 + 1), eb = clamp(lens_b.y, lb, r1 + 1);
     inside += int(prefix_at(bases.y + uint(ea) * column_stride + uint(col_a))) -
               int(prefix_at(bases.y + uint(la) * column_stride + uint(col_a)));
     inside += int(prefix_at(bases.y + uint(eb) * column_stride + uint(col_b))) -
