@@ -5,19 +5,26 @@ file(GLOB DUALEYE_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.comp)
 file(GLOB DUALEYE_SHADER_INCLUDES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.glsl)
 set(generated ${PROJECT_BINARY_DIR}/generated)
 set(DUALEYE_SHADER_HEADERS)
-foreach(shader IN LISTS DUALEYE_SHADERS)
-  get_filename_component(shader_name ${shader} NAME_WE)
-  set(header ${generated}/shaders/${shader_name}.spv.h)
+# One kernel: <name>.spv.h from `source`, with the preprocessor definitions that follow it.
+function(dualeye_shader name source)
+  set(header ${generated}/shaders/${name}.spv.h)
+  list(TRANSFORM ARGN PREPEND -D OUTPUT_VARIABLE defines)
   add_custom_command(
     OUTPUT ${header}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${generated}/shaders
-    COMMAND Vulkan::glslangValidator -V --target-env vulkan1.1 -I${CMAKE_CURRENT_SOURCE_DIR}
-            --vn ${shader_name}_spv -o ${header} ${shader}
-    DEPENDS ${shader} ${DUALEYE_SHADER_INCLUDES}
-    COMMENT "glslang: ${shader_name}.comp"
+    COMMAND Vulkan::glslangValidator -V --target-env vulkan1.1 -I${CMAKE_CURRENT_SOURCE_DIR} ${defines}
+            --vn ${name}_spv -o ${header} ${source}
+    DEPENDS ${source} ${DUALEYE_SHADER_INCLUDES}
+    COMMENT "glslang: ${name}"
     VERBATIM)
-  list(APPEND DUALEYE_SHADER_HEADERS ${header})
+  set(DUALEYE_SHADER_HEADERS ${DUALEYE_SHADER_HEADERS} ${header} PARENT_SCOPE)
+endfunction()
+foreach(shader IN LISTS DUALEYE_SHADERS)
+  get_filename_component(shader_name ${shader} NAME_WE)
+  dualeye_shader(${shader_name} ${shader})
 endforeach()
+# The fitness kernel reading its tables by texelFetch, for devices without r16ui storage texel buffers.
+dualeye_shader(fitness_sampled ${CMAKE_CURRENT_SOURCE_DIR}/fitness.comp DUALEYE_SAMPLED_TABLES)
 add_custom_target(dualeye_shader_headers DEPENDS ${DUALEYE_SHADER_HEADERS})
 add_library(dualeye_shaders INTERFACE)
 target_include_directories(dualeye_shaders INTERFACE ${generated})

@@ -271,6 +271,26 @@ TEST_F(VulkanAgainstReference, FastPipelineOnBothDiskPaths) {
   }
 }
 
+// The fitness of `poses` from one FitnessKernel built with `tables` memory and `reads`; storage: whether it read
+// the tables as a storage texel buffer.
+std::vector<float> kernel_fitness(const vk::VulkanContext& context, const sim::Scene& scene, const SegmentedImage& left,
+                                  const SegmentedImage& right, const std::vector<Transform>& poses, vk::Memory tables,
+                                  vk::TableReads reads, bool* storage = nullptr) {
+  vk::FitnessKernel kernel(context, scene.rig, scene.marker, FitnessParams{}, tables, reads);
+  if (storage != nullptr) *storage = kernel.reads_storage_texels();
+  kernel.set_frame(left, right);
+  vk::DeviceBuffer pose_buffer(context, poses.size() * vk::FitnessKernel::kPoseFloats * sizeof(float));
+  vk::DeviceBuffer fitness(context, poses.size() * sizeof(float));
+  vk::FitnessKernel::pack_poses(poses, pose_buffer.as<float>());
+  vk::CommandStream stream(context);
+  const VkCommandBuffer cmd = stream.begin();
+  kernel.record(cmd, pose_buffer, fitness, static_cast<std::uint32_t>(poses.size()));
+  vk::compute_barrier(cmd);
+  stream.submit_and_wait();
+  const std::span<const float> out = fitness.as<const float>();
+  return std::vector<float>(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(poses.size()));
+}
+
 // The staging path (what a discrete GPU without host-visible device-local memory takes), forced on this device:
 // tables copied from a staging buffer must score every pose exactly as tables written in place, and the truth
 // well (so that two kernels reading no tables at all could not agree by both scoring nothing).
@@ -279,22 +299,31 @@ TEST_F(VulkanAgainstReference, StagedTablesScoreAsTablesWrittenInPlace) {
   EXPECT_FALSE(vk::DeviceBuffer(context, 64, vk::Memory::kDeviceOnly).mapped());
   const std::vector<Transform> poses = perf::population_near(truth_, 1000, 5);
   const auto score = [&](vk::Memory tables) {
-    vk::FitnessKernel kernel(context, scene_.rig, scene_.marker, FitnessParams{}, tables);
-    kernel.set_frame(left_, right_);
-    vk::DeviceBuffer pose_buffer(context, poses.size() * vk::FitnessKernel::kPoseFloats * sizeof(float));
-    vk::DeviceBuffer fitness(context, poses.size() * sizeof(float));
-    vk::FitnessKernel::pack_poses(poses, pose_buffer.as<float>());
-    vk::CommandStream stream(context);
-    const VkCommandBuffer cmd = stream.begin();
-    kernel.record(cmd, pose_buffer, fitness, static_cast<std::uint32_t>(poses.size()));
-    vk::compute_barrier(cmd);
-    stream.submit_and_wait();
-    const std::span<const float> out = fitness.as<const float>();
-    return std::vector<float>(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(poses.size()));
+    return kernel_fitness(context, scene_, left_, right_, poses, tables, vk::TableReads::kStorageWhereSupported);
   };
   const std::vector<float> in_place = score(vk::Memory::kDeviceLocal), staged = score(vk::Memory::kDeviceOnly);
   EXPECT_GT(in_place.front(), 0.5f) << "the truth scores poorly: the tables were not read";
   for (std::size_t i = 0; i < poses.size(); ++i) EXPECT_EQ(staged[i], in_place[i]) << "pose " << i;
+}
+
+// The kernel for devices without r16ui storage texel buffers (texelFetch from a uniform texel buffer), forced on
+// lavapipe, which has them: it must score every pose exactly as the kernel reading storage texels does, on both
+// disk paths (poses near the truth and anywhere), and the truth well.
+TEST_F(VulkanAgainstReference, SampledTablesScoreAsStorageTables) {
+  const vk::VulkanContext context("");
+  std::vector<Transform> poses = perf::population_near(truth_, 1000, 6);
+  const std::vector<Transform> anywhere = perf::population_anywhere(1000, 7);
+  poses.insert(poses.end(), anywhere.begin(), anywhere.end());
+  bool storage = false, sampled_storage = true;
+  const std::vector<float> from_storage = kernel_fitness(context, scene_, left_, right_, poses,
+                                                         vk::Memory::kDeviceLocal, vk::TableReads::kStorageWhereSupported,
+                                                         &storage);
+  const std::vector<float> sampled = kernel_fitness(context, scene_, left_, right_, poses, vk::Memory::kDeviceLocal,
+                                                    vk::TableReads::kSampled, &sampled_storage);
+  EXPECT_FALSE(sampled_storage);
+  if (!storage) GTEST_SKIP() << "device '" << context.info().name << "' has no r16ui storage texel buffers";
+  EXPECT_GT(from_storage.front(), 0.5f) << "the truth scores poorly: the tables were not read";
+  for (std::size_t i = 0; i < poses.size(); ++i) EXPECT_EQ(sampled[i], from_storage[i]) << "pose " << i;
 }
 
 TEST(VulkanDevices, SelectedByIndexAndByNameIgnoringCase) {

@@ -167,10 +167,15 @@ VulkanContext::VulkanContext(const std::string& selector) {
     queue_info.queueFamilyIndex = static_cast<std::uint32_t>(family);
     queue_info.queueCount = 1;
     queue_info.pQueuePriorities = &priority;
+    VkPhysicalDeviceFeatures supported{}, enabled{};
+    vkGetPhysicalDeviceFeatures(physical_, &supported);
+    enabled.shaderStorageImageExtendedFormats = supported.shaderStorageImageExtendedFormats;
+    storage_image_extended_formats_ = supported.shaderStorageImageExtendedFormats == VK_TRUE;
     VkDeviceCreateInfo device_info{};
     device_info.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO;
     device_info.queueCreateInfoCount = 1;
     device_info.pQueueCreateInfos = &queue_info;
+    device_info.pEnabledFeatures = &enabled;
     check(vkCreateDevice(physical_, &device_info, nullptr, &device_), "vkCreateDevice");
     vkGetDeviceQueue(device_, queue_info.queueFamilyIndex, 0, &queue_);
 
@@ -209,13 +214,14 @@ std::uint32_t VulkanContext::memory_type(std::uint32_t type_bits, VkMemoryProper
   return static_cast<std::uint32_t>(type);
 }
 
-DeviceBuffer::DeviceBuffer(const VulkanContext& context, VkDeviceSize size, Memory memory)
+DeviceBuffer::DeviceBuffer(const VulkanContext& context, VkDeviceSize size, Memory memory,
+                           VkBufferUsageFlags texel_usage)
     : device_(context.device()), size_(size), id_(next_buffer_id++) {
   VkBufferCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO;
   info.size = std::max<VkDeviceSize>(size, 4);  // Vulkan forbids empty buffers
-  info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
-               VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+  info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
+               VK_BUFFER_USAGE_TRANSFER_DST_BIT | texel_usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   try {
     check(vkCreateBuffer(device_, &info, nullptr, &buffer_), "vkCreateBuffer");
@@ -271,8 +277,9 @@ DeviceBuffer& DeviceBuffer::operator=(DeviceBuffer&& other) noexcept {
   return *this;
 }
 
-TexelView::TexelView(const VulkanContext& context, const DeviceBuffer& buffer, VkFormat format)
-    : device_(context.device()) {
+TexelView::TexelView(const VulkanContext& context, const DeviceBuffer& buffer, VkFormat format,
+                     VkDescriptorType type)
+    : device_(context.device()), type_(type) {
   VkBufferViewCreateInfo info{};
   info.sType = VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO;
   info.buffer = buffer.handle();
@@ -413,7 +420,7 @@ void ComputePipeline::update_set(VkDescriptorSet set, std::span<const Binding> b
     writes[i].dstBinding = static_cast<std::uint32_t>(i);
     writes[i].descriptorCount = 1;
     writes[i].descriptorType = types_[i];
-    if (types_[i] == VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER) {
+    if (types_[i] == VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER || types_[i] == VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER) {
       writes[i].pTexelBufferView = &bindings[i].view;
     } else {
       writes[i].pBufferInfo = &infos[i];

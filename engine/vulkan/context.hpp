@@ -37,6 +37,8 @@ class VulkanContext {
   VkCommandPool command_pool() const { return pool_; }
   const VulkanDeviceInfo& info() const { return info_; }
   const VkPhysicalDeviceLimits& limits() const { return limits_; }
+  // Whether shaders may name the extended storage formats (r16ui among them): enabled wherever the device has it.
+  bool storage_image_extended_formats() const { return storage_image_extended_formats_; }
   // A memory type with all of `flags` among `type_bits`; throws VulkanUnavailable when there is none.
   std::uint32_t memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags flags) const;
   // The same, or -1 when there is none.
@@ -51,6 +53,7 @@ class VulkanContext {
   VulkanDeviceInfo info_;
   VkPhysicalDeviceLimits limits_{};
   VkPhysicalDeviceMemoryProperties memory_{};
+  bool storage_image_extended_formats_ = false;
 };
 
 // Where a DeviceBuffer's memory lives. kHostVisible: host-visible and coherent, mapped for the buffer's whole life:
@@ -61,10 +64,12 @@ class VulkanContext {
 // run the staging path this way).
 enum class Memory { kHostVisible, kDeviceLocal, kDeviceOnly };
 
-// A buffer for storage, uniform texel and transfer use, in the memory asked for.
+// A buffer for storage and transfer use, in the memory asked for; texel_usage adds the texel-buffer usages its views
+// need (a view's format must support every texel usage of its buffer).
 class DeviceBuffer {
  public:
-  DeviceBuffer(const VulkanContext& context, VkDeviceSize size, Memory memory = Memory::kHostVisible);
+  DeviceBuffer(const VulkanContext& context, VkDeviceSize size, Memory memory = Memory::kHostVisible,
+               VkBufferUsageFlags texel_usage = 0);
   ~DeviceBuffer();
   DeviceBuffer(DeviceBuffer&& other) noexcept;
   DeviceBuffer& operator=(DeviceBuffer&& other) noexcept;
@@ -94,25 +99,29 @@ class DeviceBuffer {
   std::uint64_t id_ = 0;
 };
 
-// A view of a DeviceBuffer as a uniform texel buffer (GLSL samplerBuffer / usamplerBuffer), for tables read at
-// scattered places: lavapipe gathers texel fetches as vectors, where it loads storage buffers lane by lane.
+// A view of a DeviceBuffer as a texel buffer, for tables read at scattered places: type is
+// VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER (GLSL usamplerBuffer, texelFetch) or VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER
+// (uimageBuffer, imageLoad). Lavapipe loads either lane by lane, but inline only for the storage kind (a texel fetch
+// calls a sampling function), where a storage buffer would cost a loop with a branch per lane.
 class TexelView {
  public:
-  TexelView(const VulkanContext& context, const DeviceBuffer& buffer, VkFormat format);
+  TexelView(const VulkanContext& context, const DeviceBuffer& buffer, VkFormat format, VkDescriptorType type);
   ~TexelView();
   TexelView(const TexelView&) = delete;
   TexelView& operator=(const TexelView&) = delete;
   VkBufferView handle() const { return view_; }
+  VkDescriptorType type() const { return type_; }
 
  private:
   VkDevice device_ = VK_NULL_HANDLE;
   VkBufferView view_ = VK_NULL_HANDLE;
+  VkDescriptorType type_;
 };
 
 // What one binding of a descriptor set points at: a whole storage buffer or a texel view.
 struct Binding {
   Binding(const DeviceBuffer* buffer) : type(VK_DESCRIPTOR_TYPE_STORAGE_BUFFER), buffer(buffer->handle()) {}
-  Binding(const TexelView* view) : type(VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER), view(view->handle()) {}
+  Binding(const TexelView* view) : type(view->type()), view(view->handle()) {}
   VkDescriptorType type;
   VkBuffer buffer = VK_NULL_HANDLE;
   VkBufferView view = VK_NULL_HANDLE;
@@ -126,7 +135,7 @@ class ComputePipeline {
   // Every binding a storage buffer.
   ComputePipeline(const VulkanContext& context, std::span<const std::uint32_t> spirv, std::uint32_t bindings,
                   std::uint32_t push_constant_bytes, std::uint32_t max_sets = 4);
-  // Binding i of type types[i] (storage buffers and uniform texel buffers); specialization constant i (4 bytes:
+  // Binding i of type types[i] (storage buffers, uniform and storage texel buffers); specialization constant i (4 bytes:
   // an int, a float's bits or a bool as 0/1) is specialization[i], the shader's defaults past its end.
   ComputePipeline(const VulkanContext& context, std::span<const std::uint32_t> spirv,
                   std::span<const VkDescriptorType> types, std::uint32_t push_constant_bytes,

@@ -10,6 +10,7 @@
 #include "engine/fitness/class_tables.hpp"
 #include "engine/geometry/camera_model.hpp"
 #include "shaders/fitness.spv.h"
+#include "shaders/fitness_sampled.spv.h"
 
 namespace dualeye::vk {
 namespace {
@@ -38,10 +39,29 @@ struct Push {
 
 constexpr std::uint32_t kPosesPerGroup = 64;  // local_size_x of fitness.comp: one invocation per pose
 constexpr VkFormat kTableFormat = VK_FORMAT_R16_UINT;
+constexpr int kTablesBinding = 1;
+
+// Whether the tables are read as a storage texel buffer: the shader's r16ui needs the extended storage formats.
+bool storage_tables(const VulkanContext& context, TableReads reads) {
+  if (reads == TableReads::kSampled || !context.storage_image_extended_formats()) return false;
+  VkFormatProperties format;
+  vkGetPhysicalDeviceFormatProperties(context.physical_device(), kTableFormat, &format);
+  return (format.bufferFeatures & VK_FORMAT_FEATURE_STORAGE_TEXEL_BUFFER_BIT) != 0;
+}
+
 // Bindings of fitness.comp: params, tables, poses, fitness, trace.
-constexpr VkDescriptorType kBindingTypes[] = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER,
-                                              VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                                              VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
+std::array<VkDescriptorType, 5> binding_types(bool storage_tables) {
+  std::array<VkDescriptorType, 5> types;
+  types.fill(VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+  types[kTablesBinding] =
+      storage_tables ? VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER : VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+  return types;
+}
+
+std::span<const std::uint32_t> fitness_spirv(bool storage_tables) {
+  if (storage_tables) return fitness_spv;
+  return fitness_sampled_spv;
+}
 constexpr int kMaxTableWidth = 0xffff;  // a prefix count never exceeds the width; the tables hold 16 bits
 
 int table_classes(const Marker& marker) {
@@ -62,7 +82,7 @@ std::size_t camera_entries(const CameraIntrinsics& in, int classes) {
   return class_tables_layout(in.width_px, in.height_px, classes).size;
 }
 
-VkDeviceSize table_bytes(const VulkanContext& context, const StereoRig& rig, const Marker& marker) {
+VkDeviceSize table_bytes(const VulkanContext& context, const StereoRig& rig, const Marker& marker, bool storage) {
   const int classes = table_classes(marker);
   for (const CameraIntrinsics* in : {&rig.left, &rig.right}) {
     if (in->width_px > kMaxTableWidth) {
@@ -71,7 +91,7 @@ VkDeviceSize table_bytes(const VulkanContext& context, const StereoRig& rig, con
   }
   VkFormatProperties format;
   vkGetPhysicalDeviceFormatProperties(context.physical_device(), kTableFormat, &format);
-  if (!(format.bufferFeatures & VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT)) {
+  if (!storage && !(format.bufferFeatures & VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT)) {
     throw VulkanUnavailable("device '" + context.info().name + "' cannot read R16_UINT texel buffers");
   }
   const std::size_t entries = camera_entries(rig.left, classes) + camera_entries(rig.right, classes);
@@ -149,20 +169,23 @@ Specialization specialization(const StereoRig& rig, const Marker& marker, const 
 }  // namespace
 
 FitnessKernel::FitnessKernel(const VulkanContext& context, const StereoRig& rig, const Marker& marker,
-                             const FitnessParams& params, Memory tables)
+                             const FitnessParams& params, Memory tables, TableReads reads)
     : context_(context),
       spheres_(marker.spheres.size()),
       table_classes_(table_classes(marker)),
       width_{rig.left.width_px, rig.right.width_px},
       height_{rig.left.height_px, rig.right.height_px},
       table_offset_{0, camera_entries(rig.left, table_classes(marker))},
+      storage_tables_(storage_tables(context, reads)),
+      binding_types_(binding_types(storage_tables_)),
       params_(context, params_bytes(marker)),
-      pipeline_(context, fitness_spv, kBindingTypes, sizeof(Push), kRecordsPerSubmission,
+      pipeline_(context, fitness_spirv(storage_tables_), binding_types_, sizeof(Push), kRecordsPerSubmission,
                 specialization(rig, marker, params, false)),
       trace_specialization_(specialization(rig, marker, params, true)),
-      tables_(context, table_bytes(context, rig, marker), tables),
+      tables_(context, table_bytes(context, rig, marker, storage_tables_), tables,
+              storage_tables_ ? VK_BUFFER_USAGE_STORAGE_TEXEL_BUFFER_BIT : VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT),
       no_trace_(context, 4),
-      tables_view_(context, tables_, kTableFormat) {
+      tables_view_(context, tables_, kTableFormat, binding_types_[kTablesBinding]) {
   write_params(params_, rig, marker);
   if (!tables_.mapped()) staging_.emplace(context, tables_.size());
   for (std::uint32_t i = 0; i < kRecordsPerSubmission; ++i) {
@@ -214,7 +237,8 @@ void FitnessKernel::record(VkCommandBuffer cmd, const DeviceBuffer& poses, const
   // The trace variant is compiled on first use: most backends never trace. Its bindings are defined as the
   // evaluation pipeline's, so the sets made from that one's layout are compatible with it.
   if (trace != nullptr && !trace_pipeline_) {
-    trace_pipeline_.emplace(context_, fitness_spv, kBindingTypes, sizeof(Push), 1, trace_specialization_);
+    trace_pipeline_.emplace(context_, fitness_spirv(storage_tables_), binding_types_, sizeof(Push), 1,
+                            trace_specialization_);
   }
   const ComputePipeline& pipeline = trace != nullptr ? *trace_pipeline_ : pipeline_;
   const std::uint32_t max_groups = context_.limits().maxComputeWorkGroupCount[0];

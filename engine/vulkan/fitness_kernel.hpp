@@ -21,6 +21,12 @@
 
 namespace dualeye::vk {
 
+// How the kernel reads the frame's tables. kStorageWhereSupported: as a storage texel buffer (imageLoad) where the
+// device can, which lavapipe compiles inline where a texel fetch calls a sampling function per lookup (a quarter
+// more evaluations a second); else, and with kSampled, as a uniform texel buffer (texelFetch), which every device
+// can.
+enum class TableReads { kStorageWhereSupported, kSampled };
+
 class FitnessKernel {
  public:
   // Poses on the device: T_cam_marker (left camera) as 7 floats, quaternion x y z w then translation in mm.
@@ -38,7 +44,8 @@ class FitnessKernel {
   // The tables live in `tables` memory (Memory::kDeviceLocal: written in place where the host can map it, else
   // through a staging buffer; Memory::kDeviceOnly always stages).
   FitnessKernel(const VulkanContext& context, const StereoRig& rig, const Marker& marker,
-                const FitnessParams& params, Memory tables = Memory::kDeviceLocal);
+                const FitnessParams& params, Memory tables = Memory::kDeviceLocal,
+                TableReads reads = TableReads::kStorageWhereSupported);
 
   // Uploads both frames' tables, once: in place, or where the tables are not mapped into the staging buffer,
   // which the next record() copies to the tables before its dispatches. They must match the calibrated sizes
@@ -55,6 +62,8 @@ class FitnessKernel {
   static constexpr std::size_t kSpecializationConstants = 11;
 
   std::size_t spheres() const { return spheres_; }
+  // Whether the tables are read as a storage texel buffer (TableReads).
+  bool reads_storage_texels() const { return storage_tables_; }
   static void pack_poses(std::span<const Transform> T_cam_marker, std::span<float> out);
   static SphereTrace unpack_trace(const std::uint32_t* words);
 
@@ -64,6 +73,8 @@ class FitnessKernel {
   int table_classes_ = 0;
   int width_[2] = {}, height_[2] = {};
   std::size_t table_offset_[2] = {};  // 16-bit entries
+  bool storage_tables_;
+  std::array<VkDescriptorType, 5> binding_types_;
   DeviceBuffer params_;
   ComputePipeline pipeline_;
   std::array<std::uint32_t, kSpecializationConstants> trace_specialization_;
