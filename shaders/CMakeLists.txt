@@ -23,8 +23,12 @@ foreach(shader IN LISTS DUALEYE_SHADERS)
   get_filename_component(shader_name ${shader} NAME_WE)
   dualeye_shader(${shader_name} ${shader})
 endforeach()
-# The fitness kernel reading its tables by texelFetch, for devices without r16ui storage texel buffers.
+# The fitness kernel reading its tables by texelFetch, for devices without r16ui storage texel buffers; and built
+# for markers of 2, 3 and 4 spheres, its circles unrolled.
 dualeye_shader(fitness_sampled ${CMAKE_CURRENT_SOURCE_DIR}/fitness.comp DUALEYE_SAMPLED_TABLES)
+foreach(spheres 2 3 4)
+  dualeye_shader(fitness_${spheres}_spheres ${CMAKE_CURRENT_SOURCE_DIR}/fitness.comp DUALEYE_SPHERES=${spheres})
+endforeach()
 add_custom_target(dualeye_shader_headers DEPENDS ${DUALEYE_SHADER_HEADERS})
 add_library(dualeye_shaders INTERFACE)
 target_include_directories(dualeye_shaders INTERFACE ${generated})

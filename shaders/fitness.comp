@@ -77,10 +77,24 @@ float circle_score(uint pose, Pose T, int cam, int sphere) {
 }
 
 // The mean score of the camera's spheres. Called with a constant camera, so that its parameters are read at a
-// constant index: lavapipe loads those once for all lanes, a varying index lane by lane.
+// constant index: lavapipe loads those once for all lanes, a varying index lane by lane. Built with
+// DUALEYE_SPHERES (2, 3 or 4: the marker's sphere count, engine/vulkan/fitness_kernel.cpp picks the build), the
+// circles are scored one after the other with no loop around them, which lavapipe runs ≈ 1.25 times as fast
+// (docs/performance.md); the loop serves any other count. Either way in the reference's order.
 float camera_fitness(uint pose, Pose T, const int cam) {
   float sum = 0;
+#ifdef DUALEYE_SPHERES
+  sum += circle_score(pose, T, cam, 0);
+  sum += circle_score(pose, T, cam, 1);
+#if DUALEYE_SPHERES > 2
+  sum += circle_score(pose, T, cam, 2);
+#endif
+#if DUALEYE_SPHERES > 3
+  sum += circle_score(pose, T, cam, 3);
+#endif
+#else
   for (int s = 0; s < num_spheres; ++s) sum += circle_score(pose, T, cam, s);
+#endif
   return sum / float(num_spheres);
 }
 

@@ -82,19 +82,23 @@ struct Agreement {
 class VulkanAgainstReference : public ::testing::Test {
  protected:
 
-  // Runs the comparison for one population on `rig` (the rendered frames serve any rig of their size).
+  // Runs the comparison for one population on `rig` and `marker` (the rendered frames serve any rig of their size,
+  // and any marker whose classes they were segmented for).
   Agreement compare(const StereoRig& rig, const std::vector<Transform>& poses) {
+    return compare(rig, scene_.marker, poses);
+  }
+  Agreement compare(const StereoRig& rig, const Marker& marker, const std::vector<Transform>& poses) {
     Agreement a;
-    std::unique_ptr<VulkanBackend> vulkan = make_vulkan(rig, scene_.marker, "");
+    std::unique_ptr<VulkanBackend> vulkan = make_vulkan(rig, marker, "");
     if (!vulkan) return a;
-    ReferenceBackend reference(rig, scene_.marker, FitnessParams{});
+    ReferenceBackend reference(rig, marker, FitnessParams{});
     reference.set_frame(left_, right_);
     vulkan->set_frame(left_, right_);
     std::vector<double> fitness(poses.size());
     vulkan->evaluate(poses, fitness);
     const PoseTraces traces = vulkan->trace(poses);
     const CameraModel cameras[2] = {CameraModel(rig.left), CameraModel(rig.right)};
-    const std::size_t n = scene_.marker.spheres.size();
+    const std::size_t n = marker.spheres.size();
     const double ring = FitnessParams{}.ring_scale;
     for (std::size_t p = 0; p < poses.size(); ++p) {
       const PoseFitness ref = reference.evaluate_detail(poses[p]);
@@ -106,9 +110,9 @@ class VulkanAgainstReference : public ::testing::Test {
           const SphereSilhouette& rs = ref.silhouettes[cam][s];
           const SphereTrace& t = traces[(p * 2 + cam) * n + s];
           if (rs.visible != t.visible) {
-            Eigen::Vector3d C = poses[p].apply(scene_.marker.spheres[s].center_marker_mm);
+            Eigen::Vector3d C = poses[p].apply(marker.spheres[s].center_marker_mm);
             if (cam == 1) C = rig.T_right_left.apply(C);
-            const double margin = visibility_margin(cameras[cam], C, 0.5 * scene_.marker.spheres[s].diameter_mm,
+            const double margin = visibility_margin(cameras[cam], C, 0.5 * marker.spheres[s].diameter_mm,
                                                     rs.ellipse_norm);
             EXPECT_LT(margin, kVisibilityMargin) << "pose " << p << " camera " << cam << " sphere " << s
                                                  << ": reference visible " << rs.visible;
@@ -204,6 +208,26 @@ TEST_F(VulkanAgainstReference, FullLensModel) {
   print("full lens model, uniform", uniform);
   Agreement total = near;
   expect_agreement(total += uniform);
+}
+
+// The kernel is built unrolled for markers of 2, 3 and 4 spheres and with a loop for other counts
+// (shaders/fitness.comp): each build must agree with the reference. Markers cut from the scene's (its first two
+// spheres) and grown from it (copies of its spheres moved 40 mm along x, in the same classes), on the rendered
+// frames.
+TEST_F(VulkanAgainstReference, EveryBuildOfTheKernelBySphereCount) {
+  const std::vector<Transform> near = perf::population_near(truth_, 500, 8);
+  for (const std::size_t count : {2u, 4u, 5u}) {
+    Marker marker = scene_.marker;
+    marker.spheres.resize(std::min(count, marker.spheres.size()));
+    for (std::size_t i = 0; marker.spheres.size() < count; ++i) {
+      Sphere copy = scene_.marker.spheres[i];
+      copy.center_marker_mm.x() += 40.0;
+      marker.spheres.push_back(copy);
+    }
+    const Agreement a = compare(scene_.rig, marker, near);
+    print(std::to_string(count) + " spheres", a);
+    expect_agreement(a);
+  }
 }
 
 // The evaluation pipeline counts a disk inside the image in parts (core rectangle, caps, lenses) and every other

@@ -10,6 +10,9 @@
 #include "engine/fitness/class_tables.hpp"
 #include "engine/geometry/camera_model.hpp"
 #include "shaders/fitness.spv.h"
+#include "shaders/fitness_2_spheres.spv.h"
+#include "shaders/fitness_3_spheres.spv.h"
+#include "shaders/fitness_4_spheres.spv.h"
 #include "shaders/fitness_sampled.spv.h"
 
 namespace dualeye::vk {
@@ -58,9 +61,19 @@ std::array<VkDescriptorType, 5> binding_types(bool storage_tables) {
   return types;
 }
 
-std::span<const std::uint32_t> fitness_spirv(bool storage_tables) {
-  if (storage_tables) return fitness_spv;
-  return fitness_sampled_spv;
+// The kernel's build for the way it reads the tables and the marker's sphere count (shaders/CMakeLists.txt).
+std::span<const std::uint32_t> fitness_spirv(bool storage_tables, std::size_t spheres) {
+  if (!storage_tables) return fitness_sampled_spv;
+  switch (spheres) {
+    case 2:
+      return fitness_2_spheres_spv;
+    case 3:
+      return fitness_3_spheres_spv;
+    case 4:
+      return fitness_4_spheres_spv;
+    default:
+      return fitness_spv;
+  }
 }
 constexpr int kMaxTableWidth = 0xffff;  // a prefix count never exceeds the width; the tables hold 16 bits
 
@@ -179,7 +192,7 @@ FitnessKernel::FitnessKernel(const VulkanContext& context, const StereoRig& rig,
       storage_tables_(storage_tables(context, reads)),
       binding_types_(binding_types(storage_tables_)),
       params_(context, params_bytes(marker)),
-      pipeline_(context, fitness_spirv(storage_tables_), binding_types_, sizeof(Push), kRecordsPerSubmission,
+      pipeline_(context, fitness_spirv(storage_tables_, spheres_), binding_types_, sizeof(Push), kRecordsPerSubmission,
                 specialization(rig, marker, params, false)),
       trace_specialization_(specialization(rig, marker, params, true)),
       tables_(context, table_bytes(context, rig, marker, storage_tables_), tables,
@@ -237,7 +250,7 @@ void FitnessKernel::record(VkCommandBuffer cmd, const DeviceBuffer& poses, const
   // The trace variant is compiled on first use: most backends never trace. Its bindings are defined as the
   // evaluation pipeline's, so the sets made from that one's layout are compatible with it.
   if (trace != nullptr && !trace_pipeline_) {
-    trace_pipeline_.emplace(context_, fitness_spirv(storage_tables_), binding_types_, sizeof(Push), 1,
+    trace_pipeline_.emplace(context_, fitness_spirv(storage_tables_, spheres_), binding_types_, sizeof(Push), 1,
                             trace_specialization_);
   }
   const ComputePipeline& pipeline = trace != nullptr ? *trace_pipeline_ : pipeline_;
