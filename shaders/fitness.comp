@@ -79,7 +79,7 @@ float circle_score(uint pose, Pose T, int cam, int sphere) {
 // The mean score of the camera's spheres. Called with a constant camera, so that its parameters are read at a
 // constant index: lavapipe loads those once for all lanes, a varying index lane by lane. Built with
 // DUALEYE_SPHERES (2, 3 or 4: the marker's sphere count, engine/vulkan/fitness_kernel.cpp picks the build), the
-// circles are scored one after the other with no loop around them, which lavapipe runs ≈ 1.25 times as fast
+// circles are scored one after the other with no loop around them, which lavapipe runs ≈ 1.3 times as fast
 // (docs/performance.md); the loop serves any other count. Either way in the reference's order.
 float camera_fitness(uint pose, Pose T, const int cam) {
   float sum = 0;

@@ -339,11 +339,11 @@ TEST_F(VulkanAgainstReference, SampledTablesScoreAsStorageTables) {
   const std::vector<Transform> anywhere = perf::population_anywhere(1000, 7);
   poses.insert(poses.end(), anywhere.begin(), anywhere.end());
   bool storage = false, sampled_storage = true;
-  const std::vector<float> from_storage = kernel_fitness(context, scene_, left_, right_, poses,
-                                                         vk::Memory::kDeviceLocal, vk::TableReads::kStorageWhereSupported,
-                                                         &storage);
-  const std::vector<float> sampled = kernel_fitness(context, scene_, left_, right_, poses, vk::Memory::kDeviceLocal,
-                                                    vk::TableReads::kSampled, &sampled_storage);
+  const auto score = [&](vk::TableReads reads, bool* storage_used) {
+    return kernel_fitness(context, scene_, left_, right_, poses, vk::Memory::kDeviceLocal, reads, storage_used);
+  };
+  const std::vector<float> from_storage = score(vk::TableReads::kStorageWhereSupported, &storage);
+  const std::vector<float> sampled = score(vk::TableReads::kSampled, &sampled_storage);
   EXPECT_FALSE(sampled_storage);
   if (!storage) GTEST_SKIP() << "device '" << context.info().name << "' has no r16ui storage texel buffers";
   EXPECT_GT(from_storage.front(), 0.5f) << "the truth scores poorly: the tables were not read";

@@ -135,8 +135,8 @@ class ComputePipeline {
   // Every binding a storage buffer.
   ComputePipeline(const VulkanContext& context, std::span<const std::uint32_t> spirv, std::uint32_t bindings,
                   std::uint32_t push_constant_bytes, std::uint32_t max_sets = 4);
-  // Binding i of type types[i] (storage buffers, uniform and storage texel buffers); specialization constant i (4 bytes:
-  // an int, a float's bits or a bool as 0/1) is specialization[i], the shader's defaults past its end.
+  // Binding i of type types[i] (storage buffers, uniform and storage texel buffers); specialization constant i
+  // (4 bytes: an int, a float's bits or a bool as 0/1) is specialization[i], the shader's defaults past its end.
   ComputePipeline(const VulkanContext& context, std::span<const std::uint32_t> spirv,
                   std::span<const VkDescriptorType> types, std::uint32_t push_constant_bytes,
                   std::uint32_t max_sets = 4, std::span<const std::uint32_t> specialization = {});

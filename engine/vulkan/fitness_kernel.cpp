@@ -75,6 +75,7 @@ std::span<const std::uint32_t> fitness_spirv(bool storage_tables, std::size_t sp
       return fitness_spv;
   }
 }
+
 constexpr int kMaxTableWidth = 0xffff;  // a prefix count never exceeds the width; the tables hold 16 bits
 
 int table_classes(const Marker& marker) {
