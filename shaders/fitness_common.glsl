@@ -70,8 +70,9 @@ layout(std430, binding = 0) readonly buffer Params {
 
 // The class tables as 16-bit texels (a row's count never exceeds the width, which the host keeps below 2^16): half
 // the memory of int32 tables. Read from a storage texel buffer where the device has r16ui storage (lavapipe compiles
-// imageLoad inline, where it calls a sampling function for each texelFetch), else (fitness_sampled.comp) from a
-// uniform texel buffer; a storage buffer would cost lavapipe a loop with a branch per lane.
+// imageLoad inline, where it calls a sampling function for each texelFetch), else from a uniform texel buffer (the
+// fitness_sampled build, with DUALEYE_SAMPLED_TABLES); a storage buffer would cost lavapipe a loop with a branch
+// per lane.
 #ifdef DUALEYE_SAMPLED_TABLES
 layout(binding = 1) uniform usamplerBuffer tables;
 uint prefix_at(uint entry) { return texelFetch(tables, int(entry)).r; }
