@@ -28,6 +28,14 @@ colors:
   red:   {hue_deg: [340, 20], sat_min: 0.35, val_min: 0.15}
 )";
 
+// The contract example with more lines after it (appended rather than `std::string + literal`, on which GCC 12 at
+// -O3 warns of a memcpy out of bounds that cannot happen).
+std::string contract_marker_and(const char* more) {
+  std::string text = kContractMarker;
+  text.append(more);
+  return text;
+}
+
 class MarkerFile : public test::LoaderTest<&load_marker> {
  protected:
   MarkerFile() : LoaderTest("io-marker", "marker.yml") {}
@@ -104,8 +112,8 @@ TEST_F(MarkerFile, UnknownKeysAreErrors) {
   EXPECT_EQ(error("spheres:\n  - {color: red, diameter_mm: 40, center_mm: [0, 0, 0], radius_mm: 20}\n"
                   "  - {color: blue, diameter_mm: 40, center_mm: [60, 0, 0]}\n"),
             "spheres[0].radius_mm: unknown key");
-  EXPECT_EQ(error(std::string(kContractMarker) + "colour: red\n"), "colour: unknown key");
-  EXPECT_EQ(error(std::string(kContractMarker) + "  blue: {hue_deg: [190, 260], sat_min: 0.3, value_min: 0.1}\n"),
+  EXPECT_EQ(error(contract_marker_and("colour: red\n")), "colour: unknown key");
+  EXPECT_EQ(error(contract_marker_and("  blue: {hue_deg: [190, 260], sat_min: 0.3, value_min: 0.1}\n")),
             "colors.blue.value_min: unknown key");
 }
 
@@ -118,9 +126,9 @@ TEST_F(MarkerFile, BadValuesAreNamed) {
             "spheres[0].diameter_mm: expected a number, got 'big'");
   EXPECT_EQ(error("spheres:\n  - {color: red, diameter_mm: 40, center_mm: [0, 0, 0]}\n"),
             "spheres: expected two or more spheres, got 1");
-  EXPECT_EQ(error(std::string(kContractMarker) + "  blue: {hue_deg: [190, 400], sat_min: 0.3, val_min: 0.1}\n"),
+  EXPECT_EQ(error(contract_marker_and("  blue: {hue_deg: [190, 400], sat_min: 0.3, val_min: 0.1}\n")),
             "colors.blue.hue_deg[1]: must be in [0, 360], got 400");
-  EXPECT_EQ(error(std::string(kContractMarker) + "  blue: {hue_deg: [190, 260], sat_min: 1.5, val_min: 0.1}\n"),
+  EXPECT_EQ(error(contract_marker_and("  blue: {hue_deg: [190, 260], sat_min: 1.5, val_min: 0.1}\n")),
             "colors.blue.sat_min: must be in [0, 1], got 1.5");
 }
 

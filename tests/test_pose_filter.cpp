@@ -55,7 +55,7 @@ TEST(PoseFilter, AJumpOrALossRestartsItAtTheMeasurement) {
   PoseFilter filter(FilterParams{});
   for (int f = 0; f < 30; ++f) filter.update(at({0, 0, 650}), true, kDt);
   EXPECT_EQ(filter.update(at({100, 0, 650}), true, kDt).translation_mm, Eigen::Vector3d(100, 0, 650));
-  EXPECT_EQ(filter.update(at({100, 0, 650}, 40), true, kDt).rotation.coeffs(), at({}, 40).rotation.coeffs());
+  EXPECT_EQ(filter.update(at({100, 0, 650}, 40), true, kDt).rotation.coeffs(), at({0, 0, 0}, 40).rotation.coeffs());
   const Transform lost = at({-50, 0, 900});
   EXPECT_EQ(filter.update(lost, false, kDt).translation_mm, lost.translation_mm);
   // After a loss the next detection starts it afresh rather than blending with the lost pose.
@@ -66,7 +66,7 @@ TEST(PoseFilter, SmoothsRotationTowardsTheMeasurementBySlerp) {
   PoseFilter filter(FilterParams{});
   filter.update(at({0, 0, 650}, 0), true, kDt);
   const Transform out = filter.update(at({0, 0, 650}, 10), true, kDt);
-  EXPECT_NEAR(rotation_angle_deg(out.rotation, at({}, 0).rotation), 5.0, 1e-9);  // rotation_alpha 0.5
+  EXPECT_NEAR(rotation_angle_deg(out.rotation, at({0, 0, 0}, 0).rotation), 5.0, 1e-9);  // rotation_alpha 0.5
 }
 
 TEST(PoseFilter, OutOfRangeParametersAreErrorsNamingTheKey) {

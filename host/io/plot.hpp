@@ -18,7 +18,7 @@ struct PlotSeries {
 struct PlotPanel {
   std::string title;    // e.g. "y error (mm)"
   std::vector<PlotSeries> series;
-  std::vector<double> guides;  // horizontal dashed lines (e.g. +-20 mm tolerance, the 0.6 threshold)
+  std::vector<double> guides = {};  // horizontal dashed lines (e.g. +-20 mm tolerance, the 0.6 threshold)
   // y range; when lo >= hi the range is the data's, padded, and always includes the guides
   double y_lo = 0, y_hi = 0;
 };

@@ -22,7 +22,7 @@ struct RenderScenario {
   std::function<Transform(double time_s)> T_cam_marker;  // the truth at each frame time
   // Panels in front of the marker at each frame time, in the left camera frame (StereoRenderer::render's
   // occluders); empty: none.
-  std::function<std::vector<Panel>(double time_s, const Transform& T_cam_marker)> occluders_cam;
+  std::function<std::vector<Panel>(double time_s, const Transform& T_cam_marker)> occluders_cam = {};
 };
 
 // Built-in scenarios; the first is the default.

@@ -24,8 +24,9 @@ ImageViewBGR view_of(const py::array& image, const char* name) {
   if (!image.dtype().is(py::dtype::of<std::uint8_t>()) || !packed_rows) {
     std::string shape, strides;
     for (py::ssize_t d = 0; d < image.ndim(); ++d) {
-      shape += (d ? ", " : "") + std::to_string(image.shape(d));
-      strides += (d ? ", " : "") + std::to_string(image.strides(d));
+      if (d) shape += ", ", strides += ", ";
+      shape += std::to_string(image.shape(d));
+      strides += std::to_string(image.strides(d));
     }
     throw py::value_error(std::string(name) +
                           ": must be a uint8 numpy array (height, width, 3), BGR, rows top to bottom and each row's "

@@ -282,7 +282,8 @@ inline void CountByParts(const KernelCamera& cam, int class_index, V cx, V cy, V
       outer_lenses.Step(i, unused_area, outer_lookups, slot + 2);
     }
   }
-  std::uint32_t disk_sums[kMaxLanes], outer_sums[kMaxLanes];
+  // outer_sums is read only where ring[j] != 0, which implies any_ring; zeroed as GCC cannot see that.
+  std::uint32_t disk_sums[kMaxLanes], outer_sums[kMaxLanes] = {};
   disk_lookups.Sum(cam.table, static_cast<std::size_t>(4 * disk_steps), disk_sums);
   if (any_ring) outer_lookups.Sum(cam.table, static_cast<std::size_t>(4 * outer_steps), outer_sums);
   // The core rectangles, from the 2-D sums modulo 2^16: exact below kMaxPartsReach.
