@@ -52,12 +52,15 @@ bool storage_tables(const VulkanContext& context, TableReads reads) {
   return (format.bufferFeatures & VK_FORMAT_FEATURE_STORAGE_TEXEL_BUFFER_BIT) != 0;
 }
 
+VkDescriptorType tables_type(bool storage_tables) {
+  return storage_tables ? VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER : VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+}
+
 // Bindings of fitness.comp: params, tables, poses, fitness, trace.
 std::array<VkDescriptorType, 5> binding_types(bool storage_tables) {
   std::array<VkDescriptorType, 5> types;
   types.fill(VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
-  types[kTablesBinding] =
-      storage_tables ? VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER : VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+  types[kTablesBinding] = tables_type(storage_tables);
   return types;
 }
 
@@ -191,15 +194,14 @@ FitnessKernel::FitnessKernel(const VulkanContext& context, const StereoRig& rig,
       height_{rig.left.height_px, rig.right.height_px},
       table_offset_{0, camera_entries(rig.left, table_classes(marker))},
       storage_tables_(storage_tables(context, reads)),
-      binding_types_(binding_types(storage_tables_)),
       params_(context, params_bytes(marker)),
-      pipeline_(context, fitness_spirv(storage_tables_, spheres_), binding_types_, sizeof(Push), kRecordsPerSubmission,
-                specialization(rig, marker, params, false)),
+      pipeline_(context, fitness_spirv(storage_tables_, spheres_), binding_types(storage_tables_), sizeof(Push),
+                kRecordsPerSubmission, specialization(rig, marker, params, false)),
       trace_specialization_(specialization(rig, marker, params, true)),
       tables_(context, table_bytes(context, rig, marker, storage_tables_), tables,
               storage_tables_ ? VK_BUFFER_USAGE_STORAGE_TEXEL_BUFFER_BIT : VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT),
       no_trace_(context, 4),
-      tables_view_(context, tables_, kTableFormat, binding_types_[kTablesBinding]) {
+      tables_view_(context, tables_, kTableFormat, tables_type(storage_tables_)) {
   write_params(params_, rig, marker);
   if (!tables_.mapped()) staging_.emplace(context, tables_.size());
   for (std::uint32_t i = 0; i < kRecordsPerSubmission; ++i) {
@@ -251,8 +253,8 @@ void FitnessKernel::record(VkCommandBuffer cmd, const DeviceBuffer& poses, const
   // The trace variant is compiled on first use: most backends never trace. Its bindings are defined as the
   // evaluation pipeline's, so the sets made from that one's layout are compatible with it.
   if (trace != nullptr && !trace_pipeline_) {
-    trace_pipeline_.emplace(context_, fitness_spirv(storage_tables_, spheres_), binding_types_, sizeof(Push), 1,
-                            trace_specialization_);
+    trace_pipeline_.emplace(context_, fitness_spirv(storage_tables_, spheres_), binding_types(storage_tables_),
+                            sizeof(Push), 1, trace_specialization_);
   }
   const ComputePipeline& pipeline = trace != nullptr ? *trace_pipeline_ : pipeline_;
   const std::uint32_t max_groups = context_.limits().maxComputeWorkGroupCount[0];

@@ -74,7 +74,6 @@ class FitnessKernel {
   int width_[2] = {}, height_[2] = {};
   std::size_t table_offset_[2] = {};  // 16-bit entries
   bool storage_tables_;
-  std::array<VkDescriptorType, 5> binding_types_;
   DeviceBuffer params_;
   ComputePipeline pipeline_;
   std::array<std::uint32_t, kSpecializationConstants> trace_specialization_;
