@@ -54,6 +54,7 @@ const std::vector<std::pair<std::string, std::string>> kEveryKey = {
     {"ga.reseed_fraction", "0.25"},
     {"ga.islands", "3"},
     {"ga.island_restart_frames", "5"},
+    {"ga.leader_restart_frames", "2"},
     {"ga.leader_generations", "4"},
     {"ga.polish_rounds", "2"},
     {"ga.pivot_rate", "0.2"},
@@ -250,6 +251,7 @@ TEST_F(ConfigTable, EveryKeyReadsIntoItsField) {
   EXPECT_EQ(t.ga.reseed_fraction, 0.25);
   EXPECT_EQ(t.ga.islands, 3);
   EXPECT_EQ(t.ga.island_restart_frames, 5);
+  EXPECT_EQ(t.ga.leader_restart_frames, 2);
   EXPECT_EQ(t.ga.leader_generations, 4);
   EXPECT_EQ(t.ga.polish_rounds, 2);
   EXPECT_EQ(t.ga.pivot_rate, 0.2);

@@ -16,7 +16,7 @@ class TwoPeaks final : public FitnessBackend {
   void evaluate(std::span<const Transform> poses, std::span<double> fitness) override {
     for (std::size_t i = 0; i < poses.size(); ++i) {
       const Eigen::Vector3d& t = poses[i].translation_mm;
-      fitness[i] = std::max(0.85 * bump(t, false_peak, 150), bump(t, true_peak, 100));
+      fitness[i] = gain * std::max(false_height * bump(t, false_peak, 150), bump(t, true_peak, true_radius_mm));
     }
   }
   static double bump(const Eigen::Vector3d& t, const Eigen::Vector3d& centre, double radius_mm) {
@@ -24,6 +24,8 @@ class TwoPeaks final : public FitnessBackend {
     return d > radius_mm ? 0.0 : std::exp(-d * d / (2 * radius_mm * radius_mm / 9));
   }
   Eigen::Vector3d false_peak{0, 0, 700}, true_peak{-300, 150, 350};
+  double false_height = 0.85, true_radius_mm = 100;
+  double gain = 1;  // all of the fitness: < 1 stands for a dimmed or partly hidden marker
 };
 
 constexpr unsigned kSeeds = 5;
@@ -91,6 +93,50 @@ TEST(IslandSearch, OneIslandWithoutExtrasIsThePlainGa) {
     search.evolve_frame(a, 0.6);
     plain.evolve_frame(b, 0.6);
     EXPECT_EQ(search.best(), plain.best());
+  }
+}
+
+// How often the lead passed to another island over `frames` frames of `backend` from a cold start.
+int lead_changes(FitnessBackend& backend, const GaParams& params, int frames) {
+  IslandSearch search(GeneCodec(SearchBox{}, 12), params, {});
+  int changes = 0, last = -1;
+  for (int frame = 0; frame < frames; ++frame) {
+    search.evolve_frame(backend, 0.6);
+    changes += frame > 0 && search.leader() != last;
+    last = search.leader();
+  }
+  return changes;
+}
+
+// Nothing reaches detection: the false peak tops out at 0.5, and the true one is too narrow for any island to
+// find. Without the rule the island on the false peak's top keeps the lead, as no explorer gets higher; with it
+// that island starts again after `leader_restart_frames` frames, and the lead passes to an explorer.
+TEST(IslandSearch, ALeaderNeverDetectedStartsAgain) {
+  TwoPeaks backend;
+  backend.false_height = 0.5;
+  backend.true_radius_mm = 1e-3;
+  GaParams params;
+  EXPECT_EQ(params.leader_restart_frames, 4);
+  EXPECT_GE(lead_changes(backend, params, 40), 40 / (4 + 1) - 1);
+  params.leader_restart_frames = 0;
+  EXPECT_LE(lead_changes(backend, params, 40), 2);  // while the first frames' climb is decided
+}
+
+// Detected, then under detection (a sphere hidden, the marker dimmed): the leader keeps its pose, whatever
+// leader_restart_frames says, as the pose it holds was right a moment ago.
+TEST(IslandSearch, ALeaderOnceDetectedKeepsItsPoseUnderDetection) {
+  const GeneCodec codec(SearchBox{}, 12);
+  GaParams params;
+  params.leader_restart_frames = 1;
+  IslandSearch search(codec, params, {});
+  TwoPeaks backend;
+  for (int frame = 0; frame < 80; ++frame) search.evolve_frame(backend, 0.6);
+  ASSERT_GT(search.best_fitness(), 0.99);
+  backend.gain = 0.5;
+  for (int frame = 0; frame < 20; ++frame) {
+    search.evolve_frame(backend, 0.6);
+    EXPECT_LT(search.best_fitness(), 0.6);
+    EXPECT_LT((codec.decode(search.best()).translation_mm - backend.true_peak).norm(), 5.0) << "frame " << frame;
   }
 }
 

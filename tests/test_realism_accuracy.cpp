@@ -4,8 +4,8 @@
 // (host/sim/povray), whose renderer, camera and marker the refinement's constants were not chosen on.
 // bench_robustness's realism matrix has every knob alone (docs/robustness.md); here the two that moved depth
 // most are asserted alone. What is asserted is what the estimator reaches today; the cells where it does not yet
-// meet the depth bias of 0.5 mm (every knob at once, pov-turbid, where the search also locks on a wrong
-// pose for a while) are named in docs/robustness.md, and their numbers are printed here.
+// meet the depth bias of 0.5 mm (every knob at once, pov-turbid) are named in docs/robustness.md, and
+// their numbers are printed here.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -79,10 +79,8 @@ TEST(RealismAccuracy, EveryPovrayCondition) {
     sim::render_povray_sequence(c, setup, c.frames, 1, DUALEYE_POVRAY_CACHE, [&](const sim::SequenceFrame& f) {
       scorer.frame(f.index, f.T_cam_marker, view_of(f.images.left), view_of(f.images.right));
     });
-    // pov-turbid: the search locks on a pose tens of degrees off for some frames of its 5 fps sequence
-    // (docs/robustness.md), which the depth estimate cannot help; printed, not asserted.
-    const bool locks_on = c.name == "pov-turbid";
-    expect_done(scorer, c.name, {.bias = !locks_on, .accuracy = !locks_on});
+    // pov-turbid: the limb lit by nothing but the veil moves depth by more than 0.5 mm (docs/robustness.md).
+    expect_done(scorer, c.name, {.bias = c.name != "pov-turbid"});
   }
 }
 

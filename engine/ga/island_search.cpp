@@ -21,18 +21,28 @@ GaParams island_params(GaParams params, int i, int count) {
 
 IslandSearch::IslandSearch(const GeneCodec& codec, const GaParams& params,
                            const std::vector<Eigen::Vector3d>& pivots_marker_mm)
-    : codec_(codec), restart_frames_(params.island_restart_frames), leader_generations_(params.leader_generations),
+    : codec_(codec), restart_frames_(params.island_restart_frames),
+      leader_restart_frames_(params.leader_restart_frames), leader_generations_(params.leader_generations),
       polish_rounds_(params.polish_rounds) {
   if (params.islands < 1)
     throw std::invalid_argument("ga.islands: must be >= 1, got " + std::to_string(params.islands));
-  for (int i = 0; i < params.islands; ++i) islands_.emplace_back(codec, island_params(params, i, params.islands), pivots_marker_mm);
-  age_.assign(islands_.size(), 0);
+  for (int i = 0; i < params.islands; ++i)
+    islands_.emplace_back(codec, island_params(params, i, params.islands), pivots_marker_mm);
+  age_.resize(islands_.size());
+  seen_.resize(islands_.size());
+  reset();
 }
 
 void IslandSearch::reset() {
-  for (RmGa& island : islands_) island.reset();
-  age_.assign(islands_.size(), 0);
+  for (int i = 0; i < island_count(); ++i) restart(i);
   leader_ = 0;
+  frames_under_ = 0;
+}
+
+void IslandSearch::restart(int i) {
+  islands_[i].reset();
+  age_[i] = 0;
+  seen_[i] = false;
 }
 
 void IslandSearch::set_generations(int per_frame, int leader) {
@@ -41,6 +51,11 @@ void IslandSearch::set_generations(int per_frame, int leader) {
 }
 
 EvolveStats IslandSearch::evolve_frame(FitnessBackend& backend, double detect_threshold) {
+  // Restarted here rather than at the end of the last frame, whose pose (the leader's best) was still to be read.
+  if (island_count() > 1 && leader_restart_frames_ > 0 && frames_under_ >= leader_restart_frames_ && !seen_[leader_]) {
+    restart(leader_);
+    frames_under_ = 0;
+  }
   EvolveStats total;
   for (RmGa& island : islands_) {
     const EvolveStats stats = island.evolve_frame(backend, detect_threshold);
@@ -54,6 +69,8 @@ EvolveStats IslandSearch::evolve_frame(FitnessBackend& backend, double detect_th
   total.evaluations += islands_[leader_].refine(backend, leader_generations_);
   total.evaluations += islands_[leader_].polish(backend, polish_rounds_);
   total.generations += leader_generations_;
+  frames_under_ = islands_[leader_].best_fitness() < detect_threshold ? frames_under_ + 1 : 0;
+  if (frames_under_ == 0) seen_[leader_] = true;
   restart_explorers();
   return total;
 }
@@ -69,10 +86,7 @@ void IslandSearch::restart_explorers() {
     ++age_[i];
     if (i == leader_) continue;
     // A second island on the leader's peak adds nothing; one that trails for long is stuck on a lower peak.
-    if (on_leaders_peak(i) || age_[i] > restart_frames_) {
-      islands_[i].reset();
-      age_[i] = 0;
-    }
+    if (on_leaders_peak(i) || age_[i] > restart_frames_) restart(i);
   }
 }
 

@@ -3,7 +3,10 @@
 // axis that slides green in depth scores ~0.85 against ~0.99 at the truth). The island with the best gene
 // leads and gives the pose; the others keep exploring: an island that has climbed the leader's peak, or that
 // has trailed it for `island_restart_frames`, starts again from a uniform draw over the search box. The leader
-// then runs `leader_generations` more generations on the frame and a pattern search on its best gene.
+// then runs `leader_generations` more generations on the frame and a pattern search on its best gene. Those
+// extra rounds can hold the lead on a false peak that no explorer reaches in its frames: a leader that has never
+// been detected since it started, and has stayed under detection for `leader_restart_frames`, starts again as
+// well. One that was detected and then fell under (a sphere hidden, the marker out of view) keeps its pose.
 #pragma once
 
 #include <vector>
@@ -33,15 +36,19 @@ class IslandSearch final : public PoseSearch {
 
  private:
   bool on_leaders_peak(int i) const;
+  void restart(int i);
   void restart_explorers();
 
   GeneCodec codec_;
   int restart_frames_;
+  int leader_restart_frames_;
   int leader_generations_;
   int polish_rounds_;
   std::vector<RmGa> islands_;
-  std::vector<int> age_;  // frames since the island last started from scratch
+  std::vector<int> age_;     // frames since the island last started from scratch
+  std::vector<bool> seen_;  // whether the island has given a detected pose since it started
   int leader_ = 0;
+  int frames_under_ = 0;  // frames in a row whose pose was under detection
 };
 
 }  // namespace dualeye

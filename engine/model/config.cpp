@@ -71,6 +71,9 @@ Keys search_keys() {
                            "independent populations; 1: the papers' single population"),
       key<ga, &G::island_restart_frames>("ga.island_restart_frames", {.bounds = at_least(1)},
                                          "an exploring island not in the lead by then starts again, frames"),
+      key<ga, &G::leader_restart_frames>("ga.leader_restart_frames", {.bounds = at_least(0)},
+                                         "a leader never detected starts again after this many frames under "
+                                         "detection; 0: never"),
       key<ga, &G::leader_generations>("ga.leader_generations", {.bounds = closed(0, kMaxExtraRounds)},
                                       "extra generations per frame for the island that gives the pose"),
       key<ga, &G::polish_rounds>("ga.polish_rounds", {.bounds = closed(0, kMaxExtraRounds)},

@@ -32,6 +32,9 @@ struct GaParams {
   double pivot_rate = 0.3;
   double pivot_max_deg = 45;
   int island_restart_frames = 8;  // an exploring island that has not taken the lead by then starts again
+  // A leading island never detected since it started, and under detection this many frames in a row, starts
+  // again too: the lead it holds is a false peak it climbed on the first, hardest frames (0: never).
+  int leader_restart_frames = 4;
   int leader_generations = 18;    // extra generations per frame for the island whose best gene is the pose
   int polish_rounds = 8;          // pattern-search rounds on the leader's best gene per frame (0: none)
   // wide on a CPU backend: the generations score on the frame at 1/coarse_level of its resolution (1: the full

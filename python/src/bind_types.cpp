@@ -99,6 +99,7 @@ void bind_config(py::module_& m) {
       .def_readwrite("pivot_rate", &GaParams::pivot_rate)
       .def_readwrite("pivot_max_deg", &GaParams::pivot_max_deg, "degrees")
       .def_readwrite("island_restart_frames", &GaParams::island_restart_frames)
+      .def_readwrite("leader_restart_frames", &GaParams::leader_restart_frames)
       .def_readwrite("leader_generations", &GaParams::leader_generations)
       .def_readwrite("polish_rounds", &GaParams::polish_rounds)
       .def_readwrite("coarse_level", &GaParams::coarse_level, "wide on a CPU: generations at 1/this resolution")

@@ -20,6 +20,7 @@ ga:
   reseed_fraction: 0.5
   islands: 6
   island_restart_frames: 8
+  leader_restart_frames: 4
   leader_generations: 18
   polish_rounds: 8
   pivot_rate: 0.3
