@@ -54,7 +54,9 @@ void run_sim(const std::string& name, const std::string& knobs, double depth_mm,
 void run_povray(const sim::PovCondition& c, const std::string& cache) {
   const sim::PovSetup setup = sim::povray_setup();
   const int score_from = static_cast<int>(c.fps);  // the first second
-  baseline::VersusBaseline scorer(setup.rig, setup.marker, score_from);
+  TrackerConfig config;
+  config.refine.pixel_encoding = sim::pixel_encoding(c);  // the tracker told what the frames are, as a user would
+  baseline::VersusBaseline scorer(setup.rig, setup.marker, score_from, config);
   double depth_sum = 0;
   sim::render_povray_sequence(c, setup, c.frames, 1, cache, [&](const sim::SequenceFrame& f) {
     scorer.frame(f.index, f.T_cam_marker, view_of(f.images.left), view_of(f.images.right));

@@ -81,6 +81,7 @@ const std::vector<std::pair<std::string, std::string>> kEveryKey = {
     {"refine.hidden_score", "0.2"},
     {"refine.max_scale_change", "0.1"},
     {"refine.unmix_edges", "false"},
+    {"refine.pixel_encoding", "srgb"},
     {"filter.enabled", "true"},
     {"filter.alpha", "0.4"},
     {"filter.beta", "0.05"},
@@ -278,6 +279,7 @@ TEST_F(ConfigTable, EveryKeyReadsIntoItsField) {
   EXPECT_EQ(t.refine.hidden_score, 0.2);
   EXPECT_EQ(t.refine.max_scale_change, 0.1);
   EXPECT_FALSE(t.refine.unmix_edges);
+  EXPECT_EQ(t.refine.pixel_encoding, "srgb");
   EXPECT_TRUE(t.filter.enabled);
   EXPECT_EQ(t.filter.alpha, 0.4);
   EXPECT_EQ(t.filter.beta, 0.05);

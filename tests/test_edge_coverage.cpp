@@ -1,7 +1,8 @@
 // The refinement's edge unmixing (engine/refine/edge_coverage.hpp) on constructed images whose coverage is known
 // exactly: a disk drawn with its analytic per-pixel coverage (16 x 16 samples) over grey water. The unmixed
 // coverage must match it, a limb darkened on one side (even below the water's brightness) must not move the best
-// disk centre the way it moves the hue class's, and a grey rod touching the sphere must count as background.
+// disk centre the way it moves the hue class's, a grey rod touching the sphere must count as background, and an
+// sRGB-encoded image is unmixed after decoding it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -35,9 +36,17 @@ double coverage(int col, int row) {
 
 const cv::Vec3d kRed{25, 20, 215}, kGreen{20, 180, 30};
 
+// sRGB's encoding of a linear value, both on 0..255.
+double srgb_encoded(double linear) {
+  const double u = std::clamp(linear / 255.0, 0.0, 1.0);
+  return 255.0 * (u <= 0.0031308 ? 12.92 * u : 1.055 * std::pow(u, 1 / 2.4) - 0.055);
+}
+
 // A sphere of colour `paint` whose brightness at column x is shade(x), over the water; `rod`: a grey bar from the
-// sphere's right edge outwards, drawn over the water only.
-cv::Mat sphere_image(const std::function<double(double)>& shade, const cv::Vec3d& paint = kRed, bool rod = false) {
+// sphere's right edge outwards, drawn over the water only. The colours blend in linear light; `srgb`: the image
+// holds them sRGB-encoded, as a camera writes them.
+cv::Mat sphere_image(const std::function<double(double)>& shade, const cv::Vec3d& paint = kRed, bool rod = false,
+                     bool srgb = false) {
   cv::Mat image(120, 130, CV_8UC3);
   for (int row = 0; row < image.rows; ++row)
     for (int col = 0; col < image.cols; ++col) {
@@ -45,7 +54,9 @@ cv::Mat sphere_image(const std::function<double(double)>& shade, const cv::Vec3d
       const cv::Vec3d sphere = paint * shade(col);
       cv::Vec3d background = kWater;
       if (rod && col > kCx && std::abs(row - kCy) < 2.5) background = {150, 150, 150};
-      const cv::Vec3d c = a * sphere + (1 - a) * background;
+      cv::Vec3d c = a * sphere + (1 - a) * background;
+      if (srgb)
+        for (int k = 0; k < 3; ++k) c[k] = srgb_encoded(c[k]);
       image.at<cv::Vec3b>(row, col) = cv::Vec3b(cv::saturate_cast<uchar>(c[0]), cv::saturate_cast<uchar>(c[1]),
                                                 cv::saturate_cast<uchar>(c[2]));
     }
@@ -97,6 +108,37 @@ TEST(EdgeCoverage, ALimbDarkenedOnOneSideDoesNotMoveTheCentre) {
               by_unmixing - kCx);
   EXPECT_LT(std::abs(by_unmixing - kCx), 0.1);
   EXPECT_GT(std::abs(by_class - kCx), 2 * std::abs(by_unmixing - kCx));  // what the unmixing is for
+}
+
+// The same lamp, the image sRGB-encoded: encoding lifts a dark blend's value towards the water's, so as read a
+// half-covered pixel on the dark side looks less covered than one on the lit side, and the edge moves towards the
+// lamp. Decoded first (refine.pixel_encoding: srgb), the centre stays.
+TEST(EdgeCoverage, AnSrgbImageIsUnmixedInLinearLight) {
+  const cv::Mat image = sphere_image(
+      [](double x) { return 1.0 - 0.8 * std::clamp((x - (kCx - kR)) / (2 * kR), 0.0, 1.0); }, kRed, false, true);
+  const SegmentedImage segmented = segment(view_of(image), {red()});
+  const EdgeCoverage decoded(view_of(image), segmented, 0, {kCx, kCy, kR}, 1.95, true);
+  const EdgeCoverage as_read(view_of(image), segmented, 0, {kCx, kCy, kR}, 1.95, false);
+  ASSERT_FALSE(decoded.empty());
+  ASSERT_FALSE(as_read.empty());
+  const double by_decoded = best_cx([&](const Circle& c) { return smooth_sphere_score(decoded, segmented, c, 1.5); });
+  const double by_as_read = best_cx([&](const Circle& c) { return smooth_sphere_score(as_read, segmented, c, 1.5); });
+  std::printf("[ srgb ] best centre x: decoded %+.2f px, as read %+.2f px from the truth\n", by_decoded - kCx,
+              by_as_read - kCx);
+  // Pixel by pixel across the dark edge: decoded, the coverage drawn; as read, less.
+  const int row = static_cast<int>(std::round(kCy));
+  const auto worst_error = [&](const EdgeCoverage& unmixed) {
+    double worst = 0;
+    for (int col = static_cast<int>(kCx + kR) - 2; col <= static_cast<int>(kCx + kR) + 1; ++col)
+      worst = std::max(worst, std::abs(unmixed.left_of(row, col + 0.5) - unmixed.left_of(row, col - 0.5) -
+                                       coverage(col, row)));
+    return worst;
+  };
+  std::printf("[ srgb ] dark edge's worst coverage error: decoded %.3f, as read %.3f\n", worst_error(decoded),
+              worst_error(as_read));
+  EXPECT_LT(worst_error(decoded), 0.02);
+  EXPECT_GT(worst_error(as_read), 0.05);
+  EXPECT_LT(std::abs(by_decoded - kCx), 0.1);
 }
 
 // A green limb that goes nearly black, darker than the water: its difference from the water no longer points

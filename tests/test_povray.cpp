@@ -182,6 +182,7 @@ TEST(PovrayCli, RendersTheSequenceLayout) {
   EXPECT_FALSE(std::filesystem::exists(out + "/left/0002.png"));
   EXPECT_TRUE(std::filesystem::exists(out + "/calib.yml"));
   EXPECT_TRUE(std::filesystem::exists(out + "/marker.yml"));
+  EXPECT_EQ(load_tracker_config(out + "/config.yml").config.refine.pixel_encoding, "srgb");
   const std::string truth = test::read_text(out + "/truth.csv");
   EXPECT_EQ(std::count(truth.begin(), truth.end(), '\n'), 3) << truth;  // the header and two rows
 }

@@ -75,7 +75,9 @@ TEST(RealismAccuracy, DarkLimbsAndBlurAloneNearAndFar) {
 TEST(RealismAccuracy, EveryPovrayCondition) {
   const sim::PovSetup setup = sim::povray_setup();
   for (const sim::PovCondition& c : sim::povray_conditions()) {
-    baseline::VersusBaseline scorer(setup.rig, setup.marker, static_cast<int>(c.fps));  // from 1 s on
+    TrackerConfig config;
+    config.refine.pixel_encoding = sim::pixel_encoding(c);
+    baseline::VersusBaseline scorer(setup.rig, setup.marker, static_cast<int>(c.fps), config);  // from 1 s on
     sim::render_povray_sequence(c, setup, c.frames, 1, DUALEYE_POVRAY_CACHE, [&](const sim::SequenceFrame& f) {
       scorer.frame(f.index, f.T_cam_marker, view_of(f.images.left), view_of(f.images.right));
     });

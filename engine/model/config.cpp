@@ -136,6 +136,8 @@ Keys pose_keys() {
                                         "each camera's silhouette scale is searched within 1 +- this (0: fixed)"),
       key<refine, &R::unmix_edges>("refine.unmix_edges", flag,
                                    "edge pixels count by the share the sphere covers, unmixed from their colour"),
+      key<refine, &R::pixel_encoding>("refine.pixel_encoding", {.words = {"linear", "srgb"}},
+                                      "the frames' transfer function; srgb: decoded to linear light before the unmixing"),
       key<filter, &P::enabled>("filter.enabled", flag, "temporal filter; its pose goes to the filt_* columns only"),
       key<filter, &P::alpha>("filter.alpha", gain, "position gain on the innovation"),
       // Stable for beta < 4 - 2 alpha, which is >= 2 for every alpha in (0, 1].

@@ -16,11 +16,37 @@ constexpr double kSphereInner = 0.55, kSphereOuter = 0.85, kWaterInner = 1.6;
 constexpr double kMinContrast2 = 30.0 * 30.0;
 constexpr double kMinChromaCosine = 0.5;
 
+// A pixel value in the scale it is unmixed in (0..255): as read, or decoded from sRGB to linear light.
+class Decoder {
+ public:
+  explicit Decoder(bool srgb) {
+    for (int v = 0; v < 256; ++v) {
+      const double u = v / 255.0;
+      linear_[v] = srgb ? 255.0 * (u <= 0.04045 ? u / 12.92 : std::pow((u + 0.055) / 1.055, 2.4)) : v;
+    }
+  }
+  Eigen::Vector3d operator()(const std::uint8_t* p) const { return {linear_[p[0]], linear_[p[1]], linear_[p[2]]}; }
+  // Per channel; a median of values as read is the median of their decoded values.
+  Eigen::Vector3d operator()(const Eigen::Vector3d& as_read) const {
+    Eigen::Vector3d v;
+    for (int k = 0; k < 3; ++k) v[k] = linear_[static_cast<int>(as_read[k])];
+    return v;
+  }
+
+ private:
+  std::array<double, 256> linear_;
+};
+
+// The sphere's colour round it: the mean as read (for the contrast test, in the scale the noise is in) and the
+// mean of the decoded values (for the unmixing).
 struct Mean {
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero(), decoded_sum = Eigen::Vector3d::Zero();
   int n = 0;
-  void add(const std::uint8_t* p) { sum += Eigen::Vector3d(p[0], p[1], p[2]), ++n; }
+  void add(const std::uint8_t* p, const Decoder& decode) {
+    sum += Eigen::Vector3d(p[0], p[1], p[2]), decoded_sum += decode(p), ++n;
+  }
   Eigen::Vector3d value() const { return sum / std::max(n, 1); }
+  Eigen::Vector3d decoded() const { return decoded_sum / std::max(n, 1); }
 };
 
 // The water's colour round a sphere, per channel the median: a support rod or a neighbour's edge crossing the
@@ -70,7 +96,7 @@ void sector_of(double dx, double dy, double shift, int& sector, double& next_wei
 }  // namespace
 
 EdgeCoverage::EdgeCoverage(const ImageViewBGR& image, const SegmentedImage& segmented, int class_index,
-                           const Circle& circle, double reach) {
+                           const Circle& circle, double reach, bool srgb) {
   const double r = circle.r_px;
   if (!(r > 0) || !std::isfinite(circle.cx_px) || !std::isfinite(circle.cy_px)) return;
   const double extent = reach * r;
@@ -81,6 +107,7 @@ EdgeCoverage::EdgeCoverage(const ImageViewBGR& image, const SegmentedImage& segm
   if (x1 < x0_ || y1 < y0_) return;
   width_ = x1 - x0_ + 1, height_ = y1 - y0_ + 1;
 
+  const Decoder decode(srgb);
   std::array<Mean, kSectors> sphere;
   std::array<Median, kSectors> water;
   Mean sphere_all;
@@ -94,7 +121,7 @@ EdgeCoverage::EdgeCoverage(const ImageViewBGR& image, const SegmentedImage& segm
       int s;
       double unused;
       sector_of(dx, dy, 0, s, unused);
-      if (in_class && sphere_band) sphere[s].add(image.pixel(x, y)), sphere_all.add(image.pixel(x, y));
+      if (in_class && sphere_band) sphere[s].add(image.pixel(x, y), decode), sphere_all.add(image.pixel(x, y), decode);
       else if (!in_class && water_band && labels[static_cast<std::size_t>(y) * segmented.width() + x] == 0)
         water[s].add(image.pixel(x, y));
     }
@@ -107,9 +134,10 @@ EdgeCoverage::EdgeCoverage(const ImageViewBGR& image, const SegmentedImage& segm
   const Eigen::Vector3d water_pooled = water_gap ? water_all.value() : Eigen::Vector3d::Zero();
   std::array<Eigen::Vector3d, kSectors> c, w;
   for (int s = 0; s < kSectors; ++s) {
-    c[s] = sphere[s].n > 0 ? sphere[s].value() : sphere_all.value();
-    w[s] = water[s].n() > 0 ? water[s].value() : water_pooled;
-    if ((c[s] - w[s]).squaredNorm() < kMinContrast2) return;
+    const Mean& sphere_mean = sphere[s].n > 0 ? sphere[s] : sphere_all;
+    const Eigen::Vector3d water_median = water[s].n() > 0 ? water[s].value() : water_pooled;
+    if ((sphere_mean.value() - water_median).squaredNorm() < kMinContrast2) return;
+    c[s] = sphere_mean.decoded(), w[s] = decode(water_median);
   }
 
   prefix_.assign(static_cast<std::size_t>(height_) * (width_ + 1), 0.0);
@@ -133,7 +161,7 @@ EdgeCoverage::EdgeCoverage(const ImageViewBGR& image, const SegmentedImage& segm
       // distance from ws, a darker sphere pixel reads as less sphere, and the edge moves towards the lamp).
       // A pixel darker than the water is the sphere's unlit limb or something dark beside it, never the water
       // or a highlight: the chroma test, which would refuse a green limb gone nearly black, is not asked.
-      const Eigen::Vector3d pixel(p[0], p[1], p[2]);
+      const Eigen::Vector3d pixel = decode(p);
       double alpha = 0;
       if (pixel.sum() < ws.sum() || sphere_like(pixel - ws, cs - ws)) {
         Eigen::Matrix<double, 3, 2> colours;

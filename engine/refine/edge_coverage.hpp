@@ -24,8 +24,10 @@ class EdgeCoverage {
   // colour is taken per direction round the centre from the class pixels of `class_index` between 0.55 r and
   // 0.85 r (inside the limb's darkening, clear of a pose error of a pixel or two), the water's (a median) from the
   // pixels beyond 1.6 r that are of no class. empty() when either is missing or they are too alike to unmix.
+  // srgb: the image's values are sRGB-encoded, and are unmixed after decoding them to linear light, where a
+  // pixel's colour is the blend of what it covers (encoded, a half-covered dark edge reads as less than half).
   EdgeCoverage(const ImageViewBGR& image, const SegmentedImage& segmented, int class_index, const Circle& circle,
-               double reach);
+               double reach, bool srgb = false);
   bool empty() const { return prefix_.empty(); }
   // Coverage of row `row` left of x, with pixel c standing for the cell [c - 0.5, c + 0.5): 0 outside the patch.
   double left_of(int row, double x) const;

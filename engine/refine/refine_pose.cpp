@@ -151,7 +151,7 @@ RefineResult refine_pose(const StereoModel& stereo, const Marker& marker, const 
       const SphereSilhouette& s = silhouettes[cam][i];
       if (s.visible)
         edges[cam][i] = EdgeCoverage((*images)[cam], *segmented[cam], marker.spheres[i].class_index, s.circle,
-                                     kEdgeReach * ring_scale);
+                                     kEdgeReach * ring_scale, params.pixel_encoding == "srgb");
     };
     run_parts(pool, 2 * n, unmix);
   }

@@ -11,8 +11,8 @@ void MethodErrors::add(const Transform* estimate, const Transform& truth) {
 
 double MethodErrors::detected() const { return frames ? static_cast<double>(error_mm.size()) / frames : 0; }
 
-VersusBaseline::VersusBaseline(const StereoRig& rig, const Marker& marker, int score_from)
-    : tracker_(rig, marker, TrackerConfig{}), blobs_(rig, marker), score_from_(score_from) {}
+VersusBaseline::VersusBaseline(const StereoRig& rig, const Marker& marker, int score_from, const TrackerConfig& config)
+    : tracker_(rig, marker, config), blobs_(rig, marker), score_from_(score_from) {}
 
 void VersusBaseline::frame(int index, const Transform& truth, const ImageViewBGR& left, const ImageViewBGR& right) {
   const TrackResult r = tracker_.track(left, right);

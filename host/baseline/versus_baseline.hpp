@@ -23,8 +23,8 @@ struct MethodErrors {
 
 class VersusBaseline {
  public:
-  // Frames before score_from are the GA's acquisition: tracked, not scored. The tracker at its defaults.
-  VersusBaseline(const StereoRig& rig, const Marker& marker, int score_from);
+  // Frames before score_from are the GA's acquisition: tracked, not scored. The tracker with `config`.
+  VersusBaseline(const StereoRig& rig, const Marker& marker, int score_from, const TrackerConfig& config = {});
   void frame(int index, const Transform& truth, const ImageViewBGR& left, const ImageViewBGR& right);
   const MethodErrors& tracker() const { return ours_; }
   const MethodErrors& baseline() const { return theirs_; }

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <memory>
 #include <string>
@@ -94,6 +95,11 @@ int run_render(const RenderOptions& o) {
     const std::string cache = (std::filesystem::temp_directory_path() / "dualeye-povray").string();
     save_sequence(opt, c.name, frames, setup.rig, setup.marker,
                   [&](const auto& sink) { sim::render_povray_sequence(c, setup, frames, opt.seed, cache, sink); });
+    // POV-Ray's PNGs are sRGB-encoded, host/sim's are not: the config that tells track so.
+    const std::string config = (std::filesystem::path(opt.out) / "config.yml").string();
+    std::ofstream file(config);
+    file << "refine: {pixel_encoding: " << sim::pixel_encoding(c) << "}\n";
+    if (!file.flush()) throw InputError("render: cannot write " + config);
     return 0;
   }
   sim::RenderScenario scenario = sim::find_render_scenario(opt.scenario);

@@ -59,6 +59,8 @@ struct PovCondition {
 const std::vector<PovCondition>& povray_conditions();
 // Throws std::invalid_argument listing the known names when `name` is not one of them.
 const PovCondition& find_povray_condition(const std::string& name);
+// The tracker config's refine.pixel_encoding for the condition's frames: "srgb" or "linear" (its File_Gamma).
+std::string pixel_encoding(const PovCondition& c);
 
 // The SDL text for one camera (0 left, 1 right) of the setup, the marker at T_cam_marker (left camera frame, mm).
 std::string povray_scene_text(const PovCondition& c, const PovSetup& s, const Transform& T_cam_marker, int camera);

@@ -111,6 +111,8 @@ const std::vector<PovCondition>& povray_conditions() {
   return conditions;
 }
 
+std::string pixel_encoding(const PovCondition& c) { return c.file_gamma == "1.0" ? "linear" : "srgb"; }
+
 const PovCondition& find_povray_condition(const std::string& name) {
   for (const PovCondition& c : povray_conditions())
     if (c.name == name) return c;

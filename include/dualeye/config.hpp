@@ -86,6 +86,9 @@ struct RefineParams {
   // Each sphere's edge pixels counted by the share of them it covers, unmixed from their colour between the
   // sphere's and the water's (engine/refine/edge_coverage.hpp), rather than whole by the hue classes.
   bool unmix_edges = true;
+  // The frames' transfer function, for the unmixing, which blends light linearly: "linear" (raw sensor values,
+  // host/sim's renderer) or "srgb" (what most cameras, video and POV-Ray's PNGs deliver; decoded first).
+  std::string pixel_encoding = "linear";
 };
 
 // Temporal filter on the reported pose (engine/filter/pose_filter.hpp has the equations). Off by default: the
