@@ -117,7 +117,8 @@ void bind_config(py::module_& m) {
   py::class_<RefineParams>(m, "RefineParams", "refine.* (sub-pixel refinement, occlusion hold)")
       .def(py::init<>())
       .def_readwrite("enabled", &RefineParams::enabled)
-      .def_readwrite("max_iterations", &RefineParams::max_iterations);
+      .def_readwrite("max_iterations", &RefineParams::max_iterations)
+      .def_readwrite("pixel_encoding", &RefineParams::pixel_encoding, "linear or srgb: the frames' transfer function");
   py::class_<FilterParams>(m, "FilterParams", "filter.* (temporal filter of T_cam_marker_filtered)")
       .def(py::init<>())
       .def_readwrite("enabled", &FilterParams::enabled)
