@@ -46,8 +46,9 @@ void expect_done(const baseline::VersusBaseline& c, const std::string& name, Exp
   }
 }
 
-// host/sim's pool sway with `knobs`, resting at depth_mm; 60 frames at 30 fps, scored from 1 s.
-void expect_pool(const std::string& knobs, double depth_mm, Expect expect = {}) {
+// host/sim's pool sway with `knobs`, resting at depth_mm; 60 frames at 30 fps, scored from 1 s; with `plate`,
+// the occluding plate over the red sphere and its ring from 1.5 s on.
+void expect_pool(const std::string& knobs, double depth_mm, Expect expect = {}, bool plate = false) {
   sim::RenderScenario s = sim::find_render_scenario("pool");
   sim::apply_realism(s.scene, knobs);
   const sim::StereoRenderer renderer(s.scene);
@@ -55,14 +56,26 @@ void expect_pool(const std::string& knobs, double depth_mm, Expect expect = {}) 
   for (int i = 0; i < 60; ++i) {
     Transform truth = s.T_cam_marker(i / s.fps);
     truth.translation_mm.z() += depth_mm - s.T_cam_marker(0).translation_mm.z();
-    const sim::StereoFrame images = renderer.render(truth, 500 + i);
+    const std::vector<sim::Panel> panels =
+        plate && i >= 45 ? sim::occluding_plate(s.scene, truth, 0) : std::vector<sim::Panel>{};
+    const sim::StereoFrame images = renderer.render(truth, 500 + i, {}, panels);
     scorer.frame(i, truth, view_of(images.left), view_of(images.right));
   }
-  expect_done(scorer, "host/sim " + knobs + " at " + std::to_string(static_cast<int>(depth_mm)) + " mm", expect);
+  expect_done(scorer,
+              "host/sim " + knobs + (plate ? " + plate" : "") + " at " + std::to_string(static_cast<int>(depth_mm)) +
+                  " mm",
+              expect);
 }
 
 TEST(RealismAccuracy, EveryKnobAtOnceNearAndFar) {
   for (double depth : {550.0, 850.0}) expect_pool("all", depth, {.bias = false});
+}
+
+// The plate hides the red sphere and its ring for the last half of the scored frames: two spheres of three give
+// about 2/3 of a full view's fitness, at 550 mm just under the threshold. The hold keeps the last full view's
+// memory through such frames, and they count as detected at 2/3 of the threshold (docs/tracking.md).
+TEST(RealismAccuracy, EveryKnobAtOnceWithTheRedSphereHiddenNear) {
+  expect_pool("all", 550, {.bias = false}, true);
 }
 
 // The knobs that moved the 0.3.0 unmixing's depth most (a limb darkened past the sampled colour read as less

@@ -117,9 +117,14 @@ struct Tracker::Impl {
     result.fitness = ga->best_fitness();
     result.smooth_fitness = refined.smooth_fitness;
     result.gene_smooth_fitness = refined.start_smooth_fitness;
-    result.detected = result.fitness >= config.fitness.detect_threshold;
+    // One sphere of n hidden, the pose held to the last full view: the visible spheres can give at most (n - 1)/n of
+    // a full view's fitness, and are asked for that share of the threshold.
+    const double n = static_cast<double>(marker.spheres.size());
+    result.detected = result.fitness >= config.fitness.detect_threshold * (refined.held_rotation ? (n - 1) / n : 1.0);
     if (result.detected && refined.hidden_count == 0) last_fully_seen = result.T_cam_marker;
-    if (!result.detected) last_fully_seen.reset();
+    // Lost, the last full view says nothing of where the marker comes back. One sphere hidden is not lost, though
+    // two matched spheres of three score about 2/3 of a full view, which can be under the threshold.
+    if (!result.detected && refined.hidden_count != 1) last_fully_seen.reset();
     result.uncertainty =
         elite_spread(decoded_population(static_cast<std::size_t>(elite_count(config.ga))), result.T_cam_marker);
   }

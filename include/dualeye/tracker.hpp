@@ -42,7 +42,8 @@ struct TrackResult {
   Transform T_cam_marker_gene;
   Transform T_H_marker;    // T_cam_marker in the vehicle frame H, mm
   double fitness = 0;      // T_cam_marker_gene's image fitness: 1.0 a perfect match, 0 nothing seen
-  bool detected = false;   // fitness >= fitness.detect_threshold
+  // fitness >= fitness.detect_threshold; with one sphere hidden and rotation_held, >= (n - 1)/n of it (n spheres)
+  bool detected = false;
   // The smooth (fractional-coverage) fitness the refinement maximises (engine/refine/smooth_fitness.hpp), of
   // T_cam_marker and of T_cam_marker_gene: the refinement's gain on its own scale. Not comparable with `fitness`
   // term by term (the pixel fitness counts whole pixels), but close to it on a clean frame.

@@ -61,7 +61,8 @@ How well the pose is pinned down, from the spread of the GA's elites; not a cali
       .def_readonly("T_cam_marker_filtered", &TrackResult::T_cam_marker_filtered,
                     "T_cam_marker through the temporal filter when filter.enabled, else T_cam_marker")
       .def_readonly("fitness", &TrackResult::fitness, "image fitness of the best gene: 1 a perfect match, 0 nothing")
-      .def_readonly("detected", &TrackResult::detected, "fitness >= fitness.detect_threshold")
+      .def_readonly("detected", &TrackResult::detected,
+                    "fitness >= fitness.detect_threshold; (n - 1)/n of it while the rotation is held")
       .def_readonly("generations", &TrackResult::generations, "generations evolved this frame")
       .def_readonly("evaluations", &TrackResult::evaluations, "image-fitness evaluations this frame")
       .def_readonly("times", &TrackResult::times, "StageTimes, ms")
