@@ -137,7 +137,7 @@ Keys pose_keys() {
       key<refine, &R::unmix_edges>("refine.unmix_edges", flag,
                                    "edge pixels count by the share the sphere covers, unmixed from their colour"),
       key<refine, &R::pixel_encoding>("refine.pixel_encoding", {.words = {"linear", "srgb"}},
-                                      "the frames' transfer function; srgb: decoded to linear light before the unmixing"),
+                                      "the frames' transfer function (srgb: decoded to linear light before unmixing)"),
       key<filter, &P::enabled>("filter.enabled", flag, "temporal filter; its pose goes to the filt_* columns only"),
       key<filter, &P::alpha>("filter.alpha", gain, "position gain on the innovation"),
       // Stable for beta < 4 - 2 alpha, which is >= 2 for every alpha in (0, 1].
