@@ -1,5 +1,6 @@
 // The island search on a fitness with a known false peak: a broad one of height 0.85 that a single population
-// falls into, and a narrow true one of height 1.
+// falls into, and a narrow true one of height 1; lowered or scaled, for the leader's restart when it was never
+// detected, and its hold on the pose when it was.
 #include <gtest/gtest.h>
 
 #include <cmath>
