@@ -16,15 +16,22 @@ constexpr double kSphereInner = 0.55, kSphereOuter = 0.85, kWaterInner = 1.6;
 constexpr double kMinContrast2 = 30.0 * 30.0;
 constexpr double kMinChromaCosine = 0.5;
 
-// A pixel value in the scale it is unmixed in (0..255): as read, or decoded from sRGB to linear light.
+using DecodingTable = std::array<double, 256>;
+
+DecodingTable decoding_table(bool srgb) {
+  DecodingTable table;
+  for (int v = 0; v < 256; ++v) {
+    const double u = v / 255.0;
+    table[v] = srgb ? 255.0 * (u <= 0.04045 ? u / 12.92 : std::pow((u + 0.055) / 1.055, 2.4)) : v;
+  }
+  return table;
+}
+
+// A pixel value in the scale it is unmixed in (0..255): as read, or decoded from sRGB to linear light. The two
+// tables are built once, not per sphere and frame.
 class Decoder {
  public:
-  explicit Decoder(bool srgb) {
-    for (int v = 0; v < 256; ++v) {
-      const double u = v / 255.0;
-      linear_[v] = srgb ? 255.0 * (u <= 0.04045 ? u / 12.92 : std::pow((u + 0.055) / 1.055, 2.4)) : v;
-    }
-  }
+  explicit Decoder(bool srgb) : linear_(srgb ? kSrgb : kAsRead) {}
   Eigen::Vector3d operator()(const std::uint8_t* p) const { return {linear_[p[0]], linear_[p[1]], linear_[p[2]]}; }
   // Per channel; a median of values as read is the median of their decoded values.
   Eigen::Vector3d operator()(const Eigen::Vector3d& as_read) const {
@@ -34,7 +41,8 @@ class Decoder {
   }
 
  private:
-  std::array<double, 256> linear_;
+  static inline const DecodingTable kSrgb = decoding_table(true), kAsRead = decoding_table(false);
+  const DecodingTable& linear_;
 };
 
 // The sphere's colour round it: the mean as read (for the contrast test, in the scale the noise is in) and the
