@@ -4,8 +4,8 @@
 // (host/sim/povray), whose renderer, camera and marker the refinement's constants were not chosen on.
 // bench_robustness's realism matrix has every knob alone (docs/robustness.md); here the two that moved depth
 // most are asserted alone. What is asserted is what the estimator reaches today; the cells where it does not yet
-// meet the depth bias of 0.5 mm (every knob at once, pov-turbid) are named in docs/robustness.md, and
-// their numbers are printed here.
+// meet the depth bias of 0.5 mm (the occluding plate near, pov-turbid) are named in docs/robustness.md,
+// and their numbers are printed here.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -68,7 +68,7 @@ void expect_pool(const std::string& knobs, double depth_mm, Expect expect = {}, 
 }
 
 TEST(RealismAccuracy, EveryKnobAtOnceNearAndFar) {
-  for (double depth : {550.0, 850.0}) expect_pool("all", depth, {.bias = false});
+  for (double depth : {550.0, 850.0}) expect_pool("all", depth);
 }
 
 // The plate hides the red sphere and its ring for the last half of the scored frames: two spheres of three give

@@ -5,13 +5,17 @@
 #include <cmath>
 #include <numbers>
 
-#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 
 namespace dualeye {
 namespace {
 
 constexpr int kSectors = 24;
 constexpr double kSphereInner = 0.55, kSphereOuter = 0.85, kWaterInner = 1.6;
+// The water's bins are about this many pixels of arc at the band's middle, so that a bin follows what lies straight
+// out from an edge pixel (water_bins). Over the band's depth (1.6 r to the reach, 7 px for a 21 px disk and the
+// default ring) a bin holds about 20 pixels, enough for a median.
+constexpr double kWaterBinArcPx = 3.0;
 // Colours closer than this (squared, 0..255 per channel) are not two things to unmix: noise would decide.
 constexpr double kMinContrast2 = 30.0 * 30.0;
 constexpr double kMinChromaCosine = 0.5;
@@ -80,6 +84,38 @@ struct Median {
   }
 };
 
+// The sphere's colours as its shading varies, for the colour of its unlit limb. Lit by a lamp, a sphere's pixel is
+// u + t L: L its colour in the lamp's light, t the shading, u what is left with the lamp's light gone, mostly the
+// light the water between it and the camera scatters back. That veil is the water's own colour, dimmed by the
+// share of the water's depth the path is: u = k ws, not black. Unmixed as black, an unlit limb reads as 1 - k
+// covered, and the edge on the side away from the lamp moves in. The sphere band's pixels lie along the line
+// u + t L: k is where it passes closest to the line from black through the water's colour. A pixel with a
+// channel at 255 is left out: clipped, it no longer follows t.
+class ShadingLine {
+ public:
+  void add(const std::uint8_t* p, const Decoder& decode) {
+    if (std::max({p[0], p[1], p[2]}) == 255) return;
+    const Eigen::Vector3d v = decode(p);
+    sum_ += v, scatter_ += v * v.transpose(), ++n_;
+  }
+  // k, unchecked (EdgeCoverage checks the pooled value); 0 when the shading does not vary by a grey level along
+  // the line, which then has no direction.
+  double veil_share(const Eigen::Vector3d& water) const {
+    if (n_ < 2) return 0;
+    const Eigen::Vector3d mean = sum_ / n_;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter_ / n_ - mean * mean.transpose());
+    if (!(solver.eigenvalues()[2] >= 1.0)) return 0;
+    Eigen::Matrix<double, 3, 2> lines;  // mean + s e = k water, solved for (k, s) in least squares
+    lines << water, -solver.eigenvectors().col(2);
+    return (lines.transpose() * lines).ldlt().solve(lines.transpose() * mean)[0];
+  }
+
+ private:
+  Eigen::Vector3d sum_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d scatter_ = Eigen::Matrix3d::Zero();
+  int n_ = 0;
+};
+
 // Whether a pixel's difference from the water points the sphere's way in colour, brightness aside: the
 // chromatic parts (grey removed) of the two differences within 60 degrees. A blend of sphere and water does. A
 // grey support rod, the mount or a white highlight differ from blue-green water towards less blue-green: a green
@@ -92,46 +128,64 @@ bool sphere_like(const Eigen::Vector3d& from_water, const Eigen::Vector3d& spher
   return a.dot(b) >= kMinChromaCosine * a.norm() * b.norm();
 }
 
-// The sector of direction (dx, dy) and the weight of the next one. Binned with shift 0; blended with shift 0.5,
-// so that a sector's colour stands at its middle and the blend varies smoothly round the centre.
-void sector_of(double dx, double dy, double shift, int& sector, double& next_weight) {
-  const double u = (std::atan2(dy, dx) / (2 * std::numbers::pi) + 1.0) * kSectors - shift + kSectors;
+// The direction of (dx, dy) as a fraction of a turn, in [0, 1].
+double turn_of(double dx, double dy) { return std::atan2(dy, dx) / (2 * std::numbers::pi) + (dy < 0 ? 1.0 : 0.0); }
+
+// The bin of direction `turn` among `bins` round the centre, and the weight of the next one. Binned with shift 0;
+// blended with shift 0.5, so that a bin's colour stands at its middle and the blend varies smoothly round.
+void bin_of(double turn, int bins, double shift, int& bin, double& next_weight) {
+  const double u = turn * bins - shift + bins;
   const double f = std::floor(u);
-  sector = static_cast<int>(f) % kSectors;
+  bin = static_cast<int>(f) % bins;
   next_weight = u - f;
+}
+
+// A support rod leaves a sphere along a radius of its image (it starts at the centre), and a mount's edge can pass
+// between the silhouette and the band: the background an edge pixel blends with is what lies straight out from
+// it. The sphere's 24 sectors (15 degrees, 6 px of arc at a 22 px edge) would blend a 6 px rod with the water
+// either side of it, and a dark mount beside the edge would then read as the sphere's unlit limb.
+int water_bins(double band_radius_px) {
+  const int bins = static_cast<int>(std::lround(2 * std::numbers::pi * band_radius_px / kWaterBinArcPx));
+  return std::clamp(bins, kSectors, 1024);
 }
 
 }  // namespace
 
-EdgeCoverage::EdgeCoverage(const ImageViewBGR& image, const SegmentedImage& segmented, int class_index,
-                           const Circle& circle, double reach, bool srgb) {
+EdgeColours::EdgeColours(const ImageViewBGR& image, const SegmentedImage& segmented, int class_index,
+                         const Circle& circle, double reach, bool srgb)
+    : circle_(circle), reach_(reach), srgb_(srgb) {
   const double r = circle.r_px;
   if (!(r > 0) || !std::isfinite(circle.cx_px) || !std::isfinite(circle.cy_px)) return;
   const double extent = reach * r;
   x0_ = std::max(0, static_cast<int>(std::floor(circle.cx_px - extent)));
   y0_ = std::max(0, static_cast<int>(std::floor(circle.cy_px - extent)));
-  const int x1 = std::min(image.width_px - 1, static_cast<int>(std::ceil(circle.cx_px + extent)));
-  const int y1 = std::min(image.height_px - 1, static_cast<int>(std::ceil(circle.cy_px + extent)));
-  if (x1 < x0_ || y1 < y0_) return;
-  width_ = x1 - x0_ + 1, height_ = y1 - y0_ + 1;
+  x1_ = std::min(image.width_px - 1, static_cast<int>(std::ceil(circle.cx_px + extent)));
+  y1_ = std::min(image.height_px - 1, static_cast<int>(std::ceil(circle.cy_px + extent)));
+  if (x1_ < x0_ || y1_ < y0_) return;
 
   const Decoder decode(srgb);
+  const int bins = water_bins(0.5 * (kWaterInner + reach) * r);
   std::array<Mean, kSectors> sphere;
-  std::array<Median, kSectors> water;
+  std::vector<Median> water(bins);
   Mean sphere_all;
+  ShadingLine shading;
   const std::uint8_t* labels = segmented.labels().data();
-  for (int y = y0_; y <= y1; ++y)
-    for (int x = x0_; x <= x1; ++x) {
+  for (int y = y0_; y <= y1_; ++y)
+    for (int x = x0_; x <= x1_; ++x) {
       const double dx = x - circle.cx_px, dy = y - circle.cy_px, d = std::hypot(dx, dy) / r;
       const bool sphere_band = d >= kSphereInner && d <= kSphereOuter, water_band = d >= kWaterInner && d <= reach;
       if (!sphere_band && !water_band) continue;  // the angle (atan2) is most of the cost: only where it is used
       const bool in_class = segmented.row_count(class_index, y, x, x) > 0;
-      int s;
+      int b;
       double unused;
-      sector_of(dx, dy, 0, s, unused);
-      if (in_class && sphere_band) sphere[s].add(image.pixel(x, y), decode), sphere_all.add(image.pixel(x, y), decode);
-      else if (!in_class && water_band && labels[static_cast<std::size_t>(y) * segmented.width() + x] == 0)
-        water[s].add(image.pixel(x, y));
+      if (in_class && sphere_band) {
+        bin_of(turn_of(dx, dy), kSectors, 0, b, unused);
+        sphere[b].add(image.pixel(x, y), decode), sphere_all.add(image.pixel(x, y), decode);
+        shading.add(image.pixel(x, y), decode);
+      } else if (!in_class && water_band && labels[static_cast<std::size_t>(y) * segmented.width() + x] == 0) {
+        bin_of(turn_of(dx, dy), bins, 0, b, unused);
+        water[b].add(image.pixel(x, y));
+      }
     }
   // A direction without samples takes the whole band's colour, pooled only when one needs it.
   const bool water_gap = std::any_of(water.begin(), water.end(), [](const Median& m) { return m.n() == 0; });
@@ -140,42 +194,85 @@ EdgeCoverage::EdgeCoverage(const ImageViewBGR& image, const SegmentedImage& segm
     for (const Median& m : water) water_all.merge(m);
   if (sphere_all.n == 0 || (water_gap && water_all.n() == 0)) return;
   const Eigen::Vector3d water_pooled = water_gap ? water_all.value() : Eigen::Vector3d::Zero();
-  std::array<Eigen::Vector3d, kSectors> c, w;
-  for (int s = 0; s < kSectors; ++s) {
-    const Mean& sphere_mean = sphere[s].n > 0 ? sphere[s] : sphere_all;
-    const Eigen::Vector3d water_median = water[s].n() > 0 ? water[s].value() : water_pooled;
-    if ((sphere_mean.value() - water_median).squaredNorm() < kMinContrast2) return;
-    c[s] = sphere_mean.decoded(), w[s] = decode(water_median);
+  std::vector<Eigen::Vector3d> w(bins);
+  for (int i = 0; i < bins; ++i) {
+    const Eigen::Vector3d water_median = water[i].n() > 0 ? water[i].value() : water_pooled;
+    int s;
+    double unused;
+    bin_of((i + 0.5) / bins, kSectors, 0, s, unused);  // the sector the bin's middle falls in
+    if (((sphere[s].n > 0 ? sphere[s] : sphere_all).value() - water_median).squaredNorm() < kMinContrast2) return;
+    w[i] = decode(water_median);
+    water_mean_ += w[i] / bins;
   }
+  sphere_.resize(kSectors);
+  for (int s = 0; s < kSectors; ++s) sphere_[s] = (sphere[s].n > 0 ? sphere[s] : sphere_all).decoded();
+  water_ = std::move(w);
+  veil_estimate_ = shading.veil_share(water_mean_);
+}
 
+double shared_veil_share(std::vector<double> estimates) {
+  if (estimates.empty()) return 0;
+  const auto middle = estimates.begin() + estimates.size() / 2;
+  std::nth_element(estimates.begin(), middle, estimates.end());
+  return *middle;
+}
+
+EdgeCoverage::EdgeCoverage(const ImageViewBGR& image, const SegmentedImage& segmented, int class_index,
+                           const Circle& circle, double reach, bool srgb) {
+  const EdgeColours colours(image, segmented, class_index, circle, reach, srgb);
+  *this = EdgeCoverage(image, segmented, class_index, colours, colours.veil_estimate());
+}
+
+EdgeCoverage::EdgeCoverage(const ImageViewBGR& image, const SegmentedImage& segmented, int class_index,
+                           const EdgeColours& colours, double veil_share) {
+  if (!colours.usable()) return;
+  const double k = veil_share;
+  const double veil =
+      k > 0 && k < 1 && (1 - k) * (1 - k) * colours.water_mean_.squaredNorm() >= kMinContrast2 ? k : 0.0;
+  const Circle& circle = colours.circle_;
+  const double r = circle.r_px, extent = colours.reach_ * r;
+  const std::vector<Eigen::Vector3d>&c = colours.sphere_, &w = colours.water_;
+  const int bins = static_cast<int>(w.size());
+  const Decoder decode(colours.srgb_);
+  x0_ = colours.x0_, y0_ = colours.y0_;
+  width_ = colours.x1_ - x0_ + 1, height_ = colours.y1_ - y0_ + 1;
   prefix_.assign(static_cast<std::size_t>(height_) * (width_ + 1), 0.0);
-  for (int y = y0_; y <= y1; ++y) {
+  for (int y = y0_; y <= colours.y1_; ++y) {
     double* prefix = &prefix_[static_cast<std::size_t>(y - y0_) * (width_ + 1)];
-    for (int x = x0_; x <= x1; ++x) {
+    for (int x = x0_; x <= colours.x1_; ++x) {
       const double dx = x - circle.cx_px, dy = y - circle.cy_px;
       if (dx * dx + dy * dy > extent * extent) {  // the patch's corners: no disk or ring the search tries reaches
         prefix[x - x0_ + 1] = prefix[x - x0_];
         continue;
       }
-      int s;
-      double t;
-      sector_of(dx, dy, 0.5, s, t);
-      const int n = (s + 1) % kSectors;
-      const Eigen::Vector3d cs = (1 - t) * c[s] + t * c[n], ws = (1 - t) * w[s] + t * w[n];
-      const std::uint8_t* p = image.pixel(x, y);
-      // A blend of the water and the sphere at any shading t: pixel = a t cs + (1 - a) ws. Its water share,
-      // pixel = x cs + y ws solved in the plane of the two colours, is 1 - a whatever t, so a limb that darkens
-      // past the colour sampled inside it still counts as covered (along the line from ws to cs, or by the
-      // distance from ws, a darker sphere pixel reads as less sphere, and the edge moves towards the lamp).
-      // A pixel darker than the water is the sphere's unlit limb or something dark beside it, never the water
-      // or a highlight: the chroma test, which would refuse a green limb gone nearly black, is not asked.
-      const Eigen::Vector3d pixel = decode(p);
+      // Inside the band the sphere's colour was taken from, a pixel of its class is the sphere, whatever its
+      // shade: unmixed, a highlight's white or the shading's gradient would read as part water, and that share
+      // would follow the water's colour round the centre, which a rod or a mount behind the sphere changes.
+      if (dx * dx + dy * dy < kSphereOuter * kSphereOuter * r * r && segmented.row_count(class_index, y, x, x) > 0) {
+        prefix[x - x0_ + 1] = prefix[x - x0_] + 1.0;
+        continue;
+      }
+      const double turn = turn_of(dx, dy);
+      int s, i;
+      double t, u;
+      bin_of(turn, kSectors, 0.5, s, t);
+      bin_of(turn, bins, 0.5, i, u);
+      const Eigen::Vector3d cs = (1 - t) * c[s] + t * c[(s + 1) % kSectors];
+      const Eigen::Vector3d ws = (1 - u) * w[i] + u * w[(i + 1) % bins];
+      // A blend of the water and the sphere at any shading t: pixel = a (k ws + t (cs - k ws)) + (1 - a) ws, k
+      // the veil share (ShadingLine). Solved in the plane of the two colours as pixel = x cs + y ws, the sphere's
+      // share is a = (1 - y - k x) / (1 - k) whatever t, so a limb that darkens past the colour sampled inside
+      // it still counts as covered (along the line from ws to cs, or by the distance from ws, a darker sphere
+      // pixel reads as less sphere, and the edge moves towards the lamp). A pixel darker than the water is the
+      // sphere's unlit limb or something dark beside it, never the water or a highlight: the chroma test, which
+      // would refuse a green limb gone nearly black, is not asked.
+      const Eigen::Vector3d pixel = decode(image.pixel(x, y));
       double alpha = 0;
       if (pixel.sum() < ws.sum() || sphere_like(pixel - ws, cs - ws)) {
-        Eigen::Matrix<double, 3, 2> colours;
-        colours << cs, ws;
-        const Eigen::Vector2d xy = (colours.transpose() * colours).ldlt().solve(colours.transpose() * pixel);
-        alpha = xy[0] > 0 ? 1.0 - xy[1] : 0.0;
+        Eigen::Matrix<double, 3, 2> blend;
+        blend << cs, ws;
+        const Eigen::Vector2d xy = (blend.transpose() * blend).ldlt().solve(blend.transpose() * pixel);
+        alpha = xy[0] > 0 ? (1.0 - xy[1] - veil * xy[0]) / (1 - veil) : 0.0;
       }
       prefix[x - x0_ + 1] = prefix[x - x0_] + std::clamp(alpha, 0.0, 1.0);
     }

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -143,17 +144,25 @@ RefineResult refine_pose(const StereoModel& stereo, const Marker& marker, const 
     const MarkerSilhouettes silhouettes = project_marker(stereo, marker, start_T_cam_marker);
     const SegmentedImage* segmented[2] = {&left, &right};
     const std::size_t n = marker.spheres.size();
-    for (auto& camera_edges : edges) camera_edges.resize(n);
+    std::vector<EdgeColours> colours(2 * n);
     // Most of a refinement's time: each sphere's patch is a few thousand pixels' angles and unmixing solves.
-    const auto unmix = [&](std::size_t part) {
+    run_parts(pool, 2 * n, [&](std::size_t part) {
       const int cam = static_cast<int>(part / n);
-      const std::size_t i = part % n;
-      const SphereSilhouette& s = silhouettes[cam][i];
+      const SphereSilhouette& s = silhouettes[cam][part % n];
       if (s.visible)
-        edges[cam][i] = EdgeCoverage((*images)[cam], *segmented[cam], marker.spheres[i].class_index, s.circle,
-                                     kEdgeReach * ring_scale, params.pixel_encoding == "srgb");
-    };
-    run_parts(pool, 2 * n, unmix);
+        colours[part] = EdgeColours((*images)[cam], *segmented[cam], marker.spheres[part % n].class_index, s.circle,
+                                    kEdgeReach * ring_scale, params.pixel_encoding == "srgb");
+    });
+    std::vector<double> estimates;
+    for (const EdgeColours& c : colours)
+      if (c.usable()) estimates.push_back(c.veil_estimate());
+    const double veil_share = shared_veil_share(std::move(estimates));
+    for (auto& camera_edges : edges) camera_edges.resize(n);
+    run_parts(pool, 2 * n, [&](std::size_t part) {
+      const int cam = static_cast<int>(part / n);
+      edges[cam][part % n] = EdgeCoverage((*images)[cam], *segmented[cam], marker.spheres[part % n].class_index,
+                                          colours[part], veil_share);
+    });
   }
   const SmoothFitness fitness(stereo, marker, left, right, ring_scale, unmixed ? &edges : nullptr);
   RefineResult result;
