@@ -231,7 +231,8 @@ EdgeCoverage::EdgeCoverage(const ImageViewBGR& image, const SegmentedImage& segm
       k > 0 && k < 1 && (1 - k) * (1 - k) * colours.water_mean_.squaredNorm() >= kMinContrast2 ? k : 0.0;
   const Circle& circle = colours.circle_;
   const double r = circle.r_px, extent = colours.reach_ * r;
-  const std::vector<Eigen::Vector3d>&c = colours.sphere_, &w = colours.water_;
+  const std::vector<Eigen::Vector3d>& c = colours.sphere_;
+  const std::vector<Eigen::Vector3d>& w = colours.water_;
   const int bins = static_cast<int>(w.size());
   const Decoder decode(colours.srgb_);
   x0_ = colours.x0_, y0_ = colours.y0_;
