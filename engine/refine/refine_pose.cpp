@@ -145,7 +145,8 @@ RefineResult refine_pose(const StereoModel& stereo, const Marker& marker, const 
     const SegmentedImage* segmented[2] = {&left, &right};
     const std::size_t n = marker.spheres.size();
     std::vector<EdgeColours> colours(2 * n);
-    // Most of a refinement's time: each sphere's patch is a few thousand pixels' angles and unmixing solves.
+    // Most of a refinement's time: each sphere's patch is a few thousand pixels' angles and unmixing solves. Two
+    // passes, so that the spheres' veil estimates are pooled before any coverage is built.
     run_parts(pool, 2 * n, [&](std::size_t part) {
       const int cam = static_cast<int>(part / n);
       const SphereSilhouette& s = silhouettes[cam][part % n];
