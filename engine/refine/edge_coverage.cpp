@@ -54,8 +54,8 @@ class Decoder {
 struct Mean {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero(), decoded_sum = Eigen::Vector3d::Zero();
   int n = 0;
-  void add(const std::uint8_t* p, const Decoder& decode) {
-    sum += Eigen::Vector3d(p[0], p[1], p[2]), decoded_sum += decode(p), ++n;
+  void add(const std::uint8_t* p, const Eigen::Vector3d& decoded) {
+    sum += Eigen::Vector3d(p[0], p[1], p[2]), decoded_sum += decoded, ++n;
   }
   Eigen::Vector3d value() const { return sum / std::max(n, 1); }
   Eigen::Vector3d decoded() const { return decoded_sum / std::max(n, 1); }
@@ -93,10 +93,9 @@ struct Median {
 // channel at 255 is left out: clipped, it no longer follows t.
 class ShadingLine {
  public:
-  void add(const std::uint8_t* p, const Decoder& decode) {
+  void add(const std::uint8_t* p, const Eigen::Vector3d& decoded) {
     if (std::max({p[0], p[1], p[2]}) == 255) return;
-    const Eigen::Vector3d v = decode(p);
-    sum_ += v, scatter_ += v * v.transpose(), ++n_;
+    sum_ += decoded, scatter_ += decoded * decoded.transpose(), ++n_;
   }
   // k, unchecked (EdgeCoverage checks the pooled value); 0 when the shading does not vary by a grey level along
   // the line, which then has no direction.
@@ -180,8 +179,9 @@ EdgeColours::EdgeColours(const ImageViewBGR& image, const SegmentedImage& segmen
       double unused;
       if (in_class && sphere_band) {
         bin_of(turn_of(dx, dy), kSectors, 0, b, unused);
-        sphere[b].add(image.pixel(x, y), decode), sphere_all.add(image.pixel(x, y), decode);
-        shading.add(image.pixel(x, y), decode);
+        const std::uint8_t* p = image.pixel(x, y);
+        const Eigen::Vector3d decoded = decode(p);  // one pixel, three sums
+        sphere[b].add(p, decoded), sphere_all.add(p, decoded), shading.add(p, decoded);
       } else if (!in_class && water_band && labels[static_cast<std::size_t>(y) * segmented.width() + x] == 0) {
         bin_of(turn_of(dx, dy), bins, 0, b, unused);
         water[b].add(image.pixel(x, y));
